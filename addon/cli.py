@@ -1,0 +1,34 @@
+"""``./legacygl`` command line: one sub-command per job, each in its own module."""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+# name -> (module, help); each module has ``add_arguments(parser)`` and ``run(args) -> int``.
+COMMANDS = {
+    "demo": ("addon.commands.demo", "set up and run the main job on the bundled example"),
+    "test": ("addon.commands.test", "run the test suite (extra arguments go to pytest)"),
+    "reference": ("addon.reference.harness", "render a scene's C file with Mesa (llvmpipe)"),
+    "compare": ("addon.reference.compare", "per-pixel error between two PNG images, in 8-bit levels"),
+}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="legacygl", description="Legacy GL Lighting")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    modules = {}
+    for name, (module_name, help_text) in COMMANDS.items():
+        sub = commands.add_parser(name, help=help_text, description=help_text)
+        module = importlib.import_module(module_name)
+        module.add_arguments(sub)
+        modules[name] = module
+    args, extra = parser.parse_known_args(argv)
+    if extra and args.command != "test":
+        parser.error(f"unrecognized arguments: {' '.join(extra)}")
+    args.extra = extra
+    return modules[args.command].run(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,398 @@
+"""How closely the lighting core agrees with Mesa, measured on GL call lists.
+
+A case is a list of calls ``(name, *args)`` that both :class:`~addon.gl.state.GLState`
+and Mesa's replay program (:mod:`.feedback`) execute verbatim, so the two sides
+see the same GL. Random states are drawn over every lighting parameter; the
+report gives the largest float64 and float32 differences from Mesa's feedback.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..gl.enums import *  # noqa: F403
+from ..gl.state import GLState, LightingSetup
+from ..lighting import eye_normals, eye_positions, light_vertices
+
+WINDOW_CENTRE = (32.0, 32.0)  # the replay window is 64×64
+
+
+def f32(values) -> tuple:
+    return tuple(float(v) for v in np.asarray(values, dtype=np.float32).ravel())
+
+
+def run_state(calls: list[tuple]) -> GLState:
+    """Replays the GL calls of a case (control words skipped) on a fresh state machine."""
+    state = GLState()
+    for call in calls:
+        method = getattr(state, call[0], None)
+        if method is not None:
+            method(*call[1:])
+    return state
+
+
+@dataclass
+class Probe:
+    """Vertices to light under the state a case leaves: object positions and raw normals."""
+    positions: np.ndarray  # (N, 3) float32 values
+    normals: np.ndarray    # (N, 3)
+    colors: np.ndarray     # (N, 4) current colour per vertex (read by colour material)
+
+
+def points_calls(state: GLState, probe: Probe) -> list[tuple]:
+    """Draws the probe as GL_POINTS inside feedback, with a projection that clips none of them."""
+    eye = eye_positions(state.modelview, np.c_[probe.positions, np.ones(len(probe.positions))])
+    extent = max(float(np.abs(eye[:, :3]).max()), 1e-30)
+    scale = 0.5 / extent
+    calls = [("glMatrixMode", GL_PROJECTION),
+             ("glLoadMatrixf", f32([scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, 1])),
+             ("glMatrixMode", GL_MODELVIEW), ("FEEDBACK",), ("glBegin", GL_POINTS)]
+    for position, normal, color in zip(probe.positions, probe.normals, probe.colors):
+        calls += [("glColor4f", *f32(color)), ("glNormal3f", *f32(normal)), ("glVertex3f", *f32(position))]
+    return calls + [("glEnd",), ("END_FEEDBACK",)]
+
+
+def facing_calls(state: GLState, probe: Probe) -> list[tuple]:
+    """Draws, for each probe vertex, one small triangle twice: once front-facing and once
+    back-facing (by flipping glFrontFace), so feedback shows both of its lit colours.
+
+    Each triangle's projection puts the probe vertex at the window's centre and the
+    triangle's other corners a quarter-window away, so its winding is never in doubt."""
+    modelview = state.modelview
+    inverse = np.linalg.inv(modelview)
+    calls = [("FEEDBACK",)]
+    for position, normal, color in zip(probe.positions, probe.normals, probe.colors):
+        eye = modelview @ np.r_[position, 1.0]
+        step = max(1e-3 * float(np.abs(eye[:3]).max()), 1e-3)
+        corners = [inverse @ (eye + np.r_[step, 0, 0, 0]), inverse @ (eye + np.r_[0, step, 0, 0])]
+        scale = 0.25 / step
+        projection = np.eye(4) * scale
+        projection[3, 3] = 1.0
+        projection[:3, 3] = -eye[:3] * scale
+        calls += [("glMatrixMode", GL_PROJECTION), ("glLoadMatrixf", f32(projection.T)),
+                  ("glMatrixMode", GL_MODELVIEW), ("glColor4f", *f32(color)), ("glNormal3f", *f32(normal))]
+        for winding in (GL_CCW, GL_CW):
+            calls += [("glFrontFace", winding), ("glBegin", GL_TRIANGLES), ("glVertex3f", *f32(position)),
+                      ("glVertex3f", *f32(corners[0][:3] / corners[0][3])),
+                      ("glVertex3f", *f32(corners[1][:3] / corners[1][3])), ("glEnd",)]
+    return calls + [("END_FEEDBACK",), ("glFrontFace", GL_CCW)]
+
+
+def probe_eye_space(state: GLState, probe: Probe) -> tuple[np.ndarray, np.ndarray]:
+    """Eye positions and eye normals of the probe under the state's modelview and enables."""
+    positions = np.asarray(probe.positions, dtype=np.float32).astype(np.float64)
+    eye = eye_positions(state.modelview, np.c_[positions, np.ones(len(positions))])
+    normals = eye_normals(state.lighting_setup(), state.modelview,
+                          np.asarray(f32(probe.normals)).reshape(-1, 3))
+    return eye, normals
+
+
+def core_colors(state: GLState, probe: Probe, dtype=np.float64):
+    """The core's lit colours for the probe under the state machine's current state."""
+    eye, normals = probe_eye_space(state, probe)
+    colors = np.asarray(f32(probe.colors)).reshape(-1, 4)
+    return light_vertices(state.lighting_setup(), eye, normals, colors, dtype)
+
+
+def mesa_facing_colors(result) -> tuple[np.ndarray, np.ndarray]:
+    """(front, back) colour of each probe vertex from a facing_calls feedback.
+
+    Mesa may start a triangle's feedback at any corner; the probe vertex is the one
+    at the window centre."""
+    polygons = [item.vertices for item in result.items if item.kind == "polygon"]
+    colours = []
+    for vertices in polygons:
+        distance = np.hypot(vertices[:, 0] - WINDOW_CENTRE[0], vertices[:, 1] - WINDOW_CENTRE[1])
+        colours.append(vertices[int(np.argmin(distance)), 3:])
+    colours = np.array(colours).reshape(-1, 2, 4)
+    return colours[:, 0], colours[:, 1]
+
+
+# -- random states -----------------------------------------------------------------------------
+
+def _color(rng, low=0.0, high=1.0) -> tuple:
+    """A colour, now and then with negative or over-bright components (GL allows both)."""
+    roll = rng.random()
+    if roll < 0.1:
+        rgb = rng.uniform(-0.5, 0.5, 3)
+    elif roll < 0.2:
+        rgb = rng.uniform(0.5, 3.0, 3)
+    else:
+        rgb = rng.uniform(low, high, 3)
+    return f32([*rgb, rng.uniform(0.0, 1.0)])
+
+
+def _transform_calls(rng, non_uniform: bool) -> list[tuple]:
+    calls = [("glLoadIdentity",)]
+    if rng.random() < 0.8:
+        calls.append(("glTranslatef", *f32(rng.uniform(-3, 3, 3))))
+    if rng.random() < 0.8:
+        calls.append(("glRotatef", *f32([rng.uniform(-180, 180), *rng.normal(size=3)])))
+    if rng.random() < 0.5:
+        factors = rng.uniform(0.4, 2.5, 3) if non_uniform else np.full(3, rng.uniform(0.4, 2.5))
+        calls.append(("glScalef", *f32(factors)))
+    return calls
+
+
+@dataclass(frozen=True)
+class Structure:
+    """The features of a state that pick which vertex program Mesa compiles.
+
+    Mesa builds one program per such key; drawing many states from few keys keeps
+    thousands of random states cheap, while the values inside each key stay random."""
+    lights: tuple          # per light: None (off) or (directional, spot, attenuated)
+    local_viewer: bool
+    two_side: bool
+    separate_specular: bool
+    color_material: tuple | None
+    normalize: bool
+    rescale_normal: bool
+    non_uniform_scale: bool
+
+
+def random_structure(rng) -> Structure:
+    lights = tuple((bool(rng.random() < 0.4), bool(rng.random() < 0.5), bool(rng.random() < 0.5))
+                   if rng.random() < 0.5 else None for _ in range(8))
+    if all(light is None for light in lights):
+        lights = ((bool(rng.random() < 0.5), False, False),) + lights[1:]
+    color_material = None
+    if rng.random() < 0.3:
+        color_material = ((GL_FRONT, GL_BACK, GL_FRONT_AND_BACK)[rng.integers(3)],
+                          (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE)[rng.integers(5)])
+    return Structure(lights, bool(rng.random() < 0.5), bool(rng.random() < 0.5), bool(rng.random() < 0.5),
+                     color_material, bool(rng.random() < 0.4), bool(rng.random() < 0.3), bool(rng.random() < 0.4))
+
+
+def _light_calls(rng, light: int, kind: tuple | None) -> list[tuple]:
+    directional, spot, attenuated = kind if kind is not None else (
+        rng.random() < 0.4, rng.random() < 0.5, rng.random() < 0.5)
+    calls = []
+    for pname in (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR):
+        if rng.random() < 0.85:
+            calls.append(("glLightfv", light, pname, _color(rng)))
+    roll = rng.random()
+    w = 0.0 if directional else 1.0 if roll < 0.7 else rng.uniform(0.2, 3.0) if roll < 0.85 else rng.uniform(-3.0, -0.2)
+    calls.append(("glLightfv", light, GL_POSITION, f32([*rng.uniform(-5, 5, 3), w])))
+    if spot:
+        # Aimed at the probe vertices later (see _aim_spotlights), with this much scatter.
+        calls.append(("glLightfv", light, GL_SPOT_DIRECTION, _AimAtProbe(rng.normal(scale=0.5, size=3))))
+        calls.append(("glLightf", light, GL_SPOT_CUTOFF, f32([rng.uniform(0, 90)])[0]))
+        exponent = 0.0 if rng.random() < 0.2 else rng.uniform(0, 128)
+        calls.append(("glLightf", light, GL_SPOT_EXPONENT, f32([exponent])[0]))
+    if attenuated:
+        constant, linear, quadratic = rng.uniform(0, 2), rng.uniform(0, 1), rng.uniform(0, 0.5)
+        calls += [("glLightf", light, GL_CONSTANT_ATTENUATION, f32([max(constant, 0.05)])[0]),
+                  ("glLightf", light, GL_LINEAR_ATTENUATION, f32([linear])[0]),
+                  ("glLightf", light, GL_QUADRATIC_ATTENUATION, f32([quadratic])[0])]
+    if kind is not None:
+        calls.append(("glEnable", light))
+    return calls
+
+
+@dataclass(frozen=True)
+class _AimAtProbe:
+    """Stands for a spot direction toward the probe's centre, plus scatter (in units of
+    the distance), so that most vertices sit in front of a spotlight as in real scenes."""
+    scatter: np.ndarray
+
+
+def _aim_spotlights(calls: list[tuple], probe_centre: np.ndarray) -> list[tuple]:
+    final_modelview = run_state([c for c in calls if not isinstance(c[-1], _AimAtProbe)]).modelview
+    target = final_modelview @ np.r_[probe_centre, 1.0]
+    state, aimed = GLState(), []
+    for call in calls:
+        if isinstance(call[-1], _AimAtProbe):
+            position = np.asarray(state.lights[call[1] - GL_LIGHT0].position)
+            toward = -position[:3] if position[3] == 0 else target[:3] - position[:3] / position[3]
+            toward = toward + call[-1].scatter * np.linalg.norm(toward)
+            call = call[:-1] + (f32(np.linalg.solve(state.modelview[:3, :3], toward)),)
+        getattr(state, call[0])(*call[1:])
+        aimed.append(call)
+    return aimed
+
+
+def _material_calls(rng) -> list[tuple]:
+    """Random materials; shininess is never exactly 0 here (see test_mesa_shininess_zero_quirk)."""
+    calls = []
+    for face in (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK):
+        if rng.random() < 0.4:
+            continue
+        for pname in (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE):
+            if rng.random() < 0.5:
+                high = 0.3 if pname == GL_EMISSION else 1.0
+                calls.append(("glMaterialfv", face, pname, _color(rng, 0.0, high)))
+        roll = rng.random()
+        shininess = 128.0 if roll < 0.05 else rng.uniform(0.01, 128)
+        calls.append(("glMaterialf", face, GL_SHININESS, f32([shininess])[0]))
+    if not any(call[0] == "glMaterialf" for call in calls):
+        calls.append(("glMaterialf", GL_FRONT_AND_BACK, GL_SHININESS, f32([rng.uniform(0.01, 128)])[0]))
+    return calls
+
+
+def random_case(rng, structure: Structure, count: int = 2) -> tuple[list[tuple], Probe]:
+    """A random lighting state of the given structure (every parameter drawn, GL defaults
+    left in place now and then) and ``count`` vertices to light under it."""
+    calls = [("glEnable", GL_LIGHTING), ("glMatrixMode", GL_MODELVIEW)]
+    for index, kind in enumerate(structure.lights):
+        if rng.random() < 0.5:
+            calls += _transform_calls(rng, non_uniform=rng.random() < 0.3)
+        calls += _light_calls(rng, GL_LIGHT0 + index, kind)
+    calls += _material_calls(rng)
+    if rng.random() < 0.7:
+        calls.append(("glLightModelfv", GL_LIGHT_MODEL_AMBIENT, _color(rng, 0.0, 0.5)))
+    calls.append(("glLightModeli", GL_LIGHT_MODEL_LOCAL_VIEWER, int(structure.local_viewer)))
+    calls.append(("glLightModeli", GL_LIGHT_MODEL_TWO_SIDE, int(structure.two_side)))
+    calls.append(("glLightModeli", GL_LIGHT_MODEL_COLOR_CONTROL,
+                  GL_SEPARATE_SPECULAR_COLOR if structure.separate_specular else GL_SINGLE_COLOR))
+    if structure.color_material:
+        calls += [("glColorMaterial", *structure.color_material), ("glEnable", GL_COLOR_MATERIAL)]
+    if structure.normalize:
+        calls.append(("glEnable", GL_NORMALIZE))
+    if structure.rescale_normal:
+        calls.append(("glEnable", GL_RESCALE_NORMAL))
+    calls += _transform_calls(rng, non_uniform=structure.non_uniform_scale)
+    lengths = np.where(rng.random(count) < 0.5, 1.0, rng.uniform(0.3, 2.0, count))
+    directions = rng.normal(size=(count, 3))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    probe = Probe(positions=np.asarray(f32(rng.uniform(-2, 2, (count, 3)))).reshape(count, 3),
+                  normals=np.asarray(f32(directions * lengths[:, None])).reshape(count, 3),
+                  colors=np.asarray(f32(rng.uniform(0, 1, (count, 4)))).reshape(count, 4))
+    return _aim_spotlights(calls, probe.positions.mean(axis=0)), probe
+
+
+# -- conditioning ----------------------------------------------------------------------------
+
+def near_discontinuity(setup: LightingSetup, eye: np.ndarray, normals: np.ndarray,
+                       margin: float = 1e-6) -> np.ndarray:
+    """Vertices within ``margin`` of a step of the equation (n·VP = 0 gating the specular,
+    a spot cone's edge): there float32 rounding alone may land Mesa on the other side."""
+    near = np.zeros(eye.shape[0], dtype=bool)
+    lengths = np.maximum(np.linalg.norm(normals, axis=1), 1e-30)
+    for _, light in setup.enabled_lights:
+        position = np.asarray(light.position, dtype=np.float64)
+        if light.is_directional:
+            to_light = np.broadcast_to(position[:3] / np.linalg.norm(position[:3]), eye[:, :3].shape)
+        else:
+            offset = position[:3] / position[3] - eye[:, :3]
+            to_light = offset / np.linalg.norm(offset, axis=1, keepdims=True)
+        near |= np.abs(np.sum(normals * to_light, axis=1)) / lengths < margin
+        if light.is_spot:
+            direction = np.asarray(light.spot_direction) / np.linalg.norm(light.spot_direction)
+            cos_cutoff = max(float(np.float32(math.cos(light.spot_cutoff * math.pi / 180.0))), 0.0)
+            near |= np.abs(-(to_light @ direction) - cos_cutoff) < margin
+    return near
+
+
+# -- the agreement report --------------------------------------------------------------------
+
+TOLERANCE = 1e-5
+
+
+@dataclass
+class AgreementReport:
+    """Core vs Mesa over random states. A vertex is *ill-conditioned* where the core's own
+    float32 and float64 results differ by more than a quarter of the tolerance: there
+    float32 rounding alone (Mesa's arithmetic) moves the colour by about that much."""
+    states: int = 0
+    vertices: int = 0
+    compared: int = 0                 # vertices compared (the rest sit on a discontinuity)
+    ill_conditioned: int = 0
+    over_tolerance: int = 0           # compared vertices with a float64 difference > TOLERANCE
+    over_tolerance_ill_conditioned: int = 0
+    max_float64: float = 0.0          # largest |core - Mesa| per channel, float64 core
+    max_float64_well_conditioned: float = 0.0
+    max_float32: float = 0.0
+    max_secondary_float64: float = 0.0  # separate specular colour, via glRasterPos
+    max_secondary_float32: float = 0.0
+    seconds_core_float64: float = 0.0
+    seconds_core_float32: float = 0.0
+    seconds_mesa: float = 0.0
+
+    def summary(self) -> str:
+        return (f"lighting core vs Mesa feedback: {self.states} random states, {self.vertices} vertices "
+                f"({self.compared} compared, {self.vertices - self.compared} on a discontinuity)\n"
+                f"  largest difference, float64 core: {self.max_float64:.3g} "
+                f"({self.max_float64_well_conditioned:.3g} where well-conditioned); float32 core: "
+                f"{self.max_float32:.3g}\n"
+                f"  separate specular colour (glRasterPos): float64 {self.max_secondary_float64:.3g}, "
+                f"float32 {self.max_secondary_float32:.3g}\n"
+                f"  over {TOLERANCE:g}: {self.over_tolerance} vertices "
+                f"({self.over_tolerance_ill_conditioned} of them ill-conditioned; "
+                f"{self.ill_conditioned} ill-conditioned in all)\n"
+                f"  time: core float64 {self.seconds_core_float64:.2f} s, float32 "
+                f"{self.seconds_core_float32:.2f} s, Mesa (replay, incl. shader builds) {self.seconds_mesa:.2f} s")
+
+    def add(self, ours64: np.ndarray, ours32: np.ndarray, theirs: np.ndarray, keep: np.ndarray) -> None:
+        if not keep.any():
+            return
+        difference64 = np.abs(ours64 - theirs).max(axis=1)[keep]
+        difference32 = np.abs(ours32 - theirs).max(axis=1)[keep]
+        ill = (np.abs(ours64 - ours32).max(axis=1) > TOLERANCE / 4)[keep]
+        self.ill_conditioned += int(ill.sum())
+        self.over_tolerance += int((difference64 > TOLERANCE).sum())
+        self.over_tolerance_ill_conditioned += int(((difference64 > TOLERANCE) & ill).sum())
+        self.max_float64 = max(self.max_float64, float(difference64.max()))
+        if (~ill).any():
+            self.max_float64_well_conditioned = max(self.max_float64_well_conditioned,
+                                                    float(difference64[~ill].max()))
+        self.max_float32 = max(self.max_float32, float(difference32.max()))
+
+
+def raster_calls(probe: Probe) -> list[tuple]:
+    """glRasterPos at each probe vertex: Mesa reports its primary and secondary colours."""
+    calls = []
+    for position, normal, color in zip(probe.positions, probe.normals, probe.colors):
+        calls += [("glColor4f", *f32(color)), ("glNormal3f", *f32(normal)), ("RASTER", *f32(position))]
+    return calls
+
+
+def compare_random_states(mesa, rng, states: int, states_per_structure: int = 100,
+                          batch: int = 1000) -> AgreementReport:
+    """Draws ``states`` random states (two vertices each) and compares core and Mesa."""
+    report = AgreementReport(states=states)
+    structure = None
+    done = 0
+    while done < states:
+        calls, cases = [], []
+        for _ in range(min(batch, states - done)):
+            if done % states_per_structure == 0:
+                structure = random_structure(rng)
+            setup_calls, probe = random_case(rng, structure)
+            state = run_state(setup_calls)
+            calls += [("RESET",)] + setup_calls + points_calls(state, probe)
+            if structure.separate_specular:
+                calls += raster_calls(probe)
+            cases.append((state, probe, structure.separate_specular))
+            done += 1
+        started = time.perf_counter()
+        result = mesa.run(calls)
+        report.seconds_mesa += time.perf_counter() - started
+        mesa_points = result.points()[:, 3:]
+        rasters = iter(result.rasters)
+        row = 0
+        for state, probe, separate in cases:
+            count = len(probe.positions)
+            theirs = mesa_points[row:row + count]
+            row += count
+            started = time.perf_counter()
+            lit64 = core_colors(state, probe)
+            report.seconds_core_float64 += time.perf_counter() - started
+            started = time.perf_counter()
+            lit32 = core_colors(state, probe, np.float32)
+            report.seconds_core_float32 += time.perf_counter() - started
+            eye, normals = probe_eye_space(state, probe)
+            keep = ~near_discontinuity(state.lighting_setup(), eye, normals)
+            report.vertices += count
+            report.compared += int(keep.sum())
+            report.add(lit64.front, lit32.front.astype(np.float64), theirs, keep)
+            if separate:
+                raster = np.array([next(rasters) for _ in range(count)])
+                if keep.any():
+                    report.max_secondary_float64 = max(report.max_secondary_float64, float(
+                        np.abs(lit64.front_secondary - raster[:, 5:8])[keep].max()))
+                    report.max_secondary_float32 = max(report.max_secondary_float32, float(
+                        np.abs(lit32.front_secondary - raster[:, 5:8])[keep].max()))
+    return report
