@@ -8,7 +8,6 @@ record GL's error and change nothing, as Mesa does.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -63,8 +62,8 @@ class LightSource:
 
 @dataclass(frozen=True)
 class Material:
-    ambient: Vec4 = (0.2, 0.2, 0.2, 1.0)
-    diffuse: Vec4 = (0.8, 0.8, 0.8, 1.0)
+    ambient: Vec4 = f32_tuple((0.2, 0.2, 0.2, 1.0), 4)  # float32, as GL holds them
+    diffuse: Vec4 = f32_tuple((0.8, 0.8, 0.8, 1.0), 4)
     specular: Vec4 = (0.0, 0.0, 0.0, 1.0)
     emission: Vec4 = (0.0, 0.0, 0.0, 1.0)
     shininess: float = 0.0
@@ -72,7 +71,7 @@ class Material:
 
 @dataclass(frozen=True)
 class LightModel:
-    ambient: Vec4 = (0.2, 0.2, 0.2, 1.0)
+    ambient: Vec4 = f32_tuple((0.2, 0.2, 0.2, 1.0), 4)
     local_viewer: bool = False
     two_side: bool = False
     separate_specular: bool = False
@@ -376,7 +375,7 @@ class GLState:
         elif pname == GL_LIGHT_MODEL_TWO_SIDE:
             self.light_model = replace(self.light_model, two_side=params[0] != 0)
         elif pname == GL_LIGHT_MODEL_COLOR_CONTROL:
-            control = int(params[0]) if math.isfinite(params[0]) else -1
+            control = f32(params[0])  # compared exactly, as Mesa does: 0x81F9 + 0.5 is no enum
             if control not in (GL_SINGLE_COLOR, GL_SEPARATE_SPECULAR_COLOR):
                 self._error(GL_INVALID_ENUM, function, f"invalid colour control {params[0]!r}")
                 return

@@ -106,7 +106,7 @@ def _light_geometry(light: LightSource, setup: LightingSetup, eye: np.ndarray, d
             denominator = (dtype(light.constant_attenuation) + dtype(light.linear_attenuation) * distance
                            + dtype(light.quadratic_attenuation) * distance * distance)
             with np.errstate(divide="ignore"):
-                strength = one / denominator
+                strength = np.minimum(one / denominator, np.finfo(dtype).max)
     if light.is_spot:
         direction = _normalized(np.asarray(light.spot_direction, dtype=dtype))
         cos_cutoff = max(float(np.float32(math.cos(light.spot_cutoff * math.pi / 180.0))), 0.0)
@@ -140,7 +140,10 @@ def _light_side(setup: LightingSetup, side: str, geometries: list[tuple[LightSou
             if shininess == 0:
                 specular_factor = np.ones_like(n_dot_h)
             else:
-                specular_factor = np.power(np.maximum(n_dot_h, 0), shininess)
+                # Over-long normals give n·h > 1 and can overflow: saturate instead, so that
+                # a light whose strength is 0 contributes 0, not inf·0 = NaN.
+                specular_factor = np.minimum(np.power(np.maximum(n_dot_h, 0), shininess),
+                                             np.finfo(dtype).max)
         specular_factor = np.where(n_dot_l > 0, specular_factor, 0).astype(dtype)
         ambient = np.asarray(light.ambient[:3], dtype=dtype) * material["ambient"][:, :3]
         diffuse = np.asarray(light.diffuse[:3], dtype=dtype) * material["diffuse"][:, :3]

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -215,8 +215,11 @@ def _aim_spotlights(calls: list[tuple], probe_centre: np.ndarray) -> list[tuple]
 
 
 def _material_calls(rng) -> list[tuple]:
-    """Random materials; shininess is never exactly 0 here (see test_mesa_shininess_zero_quirk)."""
-    calls = []
+    """Random materials. Shininess is never 0 here: with shininess 0 and an attenuated or
+    spot light, Mesa's vertex program raises n·VP to the power n·VP instead of taking
+    the spec's 1 (its LIT reads a replicated n·VP as the exponent); the hard-case tests
+    pin that down separately."""
+    calls = [("glMaterialf", GL_FRONT_AND_BACK, GL_SHININESS, f32([rng.uniform(0.01, 128)])[0])]
     for face in (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK):
         if rng.random() < 0.4:
             continue
@@ -227,8 +230,6 @@ def _material_calls(rng) -> list[tuple]:
         roll = rng.random()
         shininess = 128.0 if roll < 0.05 else rng.uniform(0.01, 128)
         calls.append(("glMaterialf", face, GL_SHININESS, f32([shininess])[0]))
-    if not any(call[0] == "glMaterialf" for call in calls):
-        calls.append(("glMaterialf", GL_FRONT_AND_BACK, GL_SHININESS, f32([rng.uniform(0.01, 128)])[0]))
     return calls
 
 
@@ -272,18 +273,47 @@ def near_discontinuity(setup: LightingSetup, eye: np.ndarray, normals: np.ndarra
     near = np.zeros(eye.shape[0], dtype=bool)
     lengths = np.maximum(np.linalg.norm(normals, axis=1), 1e-30)
     for _, light in setup.enabled_lights:
-        position = np.asarray(light.position, dtype=np.float64)
-        if light.is_directional:
-            to_light = np.broadcast_to(position[:3] / np.linalg.norm(position[:3]), eye[:, :3].shape)
-        else:
-            offset = position[:3] / position[3] - eye[:, :3]
-            to_light = offset / np.linalg.norm(offset, axis=1, keepdims=True)
+        to_light = _unit_vectors_to_light(light, eye)
         near |= np.abs(np.sum(normals * to_light, axis=1)) / lengths < margin
         if light.is_spot:
             direction = np.asarray(light.spot_direction) / np.linalg.norm(light.spot_direction)
             cos_cutoff = max(float(np.float32(math.cos(light.spot_cutoff * math.pi / 180.0))), 0.0)
             near |= np.abs(-(to_light @ direction) - cos_cutoff) < margin
     return near
+
+
+def _unit_vectors_to_light(light, eye: np.ndarray) -> np.ndarray:
+    position = np.asarray(light.position, dtype=np.float64)
+    if light.is_directional:
+        return np.broadcast_to(position[:3] / np.linalg.norm(position[:3]), eye[:, :3].shape)
+    offset = position[:3] / position[3] - eye[:, :3]
+    return offset / np.linalg.norm(offset, axis=1, keepdims=True)
+
+
+def mesa_specular_overflow(setup: LightingSetup, eye: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """Vertices where Mesa's float32 specular power overflows: a normal longer than 1
+    (no GL_NORMALIZE) gives n·h > 1, and (n·h)^shininess passes float32's 2^128.
+
+    Mesa then multiplies infinity by the light's strength or colour, a 0 among them
+    gives NaN, and its clamp reads NaN and infinity as 1: with a single colour the
+    vertex's RGB is white. The core keeps the exact (finite) value; this models Mesa."""
+    hit = np.zeros(eye.shape[0], dtype=bool)
+    if setup.model.separate_specular:
+        return hit  # the overflow lands in the secondary colour, which feedback does not show
+    shininess = setup.front.shininess
+    for _, light in setup.enabled_lights:
+        to_light = _unit_vectors_to_light(light, eye)
+        if setup.model.local_viewer:
+            toward_eye = -eye[:, :3] / np.linalg.norm(eye[:, :3], axis=1, keepdims=True)
+            half = to_light + toward_eye
+        else:
+            half = to_light + np.array([0.0, 0.0, 1.0])
+        half = half / np.linalg.norm(half, axis=1, keepdims=True)
+        n_dot_l = np.sum(normals * to_light, axis=1)
+        n_dot_h = np.sum(normals * half, axis=1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            hit |= (n_dot_l > 0) & (n_dot_h > 1) & (shininess * np.log2(np.maximum(n_dot_h, 1)) >= 128)
+    return hit
 
 
 # -- the agreement report --------------------------------------------------------------------
@@ -300,28 +330,29 @@ class AgreementReport:
     vertices: int = 0
     compared: int = 0                 # vertices compared (the rest sit on a discontinuity)
     ill_conditioned: int = 0
+    specular_overflow: int = 0        # vertices under Mesa's float32 specular overflow (modelled)
     over_tolerance: int = 0           # compared vertices with a float64 difference > TOLERANCE
     over_tolerance_ill_conditioned: int = 0
+    over_rounding_allowance: int = 0  # over TOLERANCE + 2·|core float32 - core float64|
     max_float64: float = 0.0          # largest |core - Mesa| per channel, float64 core
     max_float64_well_conditioned: float = 0.0
     max_float32: float = 0.0
-    max_secondary_float64: float = 0.0  # separate specular colour, via glRasterPos
-    max_secondary_float32: float = 0.0
     seconds_core_float64: float = 0.0
     seconds_core_float32: float = 0.0
     seconds_mesa: float = 0.0
+    worst: list = field(default_factory=list)  # (difference, calls, probe), largest first
 
     def summary(self) -> str:
         return (f"lighting core vs Mesa feedback: {self.states} random states, {self.vertices} vertices "
-                f"({self.compared} compared, {self.vertices - self.compared} on a discontinuity)\n"
+                f"({self.compared} compared, {self.vertices - self.compared} on a discontinuity, "
+                f"{self.specular_overflow} under Mesa's float32 specular overflow)\n"
                 f"  largest difference, float64 core: {self.max_float64:.3g} "
                 f"({self.max_float64_well_conditioned:.3g} where well-conditioned); float32 core: "
                 f"{self.max_float32:.3g}\n"
-                f"  separate specular colour (glRasterPos): float64 {self.max_secondary_float64:.3g}, "
-                f"float32 {self.max_secondary_float32:.3g}\n"
                 f"  over {TOLERANCE:g}: {self.over_tolerance} vertices "
                 f"({self.over_tolerance_ill_conditioned} of them ill-conditioned; "
-                f"{self.ill_conditioned} ill-conditioned in all)\n"
+                f"{self.ill_conditioned} ill-conditioned in all); over 1e-5 plus the float32 "
+                f"rounding allowance: {self.over_rounding_allowance}\n"
                 f"  time: core float64 {self.seconds_core_float64:.2f} s, float32 "
                 f"{self.seconds_core_float32:.2f} s, Mesa (replay, incl. shader builds) {self.seconds_mesa:.2f} s")
 
@@ -334,19 +365,14 @@ class AgreementReport:
         self.ill_conditioned += int(ill.sum())
         self.over_tolerance += int((difference64 > TOLERANCE).sum())
         self.over_tolerance_ill_conditioned += int(((difference64 > TOLERANCE) & ill).sum())
+        # Allowance for float32 rounding: the gap between the core's own float32 and float64.
+        allowance = TOLERANCE + 2 * np.abs(ours64 - ours32).max(axis=1)[keep]
+        self.over_rounding_allowance += int((difference64 > allowance).sum())
         self.max_float64 = max(self.max_float64, float(difference64.max()))
         if (~ill).any():
             self.max_float64_well_conditioned = max(self.max_float64_well_conditioned,
                                                     float(difference64[~ill].max()))
         self.max_float32 = max(self.max_float32, float(difference32.max()))
-
-
-def raster_calls(probe: Probe) -> list[tuple]:
-    """glRasterPos at each probe vertex: Mesa reports its primary and secondary colours."""
-    calls = []
-    for position, normal, color in zip(probe.positions, probe.normals, probe.colors):
-        calls += [("glColor4f", *f32(color)), ("glNormal3f", *f32(normal)), ("RASTER", *f32(position))]
-    return calls
 
 
 def compare_random_states(mesa, rng, states: int, states_per_structure: int = 100,
@@ -363,17 +389,14 @@ def compare_random_states(mesa, rng, states: int, states_per_structure: int = 10
             setup_calls, probe = random_case(rng, structure)
             state = run_state(setup_calls)
             calls += [("RESET",)] + setup_calls + points_calls(state, probe)
-            if structure.separate_specular:
-                calls += raster_calls(probe)
-            cases.append((state, probe, structure.separate_specular))
+            cases.append((state, probe, setup_calls))
             done += 1
         started = time.perf_counter()
         result = mesa.run(calls)
         report.seconds_mesa += time.perf_counter() - started
         mesa_points = result.points()[:, 3:]
-        rasters = iter(result.rasters)
         row = 0
-        for state, probe, separate in cases:
+        for state, probe, state_calls in cases:
             count = len(probe.positions)
             theirs = mesa_points[row:row + count]
             row += count
@@ -387,12 +410,13 @@ def compare_random_states(mesa, rng, states: int, states_per_structure: int = 10
             keep = ~near_discontinuity(state.lighting_setup(), eye, normals)
             report.vertices += count
             report.compared += int(keep.sum())
-            report.add(lit64.front, lit32.front.astype(np.float64), theirs, keep)
-            if separate:
-                raster = np.array([next(rasters) for _ in range(count)])
-                if keep.any():
-                    report.max_secondary_float64 = max(report.max_secondary_float64, float(
-                        np.abs(lit64.front_secondary - raster[:, 5:8])[keep].max()))
-                    report.max_secondary_float32 = max(report.max_secondary_float32, float(
-                        np.abs(lit32.front_secondary - raster[:, 5:8])[keep].max()))
+            overflow = mesa_specular_overflow(state.lighting_setup(), eye, normals)
+            report.specular_overflow += int(overflow.sum())
+            expected64, expected32 = lit64.front.copy(), lit32.front.astype(np.float64)
+            expected64[overflow, :3] = expected32[overflow, :3] = 1.0
+            report.add(expected64, expected32, theirs, keep)
+            difference = float(np.abs(expected64 - theirs).max())
+            if difference > TOLERANCE:
+                report.worst = sorted(report.worst + [(difference, state_calls, probe)],
+                                      key=lambda entry: -entry[0])[:5]
     return report

@@ -106,6 +106,13 @@ static int dispatch(const char *name, const double *a, int n) {
     else if (IS("glColor4f")) glColor4f(f[0], f[1], f[2], f[3]);
     else if (IS("glVertex3f")) glVertex3f(f[0], f[1], f[2]);
     else if (IS("glVertex4f")) glVertex4f(f[0], f[1], f[2], f[3]);
+    else if (IS("glLighti")) glLighti((GLenum)a[0], (GLenum)a[1], (GLint)a[2]);
+    else if (IS("glLightiv")) glLightiv((GLenum)a[0], (GLenum)a[1], (const GLint[]){(GLint)a[2], (GLint)a[3], (GLint)a[4], (GLint)a[5]});
+    else if (IS("glMateriali")) glMateriali((GLenum)a[0], (GLenum)a[1], (GLint)a[2]);
+    else if (IS("glMaterialiv")) glMaterialiv((GLenum)a[0], (GLenum)a[1], (const GLint[]){(GLint)a[2], (GLint)a[3], (GLint)a[4], (GLint)a[5]});
+    else if (IS("glLightModeliv")) glLightModeliv((GLenum)a[0], (const GLint[]){(GLint)a[1], (GLint)a[2], (GLint)a[3], (GLint)a[4]});
+    else if (IS("glColor3f")) glColor3f(f[0], f[1], f[2]);
+    else if (IS("glNormal3d")) glNormal3d(a[0], a[1], a[2]);
     else return 0;
 #undef IS
     return 1;
