@@ -32,11 +32,10 @@ PROBE = Probe(
 
 # -- running both sides --------------------------------------------------------------------------
 
-def replay_state(calls: list[tuple], state: GLState | None = None) -> tuple[GLState, list[int]]:
+def replay_state(calls: list[tuple]) -> tuple[GLState, list[int]]:
     """Runs the calls on a state machine as Mesa's replay does: ERROR answers glGetError,
     other control words are skipped. Call k (1-based) runs at source position (SCENE, k, 1)."""
-    state = GLState() if state is None else state
-    errors = []
+    state, errors = GLState(), []
     for line, call in enumerate(calls, 1):
         if call[0] == "ERROR":
             errors.append(state.glGetError())
@@ -81,7 +80,8 @@ def window_coordinates(state: GLState, positions: np.ndarray) -> np.ndarray:
 
 
 # A lit scene in which every parameter an invalid call could touch shows in the colours:
-# a positional, attenuated spotlight aimed at the probe, specular material, two-sided model.
+# a positional, attenuated spotlight aimed at the probe, a directional light, specular
+# material and emission, scene ambient, a local viewer.
 LIT = [("glEnable", GL_LIGHTING), ("glEnable", GL_LIGHT0), ("glEnable", GL_LIGHT2),
        ("glLightfv", GL_LIGHT0, GL_POSITION, (1.0, 2.0, 3.0, 1.0)),
        ("glLightfv", GL_LIGHT0, GL_SPOT_DIRECTION, (-1.0, -2.0, -3.0)),
@@ -231,7 +231,7 @@ def test_get_error_keeps_the_first_error_until_read(mesa):
     assert state.pending_error == GL_NO_ERROR
 
 
-def test_error_position_is_whatever_the_caller_set(mesa):
+def test_error_position_is_whatever_the_caller_set():
     state = GLState()
     state.glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 95.0)      # no position set: None
     state.source_position = ("other.c", 12, None)

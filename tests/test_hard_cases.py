@@ -7,11 +7,13 @@ back-facing triangle per vertex for both faces, and, with GL_SEPARATE_SPECULAR_C
 same points drawn again with GL_SINGLE_COLOR, whose difference from the primary is the
 secondary colour wherever neither was clamped. glRasterPos (the RASTER control word) gives
 Mesa's secondary colour directly, but Mesa computes raster positions with separate C code
-(rastpos.c, not the vertex program), which differs from drawing at a few edges (see
-test_mesa_raster_position_lights_n_dot_l_zero_unlike_drawing); it is compared only away
-from them.
+(rastpos.c, not the vertex program), which differs from drawing at a few edges: n·L = 0,
+GL_NORMALIZE and GL_RESCALE_NORMAL (pinned by the test_mesa_raster_position_* tests); it is
+compared only away from them.
 
-Tests named test_core_bug_* fail on the core as it stands: each docstring says how.
+Tests named test_core_bug_* fail on the core as it stands: each docstring says how and
+by how much. Tests named test_mesa_* pin a Mesa behaviour the core deliberately does not
+copy.
 """
 from __future__ import annotations
 
@@ -31,7 +33,7 @@ from addon.gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_COLO
                             GL_SINGLE_COLOR, GL_SPECULAR, GL_SPOT_CUTOFF, GL_SPOT_DIRECTION,
                             GL_SPOT_EXPONENT)
 from addon.reference.agreement import (Probe, core_colors, f32, facing_calls, mesa_facing_colors,
-                                       points_calls, run_state)
+                                       points_calls, probe_eye_space, run_state)
 
 TOL = 1e-5
 F32 = np.float32
@@ -319,7 +321,7 @@ def _grazing_normals(to_light) -> tuple[list, list[str]]:
 def test_shininess_at_grazing_angles_and_the_peak(mesa, shininess):
     """Shininess 0 and 128 where n·h is near 0, where n·L is near 0 but positive, and at the
     highlight's peak (n = h), for a directional and a positional light, local viewer off
-    and on. (Unattenuated lights, one-sided: see test_core_bug_shininess_zero_* for the rest.)"""
+    and on. (Unattenuated lights, one-sided: Mesa departs from GL elsewhere, see test_mesa_shininess_zero_*.)"""
     cases = []
     for to_light in ([1, 0, 1e-3], [0.6, 0, 0.8], [0, 0, 1]):
         normals, names = _grazing_normals(to_light)
@@ -743,36 +745,49 @@ def test_all_eight_lights_of_mixed_kinds(mesa):
     assert_agree(mesa, cases, "eight lights")
 
 
-# -- where the core and Mesa disagree ------------------------------------------------------
+# -- degenerate geometry, and where Mesa departs from GL -------------------------------
 
-def test_core_bug_vertex_at_the_eye_with_a_local_viewer(mesa):
+def test_vertex_at_the_eye_with_a_local_viewer(mesa):
     """A vertex at the eye, (0, 0, 0) in eye space, with GL_LIGHT_MODEL_LOCAL_VIEWER: the
-    direction to the viewer is 0/0, so the half vector is NaN. Mesa drops only the
-    specular (its LIT's max(NaN, 0) is 0) and keeps emission, ambient and diffuse; the core
-    lets the NaN reach the sum and returns black in RGB (0, 0, 0)."""
+    direction to the viewer is 0/0, so the half vector is undefined. Mesa drops only the
+    specular (its LIT's max(NaN, 0) is 0) and keeps emission, ambient and diffuse. (The core
+    returned black RGB here until equation.py gave such a vertex no highlight.)"""
     cases = []
     for w in (0.0, 1.0):
-        calls = (LIT + light(0, [1, 1, 1, w], ambient=[0, 0, 0.1, 1], diffuse=[0.5, 0, 0.25, 1],
-                             specular=[0, 0.5, 0, 1])
-                 + material(specular=[0.5, 0.5, 0.5, 1], emission=[0.125, 0.0625, 0, 1], shininess=5.0)
-                 + model(local_viewer=True))
-        cases.append(Case(calls, probe([[0, 0, 0]], [0, 0, 1]), label=f"vertex at the eye, light w {w}"))
+        for separate in (False, True):
+            calls = (LIT + light(0, [1, 1, 1, w], ambient=[0, 0, 0.1, 1], diffuse=[0.5, 0, 0.25, 1],
+                                 specular=[0, 0.5, 0, 1])
+                     + material(specular=[0.5, 0.5, 0.5, 1], emission=[0.125, 0.0625, 0, 1], shininess=5.0)
+                     + model(local_viewer=True, separate=separate))
+            cases.append(Case(calls, probe([[0, 0, 0]], [0, 0, 1]),
+                              label=f"vertex at the eye, light w {w}, separate {separate}"))
     assert_agree(mesa, cases, "vertex at the eye")
+    for case in cases:
+        assert abs(case.mesa["front"][0, 1] - (0.0625 + 0.04)) < 1e-6  # green: no specular
 
 
 @pytest.mark.parametrize("kind", ["unattenuated", "spot"])
 def test_core_bug_vertex_at_a_positional_light(mesa, kind):
-    """A vertex exactly at a positional light: VP is 0/0. Mesa drops the light's diffuse and
-    specular (and, for a spotlight, its ambient: the cone test fails on NaN) and keeps
-    everything else; the core returns black in RGB. (With distance attenuation Mesa's own
-    colour is NaN, drawn as 1: see test_mesa_vertex_at_an_attenuated_light_is_white.)"""
+    """A vertex exactly at a positional light (unattenuated, or a spotlight): VP is 0/0.
+    Mesa drops that light's diffuse and specular (its max(NaN, 0) is 0) and, for a
+    spotlight, its ambient too (the cone test fails on NaN), and keeps the emission, the
+    scene ambient and every other light. The core returns black RGB for the whole vertex:
+    _light_geometry's ``offset / distance`` is NaN, n·VP is NaN, NaN × diffuse joins the
+    sum with everything else and the final clamp reads NaN as 0 (here 0 against Mesa's
+    0.365, 0.3025, 0.26). (With distance attenuation Mesa's own colour is NaN, drawn as 1:
+    see test_mesa_vertex_at_an_attenuated_light_is_white.)"""
     spot = ([0, 0, -1], 45.0, 0.0) if kind == "spot" else None
-    calls = (LIT + light(0, [0.3, 0.2, -1, 1], ambient=[0, 0, 0.1, 1], diffuse=[0.5, 0, 0.25, 1],
-                         specular=[0, 0.5, 0, 1], spot=spot)
-             + light(1, [0, 0, 1, 0], diffuse=[0.25, 0.25, 0.25, 1])
-             + material(specular=[0.5, 0.5, 0.5, 1], emission=[0.125, 0.0625, 0, 1], shininess=5.0))
-    assert_agree(mesa, [Case(calls, probe([[0.3, 0.2, -1]], [0, 0, 1]), label=f"vertex at a {kind} light")],
-                 f"vertex at a {kind} light")
+    cases = []
+    for w in (1.0, 2.0):
+        for two_side, separate in ((False, False), (True, True)):
+            calls = (LIT + light(0, [0.3 * w, 0.2 * w, -w, w], ambient=[0, 0, 0.1, 1], diffuse=[0.5, 0, 0.25, 1],
+                                 specular=[0, 0.5, 0, 1], spot=spot)
+                     + light(1, [0, 0, 1, 0], diffuse=[0.25, 0.25, 0.25, 1])
+                     + material(specular=[0.5, 0.5, 0.5, 1], emission=[0.125, 0.0625, 0, 1], shininess=5.0)
+                     + model(two_side=two_side, separate=separate))
+            cases.append(Case(calls, probe([[0.3, 0.2, -1]], [0, 0, 1]), facing=True,
+                              label=f"vertex at a {kind} light, w {w}, two-sided {two_side}"))
+    assert_agree(mesa, cases, f"vertex at a {kind} light")
 
 
 def test_mesa_vertex_at_an_attenuated_light_is_white(mesa):
@@ -795,41 +810,75 @@ def test_mesa_vertex_at_an_attenuated_light_is_white(mesa):
     print(f"vertex at an attenuated light: Mesa white, core {front(cases[0])[0].round(4).tolist()}")
 
 
-def test_core_bug_shininess_zero_with_an_attenuated_or_spot_light(mesa):
-    """Shininess 0 (every face) with a light that Mesa attenuates (a spotlight, or a
-    positional light with attenuation other than (1, 0, 0)): Mesa's program then feeds its
-    LIT the replicated n·L as exponent too, so the specular factor is (n·L)^(n·L), not 1
-    (e.g. n·L = 0.80 gives 0.84). Unattenuated lights get 1 there, as the core gives
-    everywhere. The core differs from Mesa by specular × (1 - (n·L)^(n·L)) × attenuation."""
+def _directions_to_light(case: Case, index: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Unit eye normals and unit vertex-to-light vectors of a case's probe (float64)."""
+    eye, normals = probe_eye_space(case.state, case.probe)
+    position = np.asarray(case.state.lights[index].position)
+    to_light = position[:3] - (eye[:, :3] * position[3] if position[3] else np.zeros_like(eye[:, :3]))
+    return normals, to_light / np.linalg.norm(to_light, axis=1, keepdims=True)
+
+
+def test_mesa_shininess_zero_with_an_attenuated_or_spot_light(mesa):
+    """Mesa departure, pinned (README): with shininess 0 on every lit face and a light that
+    Mesa attenuates (a spotlight, directional or not, or a positional light with attenuation
+    other than (1, 0, 0)), Mesa's program feeds LIT the replicated n·L as the exponent too, so
+    its specular factor is (n·L)^(n·L) (0.84 at n·L = 0.80) instead of GL's 1. Unattenuated
+    lights get 1 (test_shininess_at_grazing_angles_and_the_peak). The core follows GL."""
     vertices = [[0, 0, -1], [1, 1, -2], [-1, 0.5, -3]]
     normals = [[0, 0, 1], unit([0.2, 0.3, 0.9]), unit([-0.5, 0.5, 0.7])]
     cases = []
-    for kind, extra in (("positional, attenuated", dict(attenuation=(2, 0, 0))),
-                        ("positional spot", dict(spot=([-1, -2, -4], 89.0, 0.0))),
-                        ("directional spot", dict(spot=([-1, -2, -4], 89.0, 0.0)))):
+    for kind, extra, strength in (("positional, attenuated", dict(attenuation=(2, 0, 0)), 0.5),
+                                  ("positional spot", dict(spot=([-1, -2, -4], 89.0, 0.0)), 1.0),
+                                  ("directional spot", dict(spot=([-1, -2, -4], 89.0, 0.0)), 1.0)):
         w = 0.0 if kind.startswith("directional") else 1.0
         calls = (LIT + light(0, [1, 2, 3, w], diffuse=[0, 0, 0, 1], specular=[0.5, 0.5, 0.5, 1], **extra)
                  + material(specular=[1, 1, 1, 1], shininess=0.0))
-        cases.append(Case(calls, probe(vertices, normals), label=f"shininess 0, {kind} light"))
-    assert_agree(mesa, cases, "shininess 0, attenuated light")
+        case = Case(calls, probe(vertices, normals), label=f"shininess 0, {kind} light")
+        case.strength = strength
+        cases.append(case)
+    run_cases(mesa, cases)
+    worst = 0.0
+    for case in cases:
+        normal, to_light = _directions_to_light(case)
+        n_dot_l = np.sum(normal * to_light, axis=1)
+        assert (n_dot_l > 0.5).all()
+        mesa_factor = n_dot_l ** n_dot_l
+        ambient = np.float32(0.2) * np.float32(0.2)
+        assert np.abs(case.mesa["front"][:, 0] - (ambient + 0.5 * case.strength * mesa_factor)).max() < 1e-5
+        assert np.abs(front(case)[:, 0] - (ambient + 0.5 * case.strength)).max() < 1e-6
+        _assert_finite(case.lit(F32), case.label)
+        worst = max(worst, float(np.abs(front(case) - case.mesa["front"]).max()))
+    print(f"shininess 0, attenuated light: Mesa (n.L)^(n.L), core 1: |core-Mesa| up to {worst:.3f}")
 
 
-def test_core_bug_shininess_zero_on_one_face_of_two(mesa):
-    """Two-sided lighting with shininess 0 on one face and not the other: Mesa's shortcut for
-    shininess 0 is off (it needs every lit face at 0), and its pow(max(n·h, 0), 0) is 0
-    where n·h <= 0, so that face's specular factor is 1 only where n·h > 0 (and n·L > 0).
-    The core gives 1 wherever n·L > 0, as Mesa does when both faces have shininess 0."""
+def test_mesa_shininess_zero_on_one_face_of_two(mesa):
+    """Mesa departure, pinned: with two-sided lighting and shininess 0 on one face only,
+    Mesa's shortcut for shininess 0 is off (it needs every lit face at 0), and llvmpipe's
+    pow(max(n·h, 0), 0) is 0 where n·h <= 0 (exp2(0 · log2 0) = exp2(NaN)): that face's
+    specular factor is 1 only where n·h > 0 (and n·L > 0). GL's (and Mesa's shortcut's, and
+    the core's) is 1 wherever n·L > 0. The face with shininess 40 agrees."""
     to_light = unit([1, 0, 1])
     half = unit(to_light + [0, 0, 1])
     across = unit(np.cross(half, [0, 1, 0]))
     across = across if across @ to_light > 0 else -across
-    normals = [unit(across + e * half) for e in (1e-3, 0.0, -1e-3)] + [half]  # n·L = 0.38 > 0 for all
+    normals = [unit(across + e * half) for e in (1e-3, 1e-5, -1e-5, -1e-3)] + [half]  # n·L = 0.38 for all
     cases = []
     for front_shininess, back_shininess, sign in ((0.0, 40.0, 1), (40.0, 0.0, -1)):
         calls = (LIT + light(0, [*to_light, 0], diffuse=[0, 0, 0, 1], specular=[0.5, 0.5, 0.5, 1])
                  + material(GL_FRONT, specular=[1, 1, 1, 1], shininess=front_shininess)
                  + material(GL_BACK, specular=[1, 1, 1, 1], shininess=back_shininess)
                  + model(two_side=True, ambient=[0, 0, 0, 1]))
-        cases.append(Case(calls, probe([[0, 0, -1]] * 4, sign * np.array(normals)), facing=True,
+        cases.append(Case(calls, probe([[0, 0, -1]] * 5, sign * np.array(normals)), facing=True,
                           label=f"shininess front {front_shininess}, back {back_shininess}"))
-    assert_agree(mesa, cases, "shininess 0 on one face")
+    run_cases(mesa, cases)
+    for case, (zero_face, other_face, core_zero) in zip(cases, (("tri_front", "tri_back", "front"),
+                                                               ("tri_back", "tri_front", "back"))):
+        lit = case.lit()
+        core_other = lit.front if core_zero == "back" else lit.back
+        # n·h = 1e-3, 1e-5, -1e-5, -1e-3, 1 (exactly 0 is a coin toss of float32 rounding)
+        assert (case.mesa[zero_face][:, 0] == [0.5, 0.5, 0, 0, 0.5]).all(), case.label
+        assert (getattr(lit, core_zero)[:, 0] == 0.5).all(), case.label
+        assert np.abs(core_other - case.mesa[other_face]).max() < TOL, case.label
+        for dtype in (F64, F32):
+            _assert_finite(case.lit(dtype), case.label)
+    print("shininess 0 on one face of two: Mesa 0 where n.h <= 0, core 0.5: |core-Mesa| up to 0.5")

@@ -24,7 +24,7 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     from ..reference import harness, images
     from ..reference.feedback import MesaReplay
-    from ..lighting.agreement import compare_random_states
+    from ..reference.agreement import compare_random_states
 
     args.output.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()

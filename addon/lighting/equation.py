@@ -76,9 +76,10 @@ def _material_arrays(setup: LightingSetup, side: str, colors: np.ndarray | None,
 
 
 def _normalized(vectors: np.ndarray) -> np.ndarray:
+    """Unit vectors; a zero vector stays zero (it has no direction, and must not become NaN)."""
     length = np.sqrt(np.sum(vectors * vectors, axis=-1, keepdims=True))
     with np.errstate(divide="ignore", invalid="ignore"):
-        return vectors / length
+        return np.where(length > 0, vectors / np.where(length > 0, length, 1), 0).astype(vectors.dtype)
 
 
 @dataclass
@@ -100,8 +101,9 @@ def _light_geometry(light: LightSource, setup: LightingSetup, eye: np.ndarray, d
     else:
         offset = position[:3] / position[3] - vertex
         distance = np.sqrt(np.sum(offset * offset, axis=1, keepdims=True))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            to_light = offset / distance
+        # A vertex exactly at the light has no direction to it: no diffuse or specular
+        # (and no cone), as in Mesa; the distance still attenuates.
+        to_light = _normalized(offset)
         if light.is_attenuated:
             denominator = (dtype(light.constant_attenuation) + dtype(light.linear_attenuation) * distance
                            + dtype(light.quadratic_attenuation) * distance * distance)
@@ -116,8 +118,9 @@ def _light_geometry(light: LightSource, setup: LightingSetup, eye: np.ndarray, d
                             np.power(np.maximum(spot_dot, 0), dtype(light.spot_exponent)), 0)
         strength = strength * cone.astype(dtype)
     if setup.model.local_viewer:
-        toward_eye = -_normalized(vertex)
-        half = _normalized(to_light + toward_eye)
+        # A vertex at the eye has no direction to the eye: no highlight there, as in Mesa.
+        at_eye = ~np.any(vertex != 0, axis=1, keepdims=True)
+        half = np.where(at_eye, 0, _normalized(to_light - _normalized(vertex))).astype(dtype)
     else:
         half = _normalized(to_light + np.asarray((0.0, 0.0, 1.0), dtype=dtype))
     return _LightGeometry(to_light, half, strength)
