@@ -11,9 +11,8 @@ Mesa's secondary colour directly, but Mesa computes raster positions with separa
 GL_NORMALIZE and GL_RESCALE_NORMAL (pinned by the test_mesa_raster_position_* tests); it is
 compared only away from them.
 
-Tests named test_core_bug_* fail on the core as it stands: each docstring says how and
-by how much. Tests named test_mesa_* pin a Mesa behaviour the core deliberately does not
-copy.
+Tests named test_mesa_* pin a Mesa behaviour the core deliberately does not copy (the core
+follows GL there; see the README's list of Mesa's departures).
 """
 from __future__ import annotations
 
@@ -321,7 +320,8 @@ def _grazing_normals(to_light) -> tuple[list, list[str]]:
 def test_shininess_at_grazing_angles_and_the_peak(mesa, shininess):
     """Shininess 0 and 128 where n·h is near 0, where n·L is near 0 but positive, and at the
     highlight's peak (n = h), for a directional and a positional light, local viewer off
-    and on. (Unattenuated lights, one-sided: Mesa departs from GL elsewhere, see test_mesa_shininess_zero_*.)"""
+    and on. (Unattenuated lights, one-sided: elsewhere Mesa departs from GL at shininess 0,
+    see test_mesa_shininess_zero_*.)"""
     cases = []
     for to_light in ([1, 0, 1e-3], [0.6, 0, 0.8], [0, 0, 1]):
         normals, names = _grazing_normals(to_light)
@@ -767,15 +767,14 @@ def test_vertex_at_the_eye_with_a_local_viewer(mesa):
 
 
 @pytest.mark.parametrize("kind", ["unattenuated", "spot"])
-def test_core_bug_vertex_at_a_positional_light(mesa, kind):
+def test_vertex_at_a_positional_light(mesa, kind):
     """A vertex exactly at a positional light (unattenuated, or a spotlight): VP is 0/0.
     Mesa drops that light's diffuse and specular (its max(NaN, 0) is 0) and, for a
     spotlight, its ambient too (the cone test fails on NaN), and keeps the emission, the
-    scene ambient and every other light. The core returns black RGB for the whole vertex:
-    _light_geometry's ``offset / distance`` is NaN, n·VP is NaN, NaN × diffuse joins the
-    sum with everything else and the final clamp reads NaN as 0 (here 0 against Mesa's
-    0.365, 0.3025, 0.26). (With distance attenuation Mesa's own colour is NaN, drawn as 1:
-    see test_mesa_vertex_at_an_attenuated_light_is_white.)"""
+    scene ambient and every other light: (0.365, 0.3025, 0.26) here, 0.24 in blue for the
+    spotlight. (The core returned black RGB here, NaN from ``offset / distance`` reaching
+    the sum, until 165bbde.) With distance attenuation Mesa's own colour is NaN, drawn as
+    1: see test_mesa_vertex_at_an_attenuated_light_is_white."""
     spot = ([0, 0, -1], 45.0, 0.0) if kind == "spot" else None
     cases = []
     for w in (1.0, 2.0):

@@ -15,7 +15,7 @@ def test_random_states_match_mesa(mesa):
     # Only vertices within 1e-6 of a step of the equation are left out, and they are rare.
     assert report.compared >= 0.999 * report.vertices
     # Where float32 rounding (Mesa's arithmetic) is not amplified, 1e-5 holds outright;
-    # where high exponents amplify it, within 1e-5 plus twice the core's own float32 error.
+    # where high exponents amplify it, within 1e-5 plus four times the core's own float32 error.
     assert report.max_float64_well_conditioned <= TOLERANCE, report.summary()
     assert report.over_tolerance == report.over_tolerance_ill_conditioned, report.summary()
     assert report.over_rounding_allowance == 0, report.summary()

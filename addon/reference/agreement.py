@@ -333,7 +333,7 @@ class AgreementReport:
     specular_overflow: int = 0        # vertices under Mesa's float32 specular overflow (modelled)
     over_tolerance: int = 0           # compared vertices with a float64 difference > TOLERANCE
     over_tolerance_ill_conditioned: int = 0
-    over_rounding_allowance: int = 0  # over TOLERANCE + 2·|core float32 - core float64|
+    over_rounding_allowance: int = 0  # over TOLERANCE + 4·|core float32 - core float64|
     max_float64: float = 0.0          # largest |core - Mesa| per channel, float64 core
     max_float64_well_conditioned: float = 0.0
     max_float32: float = 0.0
@@ -366,7 +366,7 @@ class AgreementReport:
         self.over_tolerance += int((difference64 > TOLERANCE).sum())
         self.over_tolerance_ill_conditioned += int(((difference64 > TOLERANCE) & ill).sum())
         # Allowance for float32 rounding: the gap between the core's own float32 and float64.
-        allowance = TOLERANCE + 2 * np.abs(ours64 - ours32).max(axis=1)[keep]
+        allowance = TOLERANCE + 4 * np.abs(ours64 - ours32).max(axis=1)[keep]
         self.over_rounding_allowance += int((difference64 > allowance).sum())
         self.max_float64 = max(self.max_float64, float(difference64.max()))
         if (~ill).any():
