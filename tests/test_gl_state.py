@@ -14,8 +14,8 @@ import pytest
 from addon.gl.enums import *  # noqa: F403
 from addon.gl.state import GLState
 from addon.lighting import eye_normals, eye_positions, light_vertices, shade_primitive
-from addon.reference.agreement import (Probe, core_colors, f32, facing_calls, mesa_facing_colors,
-                                       points_calls, probe_eye_space)
+from addon.reference.agreement import (Probe, core_colors, draw_points, f32, facing_calls,
+                                       mesa_facing_colors, points_calls, probe_eye_space, replay)
 
 GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT5 = (GL_LIGHT0 + k for k in (1, 2, 3, 5))
 
@@ -33,26 +33,8 @@ PROBE = Probe(
 # -- running both sides --------------------------------------------------------------------------
 
 def replay_state(calls: list[tuple]) -> tuple[GLState, list[int]]:
-    """Runs the calls on a state machine as Mesa's replay does: ERROR answers glGetError,
-    other control words are skipped. Call k (1-based) runs at source position (SCENE, k, 1)."""
-    state, errors = GLState(), []
-    for line, call in enumerate(calls, 1):
-        if call[0] == "ERROR":
-            errors.append(state.glGetError())
-            continue
-        method = getattr(state, call[0], None)
-        if method is not None:
-            state.source_position = (SCENE, line, 1)
-            method(*call[1:])
-    return state, errors
-
-
-def draw_points(probe: Probe) -> list[tuple]:
-    """The probe as GL_POINTS in feedback, under whatever projection and modelview are set."""
-    calls = [("FEEDBACK",), ("glBegin", GL_POINTS)]
-    for position, normal, color in zip(probe.positions, probe.normals, probe.colors):
-        calls += [("glColor4f", *f32(color)), ("glNormal3f", *f32(normal)), ("glVertex3f", *f32(position))]
-    return calls + [("glEnd",), ("END_FEEDBACK",)]
+    """The calls on a state machine, call k (1-based) at source position (SCENE, k, 1)."""
+    return replay(calls, SCENE)
 
 
 def lit_points(mesa, setup: list[tuple], probe: Probe = PROBE):
@@ -684,7 +666,7 @@ def test_shade_primitive_matches_mesa_for_triangles(mesa):
     calls = setup + [("FEEDBACK",)] + primitive_calls(GL_TRIANGLES, vertices) + [("END_FEEDBACK",)]
     state, _ = replay_state(calls)
     result = mesa.run([("RESET",)] + calls)
-    polygons = [item.vertices for item in result.items if item.kind == "polygon"]
+    polygons = [item.vertices for item in result.items if item.kind == "POLYGON"]
     primitive = state.primitives[-1]
     ours = shade_primitive(primitive).front
     windows = window_coordinates(state, positions)

@@ -32,7 +32,7 @@ from addon.gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_COLO
                             GL_SINGLE_COLOR, GL_SPECULAR, GL_SPOT_CUTOFF, GL_SPOT_DIRECTION,
                             GL_SPOT_EXPONENT)
 from addon.reference.agreement import (Probe, core_colors, f32, facing_calls, mesa_facing_colors,
-                                       points_calls, probe_eye_space, run_state)
+                                       points_calls, probe_eye_space, raster_calls, run_state)
 
 TOL = 1e-5
 F32 = np.float32
@@ -99,14 +99,6 @@ def unit(vector) -> np.ndarray:
     return vector / np.linalg.norm(vector)
 
 
-def raster_calls(case_probe: Probe) -> list[tuple]:
-    """glRasterPos at each probe vertex (Mesa reports its primary and secondary colours)."""
-    calls = []
-    for position, normal, color in zip(case_probe.positions, case_probe.normals, case_probe.colors):
-        calls += [("glColor4f", *f32(color)), ("glNormal3f", *f32(normal)), ("RASTER", *f32(position))]
-    return calls
-
-
 @dataclass
 class Case:
     """A call list and the vertices to light after it, with which of Mesa's views to read."""
@@ -146,8 +138,8 @@ def run_cases(mesa, cases: list[Case]) -> list[Case]:
             if case.facing:
                 calls += facing_calls(case.state, case.probe)
     result = mesa.run(calls)
-    points = [item.vertices[0, 3:] for item in result.items if item.kind == "point"]
-    polygons = [item for item in result.items if item.kind == "polygon"]
+    points = [item.vertices[0, 3:] for item in result.items if item.kind == "POINT"]
+    polygons = [item for item in result.items if item.kind == "POLYGON"]
     rasters = list(result.rasters)
 
     def take(items, count):

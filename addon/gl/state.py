@@ -8,6 +8,7 @@ record GL's error and change nothing, as Mesa does.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -53,6 +54,11 @@ class LightSource:
     @property
     def is_spot(self) -> bool:
         return self.spot_cutoff != 180.0
+
+    @property
+    def spot_cos_cutoff(self) -> float:
+        """The cone's cosine as Mesa keeps it: float32, clamped at 0."""
+        return max(f32(math.cos(self.spot_cutoff * math.pi / 180.0)), 0.0)
 
     @property
     def is_attenuated(self) -> bool:
@@ -143,7 +149,10 @@ _LIGHT_SCALAR_PARAMS = {GL_SPOT_EXPONENT: "spot_exponent", GL_SPOT_CUTOFF: "spot
 _MATERIAL_COLOR_PARAMS = {GL_AMBIENT: ("ambient",), GL_DIFFUSE: ("diffuse",),
                           GL_SPECULAR: ("specular",), GL_EMISSION: ("emission",),
                           GL_AMBIENT_AND_DIFFUSE: ("ambient", "diffuse")}
-_FACES = {GL_FRONT: ("front",), GL_BACK: ("back",), GL_FRONT_AND_BACK: ("front", "back")}
+FACES = {GL_FRONT: ("front",), GL_BACK: ("back",), GL_FRONT_AND_BACK: ("front", "back")}
+# The material properties glColorMaterial's mode makes track the current colour.
+TRACKED_PROPERTIES = {GL_AMBIENT: ("ambient",), GL_DIFFUSE: ("diffuse",), GL_SPECULAR: ("specular",),
+                      GL_EMISSION: ("emission",), GL_AMBIENT_AND_DIFFUSE: ("ambient", "diffuse")}
 _CAPABILITIES = {GL_LIGHTING, GL_COLOR_MATERIAL, GL_NORMALIZE, GL_RESCALE_NORMAL,
                  GL_CULL_FACE, GL_DEPTH_TEST}
 _PRIMITIVES = {GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES,
@@ -291,7 +300,7 @@ class GLState:
     def glMaterialfv(self, face: int, pname: int, params, integer: bool = False,
                      function: str = "glMaterialfv") -> None:
         # Allowed between glBegin and glEnd: the change applies from the next vertex on.
-        if face not in _FACES:
+        if face not in FACES:
             self._error(GL_INVALID_ENUM, function, f"invalid face {face:#x}")
             return
         if pname in _MATERIAL_COLOR_PARAMS:
@@ -308,7 +317,7 @@ class GLState:
         else:
             self._error(GL_INVALID_ENUM, function, f"unknown material parameter {pname:#x}")
             return
-        for side in _FACES[face]:
+        for side in FACES[face]:
             # Mesa ignores glMaterial for properties that GL_COLOR_MATERIAL is tracking.
             kept = {name: value for name, value in updates.items()
                     if not self._is_tracked(side, name)}
@@ -333,16 +342,14 @@ class GLState:
 
     # -- colour material ------------------------------------------------------------------
     def _tracked_properties(self) -> tuple[str, ...]:
-        return {GL_AMBIENT: ("ambient",), GL_DIFFUSE: ("diffuse",), GL_SPECULAR: ("specular",),
-                GL_EMISSION: ("emission",), GL_AMBIENT_AND_DIFFUSE: ("ambient", "diffuse")
-                }[self.color_material_mode]
+        return TRACKED_PROPERTIES[self.color_material_mode]
 
     def _is_tracked(self, side: str, name: str) -> bool:
-        return (GL_COLOR_MATERIAL in self.enabled and side in _FACES[self.color_material_face]
+        return (GL_COLOR_MATERIAL in self.enabled and side in FACES[self.color_material_face]
                 and name in self._tracked_properties())
 
     def _track_color(self, color: Vec4, invalidate: bool = True) -> None:
-        for side in _FACES[self.color_material_face]:
+        for side in FACES[self.color_material_face]:
             self.materials[side] = replace(
                 self.materials[side], **{name: color for name in self._tracked_properties()})
         if invalidate:
@@ -351,10 +358,10 @@ class GLState:
     def glColorMaterial(self, face: int, mode: int) -> None:
         if not self._outside_begin_end("glColorMaterial"):
             return
-        if face not in _FACES:
+        if face not in FACES:
             self._error(GL_INVALID_ENUM, "glColorMaterial", f"invalid face {face:#x}")
             return
-        if mode not in (GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE):
+        if mode not in TRACKED_PROPERTIES:
             self._error(GL_INVALID_ENUM, "glColorMaterial", f"invalid mode {mode:#x}")
             return
         self.color_material_face, self.color_material_mode = face, mode
@@ -421,7 +428,7 @@ class GLState:
     def glCullFace(self, mode: int) -> None:
         if not self._outside_begin_end("glCullFace"):
             return
-        if mode not in _FACES:
+        if mode not in FACES:
             self._error(GL_INVALID_ENUM, "glCullFace", f"invalid mode {mode:#x}")
             return
         self.cull_face_mode = mode

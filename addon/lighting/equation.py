@@ -18,19 +18,13 @@ infinity are never returned: a colour is clamped to [0, 1] with NaN read as 0.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..gl import matrices
-from ..gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_DIFFUSE, GL_EMISSION,
-                        GL_FRONT, GL_FRONT_AND_BACK, GL_SPECULAR)
-from ..gl.state import LightingSetup, LightSource, Material, Primitive
+from ..gl.state import FACES, TRACKED_PROPERTIES, LightingSetup, LightSource, Material, Primitive
 
-_TRACKED = {GL_AMBIENT: ("ambient",), GL_DIFFUSE: ("diffuse",), GL_SPECULAR: ("specular",),
-            GL_EMISSION: ("emission",), GL_AMBIENT_AND_DIFFUSE: ("ambient", "diffuse")}
-_TRACKED_SIDES = {GL_FRONT: ("front",), GL_BACK: ("back",), GL_FRONT_AND_BACK: ("front", "back")}
 
 
 @dataclass
@@ -53,9 +47,7 @@ def eye_normals(setup: LightingSetup, modelview: np.ndarray, normals: np.ndarray
     Without either, a non-unit normal stays non-unit, as GL lights it."""
     transformed = normals @ matrices.normal_matrix(modelview).T
     if setup.normalize:
-        length = np.sqrt(np.einsum("ij,ij->i", transformed, transformed))[:, None]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            return np.where(length > 0, transformed / np.where(length > 0, length, 1.0), 0.0)
+        return _normalized(transformed)
     if setup.rescale_normal:
         return transformed * matrices.rescale_factor(modelview)
     return transformed
@@ -69,8 +61,8 @@ def _material_arrays(setup: LightingSetup, side: str, colors: np.ndarray | None,
               for name in ("ambient", "diffuse", "specular", "emission")}
     if setup.color_material is not None and colors is not None:
         face, mode = setup.color_material
-        if side in _TRACKED_SIDES[face]:
-            for name in _TRACKED[mode]:
+        if side in FACES[face]:
+            for name in TRACKED_PROPERTIES[mode]:
                 arrays[name] = colors.astype(dtype)
     return arrays
 
@@ -83,14 +75,14 @@ def _normalized(vectors: np.ndarray) -> np.ndarray:
 
 
 @dataclass
-class _LightGeometry:
+class LightGeometry:
     """Per-vertex quantities of one light that do not depend on the face being lit."""
     to_light: np.ndarray   # VP, unit (N, 3)
     half: np.ndarray       # unit half vector (N, 3)
     strength: np.ndarray   # attenuation × spotlight factor (N, 1)
 
 
-def _light_geometry(light: LightSource, setup: LightingSetup, eye: np.ndarray, dtype) -> _LightGeometry:
+def light_geometry(light: LightSource, setup: LightingSetup, eye: np.ndarray, dtype) -> LightGeometry:
     count = eye.shape[0]
     vertex = eye[:, :3]
     one = dtype(1.0)
@@ -111,10 +103,9 @@ def _light_geometry(light: LightSource, setup: LightingSetup, eye: np.ndarray, d
                 strength = np.minimum(one / denominator, np.finfo(dtype).max)
     if light.is_spot:
         direction = _normalized(np.asarray(light.spot_direction, dtype=dtype))
-        cos_cutoff = max(float(np.float32(math.cos(light.spot_cutoff * math.pi / 180.0))), 0.0)
         spot_dot = -(to_light @ direction)[:, None]
         with np.errstate(invalid="ignore", divide="ignore"):
-            cone = np.where(spot_dot > dtype(cos_cutoff),
+            cone = np.where(spot_dot > dtype(light.spot_cos_cutoff),
                             np.power(np.maximum(spot_dot, 0), dtype(light.spot_exponent)), 0)
         strength = strength * cone.astype(dtype)
     if setup.model.local_viewer:
@@ -123,10 +114,10 @@ def _light_geometry(light: LightSource, setup: LightingSetup, eye: np.ndarray, d
         half = np.where(at_eye, 0, _normalized(to_light - _normalized(vertex))).astype(dtype)
     else:
         half = _normalized(to_light + np.asarray((0.0, 0.0, 1.0), dtype=dtype))
-    return _LightGeometry(to_light, half, strength)
+    return LightGeometry(to_light, half, strength)
 
 
-def _light_side(setup: LightingSetup, side: str, geometries: list[tuple[LightSource, _LightGeometry]],
+def _light_side(setup: LightingSetup, side: str, geometries: list[tuple[LightSource, LightGeometry]],
                 normal: np.ndarray, colors: np.ndarray | None, dtype) -> tuple[np.ndarray, np.ndarray]:
     """Unclamped (ambient + emission + diffuse) RGBA and specular RGB for one face."""
     count = normal.shape[0]
@@ -171,7 +162,7 @@ def light_vertices(setup: LightingSetup, eye: np.ndarray, normal: np.ndarray,
     eye = np.asarray(eye, dtype=dtype)
     normal = np.asarray(normal, dtype=dtype)
     colors = None if colors is None else np.asarray(colors, dtype=dtype)
-    geometries = [(light, _light_geometry(light, setup, eye, dtype)) for _, light in setup.enabled_lights]
+    geometries = [(light, light_geometry(light, setup, eye, dtype)) for _, light in setup.enabled_lights]
     separate = setup.model.separate_specular
 
     def side_colors(side: str, side_normal: np.ndarray):

@@ -7,7 +7,6 @@ report gives the largest float64 and float32 differences from Mesa's feedback.
 """
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 
@@ -16,6 +15,7 @@ import numpy as np
 from ..gl.enums import *  # noqa: F403
 from ..gl.state import GLState, LightingSetup
 from ..lighting import eye_normals, eye_positions, light_vertices
+from ..lighting.equation import light_geometry
 
 WINDOW_CENTRE = (32.0, 32.0)  # the replay window is 64×64
 
@@ -24,14 +24,26 @@ def f32(values) -> tuple:
     return tuple(float(v) for v in np.asarray(values, dtype=np.float32).ravel())
 
 
-def run_state(calls: list[tuple]) -> GLState:
-    """Replays the GL calls of a case (control words skipped) on a fresh state machine."""
-    state = GLState()
-    for call in calls:
+def replay(calls: list[tuple], scene: str | None = None) -> tuple[GLState, list[int]]:
+    """Runs a call list on a fresh state machine as Mesa's replay program does: ERROR
+    answers glGetError, other control words are skipped. With ``scene`` set, call k
+    (1-based) runs at source position (scene, k, 1). Returns the state and the errors."""
+    state, errors = GLState(), []
+    for line, call in enumerate(calls, 1):
+        if call[0] == "ERROR":
+            errors.append(state.glGetError())
+            continue
         method = getattr(state, call[0], None)
         if method is not None:
+            if scene is not None:
+                state.source_position = (scene, line, 1)
             method(*call[1:])
-    return state
+    return state, errors
+
+
+def run_state(calls: list[tuple]) -> GLState:
+    """The state a call list leaves (see :func:`replay`)."""
+    return replay(calls)[0]
 
 
 @dataclass
@@ -49,10 +61,27 @@ def points_calls(state: GLState, probe: Probe) -> list[tuple]:
     scale = 0.5 / extent
     calls = [("glMatrixMode", GL_PROJECTION),
              ("glLoadMatrixf", f32([scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, 1])),
-             ("glMatrixMode", GL_MODELVIEW), ("FEEDBACK",), ("glBegin", GL_POINTS)]
+             ("glMatrixMode", GL_MODELVIEW)]
+    return calls + draw_points(probe)
+
+
+def probe_vertex_calls(probe: Probe, command: str = "glVertex3f") -> list[tuple]:
+    """Each probe vertex as its colour, its normal and then ``command`` at its position
+    (glVertex3f, or RASTER for a raster position)."""
+    calls = []
     for position, normal, color in zip(probe.positions, probe.normals, probe.colors):
-        calls += [("glColor4f", *f32(color)), ("glNormal3f", *f32(normal)), ("glVertex3f", *f32(position))]
-    return calls + [("glEnd",), ("END_FEEDBACK",)]
+        calls += [("glColor4f", *f32(color)), ("glNormal3f", *f32(normal)), (command, *f32(position))]
+    return calls
+
+
+def draw_points(probe: Probe) -> list[tuple]:
+    """The probe as GL_POINTS in feedback, under whatever projection and modelview are set."""
+    return [("FEEDBACK",), ("glBegin", GL_POINTS), *probe_vertex_calls(probe), ("glEnd",), ("END_FEEDBACK",)]
+
+
+def raster_calls(probe: Probe) -> list[tuple]:
+    """glRasterPos at each probe vertex (Mesa reports its primary and secondary colours)."""
+    return probe_vertex_calls(probe, "RASTER")
 
 
 def facing_calls(state: GLState, probe: Probe) -> list[tuple]:
@@ -102,7 +131,7 @@ def mesa_facing_colors(result) -> tuple[np.ndarray, np.ndarray]:
 
     Mesa may start a triangle's feedback at any corner; the probe vertex is the one
     at the window centre."""
-    polygons = [item.vertices for item in result.items if item.kind == "polygon"]
+    polygons = [item.vertices for item in result.items if item.kind == "POLYGON"]
     colours = []
     for vertices in polygons:
         distance = np.hypot(vertices[:, 0] - WINDOW_CENTRE[0], vertices[:, 1] - WINDOW_CENTRE[1])
@@ -273,21 +302,12 @@ def near_discontinuity(setup: LightingSetup, eye: np.ndarray, normals: np.ndarra
     near = np.zeros(eye.shape[0], dtype=bool)
     lengths = np.maximum(np.linalg.norm(normals, axis=1), 1e-30)
     for _, light in setup.enabled_lights:
-        to_light = _unit_vectors_to_light(light, eye)
+        to_light = light_geometry(light, setup, eye, np.float64).to_light
         near |= np.abs(np.sum(normals * to_light, axis=1)) / lengths < margin
         if light.is_spot:
             direction = np.asarray(light.spot_direction) / np.linalg.norm(light.spot_direction)
-            cos_cutoff = max(float(np.float32(math.cos(light.spot_cutoff * math.pi / 180.0))), 0.0)
-            near |= np.abs(-(to_light @ direction) - cos_cutoff) < margin
+            near |= np.abs(-(to_light @ direction) - light.spot_cos_cutoff) < margin
     return near
-
-
-def _unit_vectors_to_light(light, eye: np.ndarray) -> np.ndarray:
-    position = np.asarray(light.position, dtype=np.float64)
-    if light.is_directional:
-        return np.broadcast_to(position[:3] / np.linalg.norm(position[:3]), eye[:, :3].shape)
-    offset = position[:3] / position[3] - eye[:, :3]
-    return offset / np.linalg.norm(offset, axis=1, keepdims=True)
 
 
 def mesa_specular_overflow(setup: LightingSetup, eye: np.ndarray, normals: np.ndarray) -> np.ndarray:
@@ -302,17 +322,10 @@ def mesa_specular_overflow(setup: LightingSetup, eye: np.ndarray, normals: np.nd
         return hit  # the overflow lands in the secondary colour, which feedback does not show
     shininess = setup.front.shininess
     for _, light in setup.enabled_lights:
-        to_light = _unit_vectors_to_light(light, eye)
-        if setup.model.local_viewer:
-            toward_eye = -eye[:, :3] / np.linalg.norm(eye[:, :3], axis=1, keepdims=True)
-            half = to_light + toward_eye
-        else:
-            half = to_light + np.array([0.0, 0.0, 1.0])
-        half = half / np.linalg.norm(half, axis=1, keepdims=True)
-        n_dot_l = np.sum(normals * to_light, axis=1)
-        n_dot_h = np.sum(normals * half, axis=1)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            hit |= (n_dot_l > 0) & (n_dot_h > 1) & (shininess * np.log2(np.maximum(n_dot_h, 1)) >= 128)
+        geometry = light_geometry(light, setup, eye, np.float64)
+        n_dot_l = np.sum(normals * geometry.to_light, axis=1)
+        n_dot_h = np.sum(normals * geometry.half, axis=1)
+        hit |= (n_dot_l > 0) & (n_dot_h > 1) & (shininess * np.log2(np.maximum(n_dot_h, 1)) >= 128)
     return hit
 
 

@@ -14,15 +14,17 @@ class BuildError(RuntimeError):
     """gcc rejected a program; the message carries its diagnostics."""
 
 
-def compile_program(sources: list[Path], flags: list[str] = (), name: str = "prog") -> Path:
+def compile_program(sources: list[Path], flags: list[str] = (), name: str = "prog",
+                    headers: list[Path] = ()) -> Path:
     """Builds ``sources`` into an executable and returns its path.
 
-    The binary is keyed by the sources' and flags' contents, so an edit rebuilds
-    and an unchanged program is reused across runs and processes."""
+    The binary is keyed by the contents of the sources, the ``headers`` they include
+    and the flags, so an edit rebuilds and an unchanged program is reused across
+    runs and processes."""
     digest = hashlib.sha256()
     for flag in flags:
         digest.update(flag.encode() + b"\0")
-    for source in sources:
+    for source in [*sources, *headers]:
         digest.update(Path(source).read_bytes() + b"\0")
     CACHE_DIR.mkdir(parents=True, exist_ok=True)
     binary = CACHE_DIR / f"{name}-{digest.hexdigest()[:20]}"

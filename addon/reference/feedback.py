@@ -14,10 +14,11 @@ from pathlib import Path
 import numpy as np
 
 from .build import compile_program
+from .feedback_text import Primitive, parse_feedback
 from .xdisplay import display_env
 
 REPLAY_SOURCE = Path(__file__).with_name("replay.c")
-CONTROL_WORDS = ("FEEDBACK", "END_FEEDBACK", "RASTER", "ERROR", "RESET", "SYNC")
+FEEDBACK_TEXT_HEADER = Path(__file__).with_name("feedback_text.h")
 
 
 class OracleError(RuntimeError):
@@ -25,20 +26,14 @@ class OracleError(RuntimeError):
 
 
 @dataclass
-class FeedbackItem:
-    kind: str             # "point", "line" or "polygon"
-    vertices: np.ndarray  # (n, 7): window x, y, z, then r, g, b, a
-
-
-@dataclass
 class ReplayResult:
-    items: list[FeedbackItem]
+    items: list[Primitive]
     errors: list[int]     # one glGetError() value per ERROR command
     rasters: list[np.ndarray]  # per RASTER command: valid, primary RGBA, secondary RGBA
 
     def points(self) -> np.ndarray:
         """Every point's (x, y, z, r, g, b, a), in drawing order."""
-        rows = [item.vertices[0] for item in self.items if item.kind == "point"]
+        rows = [item.vertices[0] for item in self.items if item.kind == "POINT"]
         return np.array(rows).reshape(len(rows), 7)
 
 
@@ -59,7 +54,7 @@ class MesaReplay:
     """A running replay process; use as a context manager or call close()."""
 
     def __init__(self) -> None:
-        binary = compile_program([REPLAY_SOURCE], name="replay")
+        binary = compile_program([REPLAY_SOURCE], name="replay", headers=[FEEDBACK_TEXT_HEADER])
         self._process = subprocess.Popen([str(binary)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                          stderr=subprocess.PIPE, text=True, env=display_env(), bufsize=1 << 16)
 
@@ -102,9 +97,6 @@ class MesaReplay:
             raise OracleError(f"replay exited ({self._process.returncode}): {self._process.stderr.read().strip()}")
         return line
 
-    def _read_vertex(self) -> np.ndarray:
-        return np.array([float.fromhex(word) for word in self._read_line().split()])
-
     def _read_until_sync(self) -> ReplayResult:
         items, errors, rasters = [], [], []
         while True:
@@ -115,13 +107,11 @@ class MesaReplay:
                 return ReplayResult(items, errors, rasters)
             if tag == "R":
                 rasters.append(np.array([float.fromhex(word) for word in rest.split()]))
-            elif tag == "P":
-                items.append(FeedbackItem("point", np.array([[float.fromhex(w) for w in rest.split()]])))
-            elif tag == "L":
-                items.append(FeedbackItem("line", np.stack([self._read_vertex(), self._read_vertex()])))
-            elif tag == "G":
-                count = int(rest)
-                items.append(FeedbackItem("polygon", np.stack([self._read_vertex() for _ in range(count)])))
+            elif tag == "FEEDBACK_BEGIN":
+                lines = []
+                while (line := self._read_line()).strip() != "FEEDBACK_END":
+                    lines.append(line)
+                items += parse_feedback("".join(lines))
             elif tag == "E":
                 errors.append(int(rest))
             else:

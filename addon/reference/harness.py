@@ -13,26 +13,21 @@ keys in angle brackets: ``<F1>``..``<F12>``, ``<LEFT>``, ``<UP>``,
 """
 from __future__ import annotations
 
-import hashlib
 import signal
 import subprocess
 import sys
 import tempfile
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from . import build, images, xdisplay
+from .feedback_text import Primitive, parse_feedback  # noqa: F401 - part of this module's API
 
 RUNTIME_DIR = Path(__file__).resolve().parent
 ONEFRAME_HEADER = RUNTIME_DIR / "oneframe.h"
 ONEFRAME_SOURCE = RUNTIME_DIR / "oneframe.c"
-
-# Vertices that follow each feedback token (POLYGON says its own count).
-VERTICES_PER_TOKEN = {"POINT": 1, "LINE": 2, "LINE_RESET": 2, "BITMAP": 1,
-                      "DRAW_PIXEL": 1, "COPY_PIXEL": 1}
-
+FEEDBACK_TEXT_HEADER = RUNTIME_DIR / "feedback_text.h"
 
 class SceneError(RuntimeError):
     """A scene would not compile, crashed, timed out or produced no frame.
@@ -51,27 +46,11 @@ def _scene_error(summary: str, diagnostics: str = "") -> SceneError:
     return SceneError(f"{summary}: {headline}\n" + "\n".join(lines))
 
 
-@dataclass
-class Primitive:
-    """One feedback token: ``kind`` is POLYGON, POINT, LINE, LINE_RESET, BITMAP,
-    DRAW_PIXEL, COPY_PIXEL or PASS_THROUGH.  ``vertices`` is N×7 float64
-    (x, y, z in window coordinates, r, g, b, a), empty for PASS_THROUGH,
-    whose ``value`` is the glPassThrough argument."""
-    kind: str
-    vertices: np.ndarray = field(default_factory=lambda: np.zeros((0, 7)))
-    value: float | None = None
-
-
 def _executable(scene: Path) -> Path:
-    # The build cache is keyed by the sources and the flags; oneframe.h is
-    # neither, so its digest rides along as an otherwise unused define.
-    header_digest = hashlib.sha256(ONEFRAME_HEADER.read_bytes()).hexdigest()[:16]
     try:
         return build.compile_program(
-            [scene, ONEFRAME_SOURCE],
-            ["-include", str(ONEFRAME_HEADER), "-I", str(scene.parent),
-             f"-DLEGACYGL_ONEFRAME_H_DIGEST={header_digest}"],
-            name=scene.stem)
+            [scene, ONEFRAME_SOURCE], ["-include", str(ONEFRAME_HEADER), "-I", str(scene.parent)],
+            name=scene.stem, headers=[ONEFRAME_HEADER, FEEDBACK_TEXT_HEADER])
     except build.BuildError as error:
         raise _scene_error(f"{scene} does not compile", str(error).partition("\n")[2]) from None
 
@@ -118,27 +97,6 @@ def feedback_text(scene: Path, keys: str = "", clicks: int = 0, timeout: float =
         text = Path(folder) / "feedback.txt"
         _run_scene(scene, keys, clicks, timeout, LEGACYGL_FEEDBACK=str(text))
         return text.read_text()
-
-
-def parse_feedback(text: str) -> list[Primitive]:
-    """The primitives of :func:`feedback_text`'s format."""
-    lines = text.splitlines()
-    primitives = []
-    i = 0
-    while i < len(lines):
-        kind, *arguments = lines[i].split()
-        i += 1
-        if kind == "PASS_THROUGH":
-            primitives.append(Primitive(kind, value=float.fromhex(arguments[0])))
-            continue
-        count = int(arguments[0]) if kind == "POLYGON" else VERTICES_PER_TOKEN.get(kind)
-        if count is None or i + count > len(lines):
-            raise ValueError(f"feedback line {i}: bad or truncated token {lines[i - 1]!r}")
-        vertices = np.array([[float.fromhex(value) for value in line.split()]
-                             for line in lines[i:i + count]], dtype=np.float64).reshape(count, 7)
-        primitives.append(Primitive(kind, vertices))
-        i += count
-    return primitives
 
 
 def reference_feedback(scene: Path, keys: str = "", clicks: int = 0, timeout: float = 60) -> list[Primitive]:

@@ -27,6 +27,7 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#include "feedback_text.h"
 
 static void (*scene_display)(void);
 static void (*scene_reshape)(int, int);
@@ -213,57 +214,6 @@ static void draw_image(const char *path)
     write_ppm(path);
 }
 
-/* Values per vertex under GL_3D_COLOR in RGBA mode: x y z r g b a. */
-enum { VERTEX_VALUES = 7 };
-
-static void print_vertices(FILE *out, const GLfloat *values, int vertices)
-{
-    for (int v = 0; v < vertices; v++, values += VERTEX_VALUES)
-        fprintf(out, "%a %a %a %a %a %a %a\n", values[0], values[1], values[2],
-                values[3], values[4], values[5], values[6]);
-}
-
-/* The tokens followed by a fixed number of vertices. */
-static const struct {
-    int token;
-    const char *name;
-    int vertices;
-} FIXED_TOKENS[] = {
-    {GL_POINT_TOKEN, "POINT", 1},           {GL_LINE_TOKEN, "LINE", 2},
-    {GL_LINE_RESET_TOKEN, "LINE_RESET", 2}, {GL_BITMAP_TOKEN, "BITMAP", 1},
-    {GL_DRAW_PIXEL_TOKEN, "DRAW_PIXEL", 1}, {GL_COPY_PIXEL_TOKEN, "COPY_PIXEL", 1},
-};
-
-static void print_feedback(FILE *out, const GLfloat *buffer, GLint count)
-{
-    GLint i = 0;
-    while (i < count) {
-        int token = (int) buffer[i++], vertices;
-        if (token == GL_PASS_THROUGH_TOKEN || token == GL_POLYGON_TOKEN) {
-            if (i >= count)
-                fail(4, "feedback buffer ends inside a token");
-            if (token == GL_PASS_THROUGH_TOKEN) {
-                fprintf(out, "PASS_THROUGH %a\n", buffer[i++]);
-                continue;
-            }
-            vertices = (int) buffer[i++];
-            fprintf(out, "POLYGON %d\n", vertices);
-        } else {
-            size_t t, known = sizeof FIXED_TOKENS / sizeof FIXED_TOKENS[0];
-            for (t = 0; t < known && FIXED_TOKENS[t].token != token; t++)
-                ;
-            if (t == known)
-                fail(4, "unknown feedback token %g at value %d", buffer[i - 1], i - 1);
-            vertices = FIXED_TOKENS[t].vertices;
-            fprintf(out, "%s\n", FIXED_TOKENS[t].name);
-        }
-        if (i + vertices * VERTEX_VALUES > count)
-            fail(4, "feedback buffer ends inside a primitive");
-        print_vertices(out, buffer + i, vertices);
-        i += vertices * VERTEX_VALUES;
-    }
-}
-
 static void write_feedback(const char *path)
 {
     GLboolean rgba;
@@ -292,7 +242,9 @@ static void write_feedback(const char *path)
     FILE *out = fopen(path, "w");
     if (!out)
         fail(4, "cannot write %s", path);
-    print_feedback(out, buffer, count);
+    const char *problem = print_feedback(out, buffer, count);
+    if (problem)
+        fail(4, "%s", problem);
     if (ferror(out) | fclose(out))
         fail(4, "failed writing %s", path);
 }

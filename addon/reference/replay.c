@@ -3,8 +3,8 @@
  * One command per line: a GL entry point and its arguments (numbers in any form
  * strtod reads; hex floats pass float32 values exactly), or a control word:
  *   FEEDBACK        enter GL_FEEDBACK mode with GL_3D_COLOR
- *   END_FEEDBACK    leave it and print the buffer: "P x y z r g b a" per point,
- *                   "G n" then n lines "x y z r g b a" per polygon, "L ..." for lines
+ *   END_FEEDBACK    leave it and print the buffer between FEEDBACK_BEGIN and
+ *                   FEEDBACK_END lines, in feedback_text.h's format
  *   RASTER x y z    glRasterPos3f, then print "R valid r g b a sr sg sb sa": the lit
  *                   primary and secondary colours of the raster position
  *   ERROR           print "E <glGetError()>"
@@ -15,6 +15,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "feedback_text.h"
 
 #define MAX_ARGS 32
 
@@ -27,29 +29,13 @@ static void fail(const char *what, const char *name) {
     exit(3);
 }
 
-static void print_vertex(const GLfloat *v) {
-    printf("%a %a %a %a %a %a %a\n", v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
-}
-
 static void dump_feedback(void) {
     GLint count = glRenderMode(GL_RENDER);
     if (count < 0) fail("feedback buffer overflow", "END_FEEDBACK");
-    for (GLint i = 0; i < count;) {
-        GLint token = (GLint)feedback[i++];
-        if (token == GL_POINT_TOKEN) {
-            printf("P "); print_vertex(feedback + i); i += 7;
-        } else if (token == GL_LINE_TOKEN || token == GL_LINE_RESET_TOKEN) {
-            printf("L\n"); print_vertex(feedback + i); print_vertex(feedback + i + 7); i += 14;
-        } else if (token == GL_POLYGON_TOKEN) {
-            GLint n = (GLint)feedback[i++];
-            printf("G %d\n", n);
-            for (GLint k = 0; k < n; k++, i += 7) print_vertex(feedback + i);
-        } else if (token == GL_PASS_THROUGH_TOKEN) {
-            i += 1;
-        } else {
-            i += 7;  /* bitmap and pixel tokens carry one vertex */
-        }
-    }
+    printf("FEEDBACK_BEGIN\n");
+    const char *problem = print_feedback(stdout, feedback, count);
+    if (problem) fail(problem, "END_FEEDBACK");
+    printf("FEEDBACK_END\n");
 }
 
 static void reset_matrices(void) {
