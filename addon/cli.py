@@ -7,10 +7,10 @@ import sys
 
 # name -> (module, help); each module has ``add_arguments(parser)`` and ``run(args) -> int``.
 COMMANDS = {
-    "demo": ("addon.commands.demo", "set up and run the main job on the bundled example"),
-    "test": ("addon.commands.test", "run the test suite (extra arguments go to pytest)"),
-    "reference": ("addon.reference.harness", "render a scene's C file with Mesa (llvmpipe)"),
-    "compare": ("addon.reference.compare", "per-pixel error between two PNG images, in 8-bit levels"),
+    "demo": ("legacy_gl.addon.commands.demo", "set up and run the main job on the bundled example"),
+    "test": ("legacy_gl.addon.commands.test", "run the test suite (extra arguments go to pytest)"),
+    "reference": ("legacy_gl.addon.reference.harness", "render a scene's C file with Mesa (llvmpipe)"),
+    "compare": ("legacy_gl.addon.reference.compare", "per-pixel error between two PNG images, in 8-bit levels"),
 }
 
 

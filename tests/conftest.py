@@ -7,14 +7,12 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
 if str(ROOT / "tests") not in sys.path:
     sys.path.insert(0, str(ROOT / "tests"))
 
 
 @pytest.fixture(scope="session")
 def mesa():
-    from addon.reference.feedback import MesaReplay
+    from legacy_gl.addon.reference.feedback import MesaReplay
     with MesaReplay() as replay:
         yield replay

@@ -11,10 +11,10 @@ import math
 import numpy as np
 import pytest
 
-from addon.gl.enums import *  # noqa: F403
-from addon.gl.state import GLState
-from addon.lighting import eye_normals, eye_positions, light_vertices, shade_primitive
-from addon.reference.agreement import (Probe, core_colors, draw_points, f32, facing_calls,
+from legacy_gl.addon.gl.enums import *  # noqa: F403
+from legacy_gl.addon.gl.state import GLState
+from legacy_gl.addon.lighting import eye_normals, eye_positions, light_vertices, shade_primitive
+from legacy_gl.addon.reference.agreement import (Probe, core_colors, draw_points, f32, facing_calls,
                                        mesa_facing_colors, points_calls, probe_eye_space, replay)
 
 GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT5 = (GL_LIGHT0 + k for k in (1, 2, 3, 5))

@@ -22,7 +22,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from addon.gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_COLOR_MATERIAL,
+from legacy_gl.addon.gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_COLOR_MATERIAL,
                             GL_CONSTANT_ATTENUATION, GL_DIFFUSE, GL_EMISSION, GL_FRONT,
                             GL_FRONT_AND_BACK, GL_LIGHT0, GL_LIGHT_MODEL_AMBIENT,
                             GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT_MODEL_LOCAL_VIEWER,
@@ -31,7 +31,7 @@ from addon.gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_COLO
                             GL_RESCALE_NORMAL, GL_SEPARATE_SPECULAR_COLOR, GL_SHININESS,
                             GL_SINGLE_COLOR, GL_SPECULAR, GL_SPOT_CUTOFF, GL_SPOT_DIRECTION,
                             GL_SPOT_EXPONENT)
-from addon.reference.agreement import (Probe, core_colors, f32, facing_calls, mesa_facing_colors,
+from legacy_gl.addon.reference.agreement import (Probe, core_colors, f32, facing_calls, mesa_facing_colors,
                                        points_calls, probe_eye_space, raster_calls, run_state)
 
 TOL = 1e-5

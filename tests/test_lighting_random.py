@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from addon.reference.agreement import TOLERANCE, compare_random_states
+from legacy_gl.addon.reference.agreement import TOLERANCE, compare_random_states
 
 RANDOM_STATES = 20_000
 
@@ -26,7 +26,7 @@ def test_random_states_match_mesa(mesa):
 
 def test_agreement_report_detects_a_wrong_core(mesa, monkeypatch):
     """The comparison can fail: a core whose diffuse/ambient sum is 0.1% off disagrees with Mesa."""
-    from addon.lighting import equation
+    from legacy_gl.addon.lighting import equation
     original = equation._light_side
 
     def slightly_off(*args, **kwargs):

@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from addon.reference import compare, images
-from addon.reference.harness import (SceneError, parse_feedback, reference_feedback,
+from legacy_gl.addon.reference import compare, images
+from legacy_gl.addon.reference.harness import (SceneError, parse_feedback, reference_feedback,
                                      render_reference)
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -248,17 +248,11 @@ def test_images_of_different_sizes_are_refused():
 
 # ---- the command line -------------------------------------------------------
 
-needs_cli = pytest.mark.skipif(
-    importlib.util.find_spec("addon.commands.demo") is None,
-    reason="addon/cli.py imports addon.commands.demo for every command, and it is not written yet")
-
-
 def legacygl(*arguments: str) -> subprocess.CompletedProcess:
     return subprocess.run([str(ROOT / "legacygl"), *arguments], cwd=ROOT,
                           capture_output=True, text=True, timeout=120)
 
 
-@needs_cli
 def test_cli_reference_and_compare(tmp_path):
     frame, diff = tmp_path / "light.png", tmp_path / "diff.png"
     result = legacygl("reference", "examples/light.c", "-o", str(frame))
@@ -270,7 +264,6 @@ def test_cli_reference_and_compare(tmp_path):
     assert diff.exists()
 
 
-@needs_cli
 @pytest.mark.parametrize("command", [["reference", "examples/absent.c", "-o", "absent.png"],
                                      ["compare", "absent.png", "absent.png"]])
 def test_cli_failures_exit_2_with_one_line(command):

@@ -1,0 +1,143 @@
+"""What one frame of a GL program drew, in the form the Blender side builds from.
+
+The interpreter's GLUT library hands over a ``Frame`` (the primitives recorded
+while display() ran, plus window, viewport, clear colour and the viewing
+transform); ``describe(frame)`` groups its filled geometry by GL state into
+``Batch``es of triangles, split as GL splits them.
+
+Coordinates: GL lights and shades in eye space. Blender wants a world, so the
+description also gives world coordinates: world = view⁻¹ · eye, where ``view`` is
+the viewing transform the script set (gluLookAt), or the identity when it set
+none. ``view`` is rigid, so lighting in world space equals lighting in eye space.
+Normals are the vectors GL's equation uses (inverse transpose of the modelview,
+then GL_NORMALIZE / GL_RESCALE_NORMAL if enabled), never renormalised otherwise.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..gl.state import LightingSetup, Primitive
+from ..lighting.equation import eye_normals, eye_positions
+from .triangulate import triangulate
+
+
+@dataclass
+class Frame:
+    """One frame as the program drew it (produced by the GLUT library)."""
+    primitives: list[Primitive]
+    window_size: tuple[int, int]
+    viewport: tuple[int, int, int, int]
+    clear_color: tuple[float, float, float, float]
+    view: np.ndarray | None = None      # world → eye, from gluLookAt; None when the script set none
+    label: str = ""                     # which events led to this frame ("after 3 clicks")
+
+
+@dataclass
+class Batch:
+    """Triangles drawn under one lighting setup, shade model, front face and cull state."""
+    setup: LightingSetup                  # the lighting state in force (lights in eye space)
+    shade_model: int
+    front_face: int
+    cull_face: int | None
+    projection: np.ndarray                # (4, 4) in force when drawn
+    eye_positions: np.ndarray             # (V, 4) eye coordinates, w not divided
+    eye_normals: np.ndarray               # (V, 3) the normals GL's equation uses, eye space
+    colors: np.ndarray                    # (V, 4) current colour of each vertex (colour material, unlit)
+    vertex_setups: list[LightingSetup]    # (V,) the setup each vertex was given (glMaterial in begin/end)
+    triangles: np.ndarray                 # (T, 3) indices into the vertices, GL's winding
+    provoking: np.ndarray                 # (T,) provoking vertex of each triangle (flat shading)
+    sources: list[tuple] = field(default_factory=list)  # (file, line, column) of each glBegin
+
+
+@dataclass
+class SceneDescription:
+    window_size: tuple[int, int]
+    viewport: tuple[int, int, int, int]
+    clear_color: tuple[float, float, float, float]
+    projection: np.ndarray                # the projection of the last batch drawn (the camera's)
+    view: np.ndarray                      # world → eye (identity when the script set none)
+    batches: list[Batch]
+    unlit_primitives: list[Primitive]     # points and lines: recorded, not lit
+    label: str = ""
+
+    @property
+    def eye_to_world(self) -> np.ndarray:
+        return np.linalg.inv(self.view)
+
+    def world_positions(self, batch: Batch) -> np.ndarray:
+        """(V, 3) world coordinates (divided by w)."""
+        eye = batch.eye_positions
+        return (eye @ self.eye_to_world.T)[:, :3] / eye[:, 3:4]
+
+    def world_normals(self, batch: Batch) -> np.ndarray:
+        """(V, 3) the normals GL uses, rotated into the world (the view is rigid)."""
+        return batch.eye_normals @ self.eye_to_world[:3, :3].T
+
+
+def _is_rigid(matrix: np.ndarray) -> bool:
+    rotation = matrix[:3, :3].astype(np.float64)
+    return (np.allclose(rotation @ rotation.T, np.eye(3), atol=1e-5)
+            and np.allclose(matrix[3], (0.0, 0.0, 0.0, 1.0)) and np.linalg.det(rotation) > 0)
+
+
+def _batch_key(primitive: Primitive, setup: LightingSetup) -> tuple:
+    return (id(setup), primitive.shade_model, primitive.front_face, primitive.cull_face,
+            primitive.projection.tobytes())
+
+
+def describe(frame: Frame) -> SceneDescription:
+    """Groups a frame's filled primitives into batches of GL-split triangles."""
+    view = frame.view if frame.view is not None and _is_rigid(frame.view) else np.eye(4)
+    grouped: dict[tuple, dict] = {}
+    setups_by_id: dict[int, LightingSetup] = {}
+    unlit: list[Primitive] = []
+    projection = np.eye(4)
+    for primitive in frame.primitives:
+        count = primitive.positions.shape[0]
+        triangles, provoking = triangulate(primitive.mode, count)
+        if len(triangles) == 0:
+            if count:
+                unlit.append(primitive)
+            continue
+        projection = primitive.projection
+        eye = eye_positions(primitive.modelview, primitive.positions)
+        normals = np.empty((count, 3))
+        for index, setup in enumerate(primitive.setups):
+            rows = primitive.setup_index == index
+            normals[rows] = eye_normals(setup, primitive.modelview, primitive.normals[rows])
+        vertex_setups = [primitive.setups[i] for i in primitive.setup_index]
+        # A triangle belongs to the batch of its provoking vertex's setup.
+        for setup_index, setup in enumerate(primitive.setups):
+            chosen = primitive.setup_index[provoking] == setup_index
+            if not chosen.any():
+                continue
+            setups_by_id[id(setup)] = setup
+            key = _batch_key(primitive, setup)
+            parts = grouped.setdefault(key, {"primitive": primitive, "setup": setup, "eye": [],
+                                             "normals": [], "colors": [], "setups": [],
+                                             "triangles": [], "provoking": [], "sources": [],
+                                             "count": 0})
+            offset = parts["count"]
+            parts["eye"].append(eye)
+            parts["normals"].append(normals)
+            parts["colors"].append(primitive.colors)
+            parts["setups"] += vertex_setups
+            parts["triangles"].append(triangles[chosen] + offset)
+            parts["provoking"].append(provoking[chosen] + offset)
+            parts["sources"].append(primitive.position)
+            parts["count"] += count
+    batches = []
+    for parts in grouped.values():
+        primitive = parts["primitive"]
+        batches.append(Batch(
+            setup=parts["setup"], shade_model=primitive.shade_model, front_face=primitive.front_face,
+            cull_face=primitive.cull_face, projection=primitive.projection,
+            eye_positions=np.concatenate(parts["eye"]), eye_normals=np.concatenate(parts["normals"]),
+            colors=np.concatenate(parts["colors"]), vertex_setups=parts["setups"],
+            triangles=np.concatenate(parts["triangles"]), provoking=np.concatenate(parts["provoking"]),
+            sources=parts["sources"]))
+    return SceneDescription(window_size=frame.window_size, viewport=frame.viewport,
+                            clear_color=frame.clear_color, projection=projection, view=view,
+                            batches=batches, unlit_primitives=unlit, label=frame.label)

@@ -1,0 +1,49 @@
+"""GL primitives → triangles, split the way Mesa's draw module splits them.
+
+The split decides which diagonal Gouraud interpolation runs along, and the
+provoking vertex decides a flat-shaded triangle's colour (GL 1.5, table 2.7:
+the last vertex of each triangle, quad and strip step; the first of a polygon).
+Vertex order is kept so that the winding, and so the facing, stays GL's.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..gl.enums import (GL_POLYGON, GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP,
+                        GL_TRIANGLES)
+
+FILLED_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON)
+
+
+def triangulate(mode: int, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """(T, 3) vertex indices of the triangles GL draws for ``count`` vertices, and (T,)
+    the provoking vertex of each. Modes that draw no area (points, lines) give none."""
+    triangles: list[tuple[int, int, int]] = []
+    provoking: list[int] = []
+    if mode == GL_TRIANGLES:
+        for i in range(0, count - 2, 3):
+            triangles.append((i, i + 1, i + 2))
+            provoking.append(i + 2)
+    elif mode == GL_TRIANGLE_STRIP:
+        for i in range(count - 2):
+            triangles.append((i, i + 1, i + 2) if i % 2 == 0 else (i + 1, i, i + 2))
+            provoking.append(i + 2)
+    elif mode == GL_TRIANGLE_FAN:
+        for i in range(1, count - 1):
+            triangles.append((0, i, i + 1))
+            provoking.append(i + 1)
+    elif mode == GL_QUADS:
+        for i in range(0, count - 3, 4):
+            triangles += [(i, i + 1, i + 3), (i + 1, i + 2, i + 3)]
+            provoking += [i + 3, i + 3]
+    elif mode == GL_QUAD_STRIP:
+        for i in range(0, count - 3, 2):
+            # quad (i, i+1, i+3, i+2), provoking vertex i+3
+            triangles += [(i + 2, i, i + 3), (i, i + 1, i + 3)]
+            provoking += [i + 3, i + 3]
+    elif mode == GL_POLYGON:
+        for i in range(1, count - 1):
+            triangles.append((i, i + 1, 0))
+            provoking.append(0)
+    return (np.asarray(triangles, dtype=np.int64).reshape(-1, 3),
+            np.asarray(provoking, dtype=np.int64))

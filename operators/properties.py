@@ -1,0 +1,109 @@
+"""The GL parameters as Blender data, so they can be edited, saved in the .blend and exported.
+
+* ``Object.legacy_gl_light``: on the empty that stands for one GL light. Its world
+  location is the light's position (positional lights); its local +Z axis is the
+  direction *towards* a directional light (GL's position with w = 0); the spot
+  direction is ``spot_direction`` in the object's local axes, so it turns with it.
+* ``Material.legacy_gl``: one GL lighting setup (front and back material, the
+  light model, colour material, normal handling and the lights it uses).
+* ``Scene.legacy_gl``: the import's settings (source script, shading mode).
+"""
+from __future__ import annotations
+
+import bpy
+from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty,
+                       FloatVectorProperty, IntProperty, PointerProperty, StringProperty)
+
+_UNBOUNDED = {"min": -3.0e38, "max": 3.0e38, "soft_min": 0.0, "soft_max": 1.0}
+
+
+def _rgba(name: str, default=(0.0, 0.0, 0.0, 1.0)):
+    # Not subtype COLOR: GL colours may be negative or over-bright.
+    return FloatVectorProperty(name=name, size=4, default=default, **_UNBOUNDED)
+
+
+class LegacyGLLight(bpy.types.PropertyGroup):
+    is_light: BoolProperty(name="GL light", default=False)
+    index: IntProperty(name="Light index", min=0, max=7, description="n of GL_LIGHTn")
+    enabled: BoolProperty(name="Enabled", default=True)
+    ambient: _rgba("Ambient")
+    diffuse: _rgba("Diffuse")
+    specular: _rgba("Specular")
+    positional: BoolProperty(name="Positional", default=False,
+                             description="w ≠ 0: the light is at the object; otherwise it shines along -Z from infinity")
+    spot_direction: FloatVectorProperty(name="Spot direction", size=3, default=(0.0, 0.0, -1.0),
+                                        description="in the object's local axes")
+    spot_exponent: FloatProperty(name="Spot exponent", min=0.0, max=128.0, default=0.0)
+    spot_cutoff: FloatProperty(name="Spot cutoff", min=0.0, max=180.0, default=180.0,
+                               description="0–90 degrees, or 180 for no cone")
+    constant_attenuation: FloatProperty(name="Constant attenuation", min=0.0, default=1.0)
+    linear_attenuation: FloatProperty(name="Linear attenuation", min=0.0, default=0.0)
+    quadratic_attenuation: FloatProperty(name="Quadratic attenuation", min=0.0, default=0.0)
+
+
+class LegacyGLMaterialFace(bpy.types.PropertyGroup):
+    ambient: _rgba("Ambient", (0.2, 0.2, 0.2, 1.0))
+    diffuse: _rgba("Diffuse", (0.8, 0.8, 0.8, 1.0))
+    specular: _rgba("Specular")
+    emission: _rgba("Emission")
+    shininess: FloatProperty(name="Shininess", min=0.0, max=128.0, default=0.0)
+
+
+class LegacyGLLightReference(bpy.types.PropertyGroup):
+    light: PointerProperty(name="Light", type=bpy.types.Object)
+
+
+_FACES = [("NONE", "Off", "GL_COLOR_MATERIAL disabled"), ("FRONT", "Front", ""),
+          ("BACK", "Back", ""), ("FRONT_AND_BACK", "Front and back", "")]
+_TRACKED = [("AMBIENT", "Ambient", ""), ("DIFFUSE", "Diffuse", ""), ("SPECULAR", "Specular", ""),
+            ("EMISSION", "Emission", ""), ("AMBIENT_AND_DIFFUSE", "Ambient and diffuse", "")]
+
+
+class LegacyGLMaterial(bpy.types.PropertyGroup):
+    is_gl: BoolProperty(name="GL material", default=False)
+    lighting: BoolProperty(name="Lighting", default=True, description="GL_LIGHTING")
+    front: PointerProperty(type=LegacyGLMaterialFace)
+    back: PointerProperty(type=LegacyGLMaterialFace)
+    lights: CollectionProperty(type=LegacyGLLightReference, description="the enabled GL lights")
+    model_ambient: _rgba("Global ambient", (0.2, 0.2, 0.2, 1.0))
+    local_viewer: BoolProperty(name="Local viewer", default=False)
+    two_side: BoolProperty(name="Two-sided", default=False)
+    separate_specular: BoolProperty(name="Separate specular", default=False)
+    color_material_face: EnumProperty(name="Colour material", items=_FACES, default="NONE")
+    color_material_mode: EnumProperty(name="Tracks", items=_TRACKED, default="AMBIENT_AND_DIFFUSE")
+    normalize: BoolProperty(name="GL_NORMALIZE", default=False)
+    rescale_normal: BoolProperty(name="GL_RESCALE_NORMAL", default=False)
+    shade_model: EnumProperty(name="Shade model", items=[("SMOOTH", "Smooth", ""), ("FLAT", "Flat", "")],
+                              default="SMOOTH")
+    group_key: StringProperty(name="Node group key", description="the lighting key of the group it uses")
+
+
+_SHADING = [("AUTO", "Auto", "follow the script's glShadeModel"),
+            ("FLAT", "Flat", "one colour per face, from GL's provoking vertex"),
+            ("GOURAUD", "Gouraud", "per vertex, GL-exact"),
+            ("PHONG", "Phong", "per pixel")]
+
+
+class LegacyGLScene(bpy.types.PropertyGroup):
+    source: StringProperty(name="Script", subtype="FILE_PATH")
+    frame_label: StringProperty(name="Frame")
+    shading: EnumProperty(name="Shading", items=_SHADING, default="AUTO")
+
+
+CLASSES = (LegacyGLLight, LegacyGLMaterialFace, LegacyGLLightReference, LegacyGLMaterial, LegacyGLScene)
+
+
+def register() -> None:
+    for cls in CLASSES:
+        bpy.utils.register_class(cls)
+    bpy.types.Object.legacy_gl_light = PointerProperty(type=LegacyGLLight)
+    bpy.types.Material.legacy_gl = PointerProperty(type=LegacyGLMaterial)
+    bpy.types.Scene.legacy_gl = PointerProperty(type=LegacyGLScene)
+
+
+def unregister() -> None:
+    del bpy.types.Scene.legacy_gl
+    del bpy.types.Material.legacy_gl
+    del bpy.types.Object.legacy_gl_light
+    for cls in reversed(CLASSES):
+        bpy.utils.unregister_class(cls)
