@@ -14,31 +14,36 @@ import bpy
 from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty,
                        FloatVectorProperty, IntProperty, PointerProperty, StringProperty)
 
+def _tag_owner(self, context) -> None:
+    """Edits made from Python must reach the drivers and the update handler too."""
+    self.id_data.update_tag()
+
+
 _UNBOUNDED = {"min": -3.0e38, "max": 3.0e38, "soft_min": 0.0, "soft_max": 1.0}
 
 
 def _rgba(name: str, default=(0.0, 0.0, 0.0, 1.0)):
     # Not subtype COLOR: GL colours may be negative or over-bright.
-    return FloatVectorProperty(name=name, size=4, default=default, **_UNBOUNDED)
+    return FloatVectorProperty(name=name, size=4, default=default, update=_tag_owner, **_UNBOUNDED)
 
 
 class LegacyGLLight(bpy.types.PropertyGroup):
-    is_light: BoolProperty(name="GL light", default=False)
-    index: IntProperty(name="Light index", min=0, max=7, description="n of GL_LIGHTn")
-    enabled: BoolProperty(name="Enabled", default=True)
+    is_light: BoolProperty(update=_tag_owner, name="GL light", default=False)
+    index: IntProperty(update=_tag_owner, name="Light index", min=0, max=7, description="n of GL_LIGHTn")
+    enabled: BoolProperty(update=_tag_owner, name="Enabled", default=True)
     ambient: _rgba("Ambient")
     diffuse: _rgba("Diffuse")
     specular: _rgba("Specular")
-    positional: BoolProperty(name="Positional", default=False,
+    positional: BoolProperty(update=_tag_owner, name="Positional", default=False,
                              description="w ≠ 0: the light is at the object; otherwise it shines along -Z from infinity")
-    spot_direction: FloatVectorProperty(name="Spot direction", size=3, default=(0.0, 0.0, -1.0),
+    spot_direction: FloatVectorProperty(update=_tag_owner, name="Spot direction", size=3, default=(0.0, 0.0, -1.0),
                                         description="in the object's local axes")
-    spot_exponent: FloatProperty(name="Spot exponent", min=0.0, max=128.0, default=0.0)
-    spot_cutoff: FloatProperty(name="Spot cutoff", min=0.0, max=180.0, default=180.0,
+    spot_exponent: FloatProperty(update=_tag_owner, name="Spot exponent", min=0.0, max=128.0, default=0.0)
+    spot_cutoff: FloatProperty(update=_tag_owner, name="Spot cutoff", min=0.0, max=180.0, default=180.0,
                                description="0–90 degrees, or 180 for no cone")
-    constant_attenuation: FloatProperty(name="Constant attenuation", min=0.0, default=1.0)
-    linear_attenuation: FloatProperty(name="Linear attenuation", min=0.0, default=0.0)
-    quadratic_attenuation: FloatProperty(name="Quadratic attenuation", min=0.0, default=0.0)
+    constant_attenuation: FloatProperty(update=_tag_owner, name="Constant attenuation", min=0.0, default=1.0)
+    linear_attenuation: FloatProperty(update=_tag_owner, name="Linear attenuation", min=0.0, default=0.0)
+    quadratic_attenuation: FloatProperty(update=_tag_owner, name="Quadratic attenuation", min=0.0, default=0.0)
 
 
 class LegacyGLMaterialFace(bpy.types.PropertyGroup):
@@ -46,7 +51,7 @@ class LegacyGLMaterialFace(bpy.types.PropertyGroup):
     diffuse: _rgba("Diffuse", (0.8, 0.8, 0.8, 1.0))
     specular: _rgba("Specular")
     emission: _rgba("Emission")
-    shininess: FloatProperty(name="Shininess", min=0.0, max=128.0, default=0.0)
+    shininess: FloatProperty(update=_tag_owner, name="Shininess", min=0.0, max=128.0, default=0.0)
 
 
 class LegacyGLLightReference(bpy.types.PropertyGroup):
@@ -60,20 +65,20 @@ _TRACKED = [("AMBIENT", "Ambient", ""), ("DIFFUSE", "Diffuse", ""), ("SPECULAR",
 
 
 class LegacyGLMaterial(bpy.types.PropertyGroup):
-    is_gl: BoolProperty(name="GL material", default=False)
-    lighting: BoolProperty(name="Lighting", default=True, description="GL_LIGHTING")
+    is_gl: BoolProperty(update=_tag_owner, name="GL material", default=False)
+    lighting: BoolProperty(update=_tag_owner, name="Lighting", default=True, description="GL_LIGHTING")
     front: PointerProperty(type=LegacyGLMaterialFace)
     back: PointerProperty(type=LegacyGLMaterialFace)
     lights: CollectionProperty(type=LegacyGLLightReference, description="the enabled GL lights")
     model_ambient: _rgba("Global ambient", (0.2, 0.2, 0.2, 1.0))
-    local_viewer: BoolProperty(name="Local viewer", default=False)
-    two_side: BoolProperty(name="Two-sided", default=False)
-    separate_specular: BoolProperty(name="Separate specular", default=False)
-    color_material_face: EnumProperty(name="Colour material", items=_FACES, default="NONE")
-    color_material_mode: EnumProperty(name="Tracks", items=_TRACKED, default="AMBIENT_AND_DIFFUSE")
-    normalize: BoolProperty(name="GL_NORMALIZE", default=False)
-    rescale_normal: BoolProperty(name="GL_RESCALE_NORMAL", default=False)
-    shade_model: EnumProperty(name="Shade model", items=[("SMOOTH", "Smooth", ""), ("FLAT", "Flat", "")],
+    local_viewer: BoolProperty(update=_tag_owner, name="Local viewer", default=False)
+    two_side: BoolProperty(update=_tag_owner, name="Two-sided", default=False)
+    separate_specular: BoolProperty(update=_tag_owner, name="Separate specular", default=False)
+    color_material_face: EnumProperty(update=_tag_owner, name="Colour material", items=_FACES, default="NONE")
+    color_material_mode: EnumProperty(update=_tag_owner, name="Tracks", items=_TRACKED, default="AMBIENT_AND_DIFFUSE")
+    normalize: BoolProperty(update=_tag_owner, name="GL_NORMALIZE", default=False)
+    rescale_normal: BoolProperty(update=_tag_owner, name="GL_RESCALE_NORMAL", default=False)
+    shade_model: EnumProperty(update=_tag_owner, name="Shade model", items=[("SMOOTH", "Smooth", ""), ("FLAT", "Flat", "")],
                               default="SMOOTH")
     group_key: StringProperty(name="Node group key", description="the lighting key of the group it uses")
 

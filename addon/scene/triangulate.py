@@ -4,6 +4,9 @@ The split decides which diagonal Gouraud interpolation runs along, and the
 provoking vertex decides a flat-shaded triangle's colour (GL 1.5, table 2.7:
 the last vertex of each triangle, quad and strip step; the first of a polygon).
 Vertex order is kept so that the winding, and so the facing, stays GL's.
+tests/test_triangulate.py checks every type with 0 to 12 vertices against Mesa's
+feedback (corners, in order) and, under GL_FLAT, its rendered colours (provoking
+vertex); Mesa agrees with every split below.
 """
 from __future__ import annotations
 

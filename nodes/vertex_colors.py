@@ -1,0 +1,115 @@
+"""Per-vertex colours by the numpy core: ``equation.light_vertices`` writes ``gl_lit``.
+
+The alternative to the geometry-nodes group (``equation_group.vertex_group``): it
+reads the mesh's corner attributes, lights them in float64 in the camera's eye
+space with the setup rebuilt from the Blender data, and writes ``gl_lit`` (and
+``gl_lit_back`` with two-sided lighting). The separate specular colour is added to
+the primary after both are clamped; the renderer's interpolation of the sum equals
+GL's sum of the interpolated colours, and the output clamps it.
+
+The mesh is in world space (its object's transform is identity), as the scene builder
+writes it. Flat shading reads the provoking vertex's position from a ``gl_position``
+corner attribute where the mesh has one.
+"""
+from __future__ import annotations
+
+import bpy
+import numpy as np
+
+from ..addon.lighting.equation import light_vertices
+from .blender_setup import eye_from_world, lighting_setup
+from .equation_group import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE
+
+
+class MeshAttributeError(ValueError):
+    pass
+
+
+def _corner_attribute(mesh: bpy.types.Mesh, name: str, width: int, field: str) -> np.ndarray | None:
+    attribute = mesh.attributes.get(name)
+    if attribute is None:
+        return None
+    if attribute.domain != "CORNER":
+        raise MeshAttributeError(f"mesh {mesh.name!r}: attribute {name!r} must be on face corners, "
+                                 f"not {attribute.domain}")
+    values = np.empty(len(mesh.loops) * width, dtype=np.float32)
+    attribute.data.foreach_get(field, values)
+    return values.reshape(-1, width).astype(np.float64)
+
+
+def corner_mask(obj: bpy.types.Object, material: bpy.types.Material) -> np.ndarray:
+    """The corners of the faces that use ``material``."""
+    mesh = obj.data
+    slots = [i for i, slot in enumerate(obj.material_slots) if slot.material == material]
+    indices = np.empty(len(mesh.polygons), dtype=np.int32)
+    mesh.polygons.foreach_get("material_index", indices)
+    totals = np.empty(len(mesh.polygons), dtype=np.int32)
+    mesh.polygons.foreach_get("loop_total", totals)
+    return np.repeat(np.isin(indices, slots), totals)
+
+
+def _ensure_color_attribute(mesh: bpy.types.Mesh, name: str):
+    attribute = mesh.attributes.get(name)
+    if attribute is not None and (attribute.domain != "CORNER" or attribute.data_type != "FLOAT_COLOR"):
+        mesh.attributes.remove(attribute)
+        attribute = None
+    if attribute is None:
+        attribute = mesh.attributes.new(name, "FLOAT_COLOR", "CORNER")
+    return attribute
+
+
+def corner_colors(obj: bpy.types.Object, material: bpy.types.Material, camera: bpy.types.Object,
+                  dtype=np.float64) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+    """(front RGBA, back RGBA or None, corner mask) for the corners of ``material``'s faces."""
+    mesh = obj.data
+    mask = corner_mask(obj, material)
+    normals = _corner_attribute(mesh, "gl_normal", 3, "vector")
+    if normals is None:
+        raise MeshAttributeError(f"mesh {mesh.name!r}: no 'gl_normal' corner attribute to light")
+    colors = _corner_attribute(mesh, "gl_color", 4, "color")
+    if colors is None:
+        colors = np.ones((len(mesh.loops), 4))
+    positions = _corner_attribute(mesh, "gl_position", 3, "vector")
+    if positions is None:
+        vertices = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
+        mesh.vertices.foreach_get("co", vertices)
+        loop_vertices = np.empty(len(mesh.loops), dtype=np.int32)
+        mesh.loops.foreach_get("vertex_index", loop_vertices)
+        positions = vertices.reshape(-1, 3).astype(np.float64)[loop_vertices]
+    setup, _ = lighting_setup(material, camera)
+    colors = colors[mask]
+    if not setup.lighting:
+        return np.clip(colors, 0.0, 1.0), None, mask
+    eye = eye_from_world(camera)
+    eye_positions = np.concatenate([positions[mask], np.ones((int(mask.sum()), 1))], axis=1) @ eye.T
+    eye_normals = normals[mask] @ eye[:3, :3].T
+    if setup.normalize:
+        length = np.linalg.norm(eye_normals, axis=1, keepdims=True)
+        eye_normals = np.where(length > 0, eye_normals / np.where(length > 0, length, 1), 0)
+    lit = light_vertices(setup, eye_positions, eye_normals, colors, dtype=dtype)
+
+    def with_secondary(primary, secondary):
+        if secondary is not None:
+            primary = primary.copy()
+            primary[:, :3] += secondary
+        return primary
+
+    front = with_secondary(lit.front, lit.front_secondary)
+    back = None if lit.back is None else with_secondary(lit.back, lit.back_secondary)
+    return front, back, mask
+
+
+def write_corner_colors(obj: bpy.types.Object, material: bpy.types.Material, camera: bpy.types.Object) -> None:
+    """Light ``material``'s corners of ``obj`` and store them in gl_lit (and gl_lit_back)."""
+    mesh = obj.data
+    front, back, mask = corner_colors(obj, material, camera)
+    for name, values in ((LIT_ATTRIBUTE, front), (LIT_BACK_ATTRIBUTE, back)):
+        if values is None:
+            continue
+        attribute = _ensure_color_attribute(mesh, name)
+        stored = np.empty(len(mesh.loops) * 4, dtype=np.float32)
+        attribute.data.foreach_get("color", stored)
+        stored = stored.reshape(-1, 4)
+        stored[mask] = values
+        attribute.data.foreach_set("color", stored.ravel())
+    mesh.update()
