@@ -3,7 +3,9 @@
 The scene is compiled with ``-include oneframe.h`` and linked with
 ``oneframe.c`` (see there), which replace GLUT's event loop: the requested
 keys and clicks are replayed, ``display()`` runs once, and the frame (or,
-in feedback mode, the GL_3D_COLOR feedback buffer) is written out.
+in feedback mode, the GL_3D_COLOR feedback buffer) is written out.  With
+``phong=True`` (``--phong``) it is also compiled with ``-include phong.h`` and
+linked with ``phong.c``: the per-fragment reference (defined there).
 
 Keys are a string of characters, each one ``keyboard()`` call, with named
 keys in angle brackets: ``<F1>``..``<F12>``, ``<LEFT>``, ``<UP>``,
@@ -28,6 +30,8 @@ RUNTIME_DIR = Path(__file__).resolve().parent
 ONEFRAME_HEADER = RUNTIME_DIR / "oneframe.h"
 ONEFRAME_SOURCE = RUNTIME_DIR / "oneframe.c"
 FEEDBACK_TEXT_HEADER = RUNTIME_DIR / "feedback_text.h"
+PHONG_HEADER = RUNTIME_DIR / "phong.h"
+PHONG_SOURCE = RUNTIME_DIR / "phong.c"
 
 class SceneError(RuntimeError):
     """A scene would not compile, crashed, timed out or produced no frame.
@@ -46,23 +50,31 @@ def _scene_error(summary: str, diagnostics: str = "") -> SceneError:
     return SceneError(f"{summary}: {headline}\n" + "\n".join(lines))
 
 
-def _executable(scene: Path) -> Path:
+def _executable(scene: Path, phong: bool = False) -> Path:
+    sources = [scene, ONEFRAME_SOURCE]
+    flags = ["-include", str(ONEFRAME_HEADER), "-I", str(scene.parent)]
+    # Headers beside the scene may be included by it: an edit to one must rebuild.
+    headers = [ONEFRAME_HEADER, FEEDBACK_TEXT_HEADER, *sorted(scene.parent.glob("*.h"))]
+    if phong:  # the per-fragment reference: phong.h installs its GLSL program
+        sources.append(PHONG_SOURCE)
+        flags += ["-include", str(PHONG_HEADER), "-DGL_GLEXT_PROTOTYPES"]
+        headers.append(PHONG_HEADER)
     try:
-        return build.compile_program(
-            [scene, ONEFRAME_SOURCE], ["-include", str(ONEFRAME_HEADER), "-I", str(scene.parent)],
-            name=scene.stem, headers=[ONEFRAME_HEADER, FEEDBACK_TEXT_HEADER])
+        return build.compile_program(sources, flags, name=scene.stem + ("-phong" if phong else ""),
+                                     headers=headers)
     except build.BuildError as error:
         raise _scene_error(f"{scene} does not compile", str(error).partition("\n")[2]) from None
 
 
-def _run_scene(scene: Path, keys: str, clicks: int, timeout: float, **outputs: str) -> None:
+def _run_scene(scene: Path, keys: str, clicks: int, timeout: float, phong: bool = False,
+               **outputs: str) -> None:
     """Runs the scene once; ``outputs`` are LEGACYGL_OUT / LEGACYGL_FEEDBACK."""
     scene = Path(scene).resolve()
     if not scene.is_file():
         raise SceneError(f"{scene}: no such scene file")
     if clicks < 0:
         raise SceneError(f"{scene}: clicks must be 0 or more, not {clicks}")
-    executable = _executable(scene)
+    executable = _executable(scene, phong)
     env = xdisplay.display_env()
     env.update(LEGACYGL_KEYS=keys, LEGACYGL_CLICKS=str(clicks), **outputs)
     try:
@@ -79,11 +91,15 @@ def _run_scene(scene: Path, keys: str, clicks: int, timeout: float, **outputs: s
         raise _scene_error(f"{scene} {how}", result.stderr)
 
 
-def render_reference(scene: Path, keys: str = "", clicks: int = 0, timeout: float = 60) -> np.ndarray:
-    """The scene's frame as Mesa draws it, uint8 (H, W, 3), top row first."""
+def render_reference(scene: Path, keys: str = "", clicks: int = 0, timeout: float = 60,
+                     phong: bool = False) -> np.ndarray:
+    """The scene's frame as Mesa draws it, uint8 (H, W, 3), top row first.
+
+    ``phong``: the per-fragment reference instead, the same GL equation evaluated per
+    fragment by a GLSL program (phong.h and phong.c define it exactly)."""
     with tempfile.TemporaryDirectory(prefix="legacygl-") as folder:
         frame = Path(folder) / "frame.ppm"
-        _run_scene(scene, keys, clicks, timeout, LEGACYGL_OUT=str(frame))
+        _run_scene(scene, keys, clicks, timeout, phong, LEGACYGL_OUT=str(frame))
         return images.read_ppm(frame)
 
 
@@ -111,6 +127,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--clicks", type=int, default=0, help="left clicks after the keys")
     parser.add_argument("--feedback", type=Path, help="write the GL_3D_COLOR feedback tokens here (text)")
     parser.add_argument("--timeout", type=float, default=60, help="seconds per run (default 60)")
+    parser.add_argument("--phong", action="store_true",
+                        help="render the per-fragment (Phong) reference instead of fixed-function lighting")
 
 
 def run(args) -> int:
@@ -119,7 +137,8 @@ def run(args) -> int:
         return 2
     try:
         if args.output is not None:
-            images.write_png(args.output, render_reference(args.scene, args.keys, args.clicks, args.timeout))
+            images.write_png(args.output, render_reference(args.scene, args.keys, args.clicks, args.timeout,
+                                                           phong=args.phong))
         if args.feedback is not None:
             args.feedback.write_text(feedback_text(args.scene, args.keys, args.clicks, args.timeout))
     except (SceneError, xdisplay.DisplayError, OSError) as error:

@@ -1,0 +1,323 @@
+"""Checks an imported frame against Mesa: does the interpreter draw what the program draws?
+
+``predict_feedback(frame)`` says what Mesa's GL_3D_COLOR feedback must contain for a
+``Frame``: one item per point, line segment and triangle, in drawing order, with
+window positions and the lit colours the lighting core computes. ``compare_feedback``
+pairs the prediction with Mesa's feedback of the same program and reports the count
+mismatches and the largest differences, naming the source line of the worst item.
+
+``check_description`` does the same for what the Blender side builds from:
+``describe(frame)``'s batches (eye-space triangles grouped by state, so drawing order
+is lost) are lit and projected, and matched to Mesa's triangles by position.
+
+How Mesa 22.3 reports primitives in feedback (measured with llvmpipe; the tests pin it):
+
+* every filled primitive arrives as triangles, split as ``scene.triangulate`` splits it,
+  starting at the same vertex;
+* a triangle is culled by the sign of its window-space area and ``glFrontFace``; one of
+  zero area is culled whenever GL_CULL_FACE is on, and otherwise lit as a front face;
+* with two-sided lighting a back-facing triangle reports the back colours;
+* with GL_SEPARATE_SPECULAR_COLOR the reported colour is the primary alone (the
+  secondary is added after texturing, which feedback precedes);
+* flat shading does not change the reported colours: each vertex keeps its own
+  (the provoking vertex is chosen by the rasterizer, after feedback);
+* points and lines are lit like any vertex when lighting is on, and report the front
+  colour; a line loop's and strip's segments are LINE or LINE_RESET tokens.
+
+Positions are compared in normalised device coordinates (window x, y scaled by the
+viewport's half size, z by 2), so that a tolerance means the same in any window:
+feedback holds float32 window coordinates, whose spacing near x = 320 is already
+3e-5 pixels.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..gl.enums import GL_CCW, GL_FRONT, GL_FRONT_AND_BACK, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS
+from ..lighting.equation import eye_positions, light_vertices, shade_primitive
+from ..scene.description import Batch, Frame, describe
+from ..scene.triangulate import triangulate
+from ..scene.window import window_coordinates
+from .feedback_text import Primitive as FeedbackItem
+
+LINE_KINDS = ("LINE", "LINE_RESET")
+
+
+@dataclass
+class PredictedItem:
+    """One feedback item as Mesa should report it."""
+    kind: str                    # POLYGON, LINE or POINT
+    window: np.ndarray           # (N, 3) window coordinates
+    colors: np.ndarray           # (N, 4) reported (clamped primary) colours
+    source: tuple | None         # where its glBegin was called
+    clipped: bool = False        # some vertex lies outside the view volume
+
+
+@dataclass
+class FeedbackCheck:
+    """The outcome of comparing a prediction with Mesa's feedback."""
+    predicted_counts: dict[str, int]
+    mesa_counts: dict[str, int]
+    compared: int                             # items paired and compared
+    max_position_error: float                 # NDC units
+    max_color_error: float
+    worst_position_source: tuple | None
+    worst_color_source: tuple | None
+    first_mismatch: str | None = None         # the first item whose kind or size differs
+    clipped_sources: list = field(default_factory=list)
+
+    @property
+    def counts_match(self) -> bool:
+        return self.predicted_counts == self.mesa_counts and self.first_mismatch is None
+
+    def passes(self, position_tolerance: float = 1e-5, color_tolerance: float = 1e-5) -> bool:
+        return (self.counts_match and not self.clipped_sources
+                and self.max_position_error <= position_tolerance
+                and self.max_color_error <= color_tolerance)
+
+    def summary(self) -> str:
+        parts = [f"items predicted {self.predicted_counts}, Mesa {self.mesa_counts}",
+                 f"compared {self.compared}",
+                 f"max position error {self.max_position_error:.3g} (NDC) at {_where(self.worst_position_source)}",
+                 f"max colour error {self.max_color_error:.3g} at {_where(self.worst_color_source)}"]
+        if self.first_mismatch:
+            parts.append(f"first mismatch: {self.first_mismatch}")
+        if self.clipped_sources:
+            parts.append("geometry outside the view volume at "
+                         + ", ".join(_where(source) for source in self.clipped_sources[:5]))
+        return "; ".join(parts)
+
+
+def _where(source: tuple | None) -> str:
+    if not source:
+        return "an unknown line"
+    return ":".join(str(part) for part in source if part is not None)
+
+
+def _outside_view_volume(eye: np.ndarray, projection: np.ndarray) -> np.ndarray:
+    clip = eye @ np.asarray(projection, dtype=np.float64).T
+    w = clip[:, 3:4]
+    return np.any(np.abs(clip[:, :3]) > w, axis=1) | (w[:, 0] <= 0)
+
+
+def _signed_area(corners: np.ndarray) -> float:
+    x, y = corners[:, 0], corners[:, 1]
+    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+
+
+def _visible_face(corners: np.ndarray, front_face: int, cull_face: int | None) -> str | None:
+    """'front' or 'back': the face a triangle shows (and is lit as); None when culled."""
+    area = _signed_area(corners)
+    if area == 0.0:
+        # No facing: Mesa culls it whenever culling is on, and lights it as a front face.
+        return None if cull_face is not None else "front"
+    face = "front" if (area > 0) == (front_face == GL_CCW) else "back"
+    if cull_face == GL_FRONT_AND_BACK or (cull_face is not None and (cull_face == GL_FRONT) == (face == "front")):
+        return None
+    return face
+
+
+def _line_segments(mode: int, count: int) -> list[tuple[int, int]]:
+    if mode == GL_LINES:
+        return [(i, i + 1) for i in range(0, count - 1, 2)]
+    if mode == GL_LINE_STRIP:
+        return [(i, i + 1) for i in range(count - 1)]
+    if mode == GL_LINE_LOOP:
+        segments = [(i, i + 1) for i in range(count - 1)]
+        return segments + [(count - 1, 0)] if count >= 2 else segments
+    return []
+
+
+def predict_feedback(frame: Frame, dtype=np.float64) -> list[PredictedItem]:
+    """What Mesa's feedback of this frame's display() must hold, in drawing order."""
+    items: list[PredictedItem] = []
+    for primitive in frame.primitives:
+        count = primitive.positions.shape[0]
+        if count == 0:
+            continue
+        eye = eye_positions(primitive.modelview, primitive.positions)
+        window = window_coordinates(eye, primitive.projection, frame.viewport)
+        outside = _outside_view_volume(eye, primitive.projection)
+        lit = shade_primitive(primitive, dtype)
+        front = np.asarray(lit.front, dtype=np.float64)
+        back = front if lit.back is None else np.asarray(lit.back, dtype=np.float64)
+        source = primitive.position
+
+        def item(kind: str, indices, colors: np.ndarray) -> PredictedItem:
+            indices = list(indices)
+            return PredictedItem(kind, window[indices], colors[indices], source,
+                                 clipped=bool(outside[indices].any()))
+
+        if primitive.mode == GL_POINTS:
+            items += [item("POINT", [i], front) for i in range(count)]
+            continue
+        segments = _line_segments(primitive.mode, count)
+        if segments:
+            items += [item("LINE", segment, front) for segment in segments]
+            continue
+        triangles, _ = triangulate(primitive.mode, count)
+        for triangle in triangles:
+            face = _visible_face(window[triangle], primitive.front_face, primitive.cull_face)
+            if face is not None:
+                items.append(item("POLYGON", triangle, front if face == "front" else back))
+    return items
+
+
+def _batch_colours(batch: Batch) -> tuple[np.ndarray, np.ndarray]:
+    """Front and back reported colours of a batch's vertices, each lit with its own setup."""
+    count = batch.eye_positions.shape[0]
+    front = np.zeros((count, 4))
+    back = np.zeros((count, 4))
+    groups: dict[int, list[int]] = {}
+    for index, setup in enumerate(batch.vertex_setups):
+        groups.setdefault(id(setup), []).append(index)
+    for rows in groups.values():
+        setup = batch.vertex_setups[rows[0]]
+        if not setup.lighting:
+            front[rows] = back[rows] = np.clip(batch.colors[rows], 0.0, 1.0)
+            continue
+        lit = light_vertices(setup, batch.eye_positions[rows], batch.eye_normals[rows], batch.colors[rows])
+        front[rows] = lit.front
+        back[rows] = lit.front if lit.back is None else lit.back
+    return front, back
+
+
+def predict_description_triangles(frame: Frame) -> list[PredictedItem]:
+    """Mesa's triangles as ``describe(frame)`` has them (batch by batch, not in drawing order)."""
+    description = describe(frame)
+    items = []
+    for batch in description.batches:
+        window = window_coordinates(batch.eye_positions, batch.projection, description.viewport)
+        outside = _outside_view_volume(batch.eye_positions, batch.projection)
+        front, back = _batch_colours(batch)
+        source = batch.sources[0] if batch.sources else None
+        for triangle in batch.triangles:
+            face = _visible_face(window[triangle], batch.front_face, batch.cull_face)
+            if face is None:
+                continue
+            colours = front if face == "front" else back
+            items.append(PredictedItem("POLYGON", window[triangle], colours[triangle], source,
+                                       clipped=bool(outside[triangle].any())))
+    return items
+
+
+def _match_by_position(predicted: np.ndarray, reported: np.ndarray, candidates: int = 4) -> np.ndarray:
+    """For (P, 9) and (R, 9) triangle corner coordinates, the reported index matched to
+    each predicted triangle (-1: none), nearest first, each reported triangle used once."""
+    if len(predicted) == 0 or len(reported) == 0:
+        return np.full(len(predicted), -1)
+    nearest = np.empty((len(predicted), min(candidates, len(reported))), dtype=np.int64)
+    distances = np.empty(nearest.shape)
+    for start in range(0, len(predicted), 512):  # chunks keep the distance matrix small
+        block = np.abs(predicted[start:start + 512, None, :] - reported[None, :, :]).max(axis=2)
+        order = np.argsort(block, axis=1)[:, :nearest.shape[1]]
+        nearest[start:start + 512] = order
+        distances[start:start + 512] = np.take_along_axis(block, order, axis=1)
+    matched = np.full(len(predicted), -1)
+    used = np.zeros(len(reported), dtype=bool)
+    for flat in np.argsort(distances, axis=None):
+        row, rank = divmod(int(flat), nearest.shape[1])
+        column = nearest[row, rank]
+        if matched[row] < 0 and not used[column]:
+            matched[row] = column
+            used[column] = True
+    return matched
+
+
+def check_description(frame: Frame, mesa: list[FeedbackItem]) -> FeedbackCheck:
+    """``describe(frame)``'s triangles against Mesa's, matched by window position."""
+    predicted = predict_description_triangles(frame)
+    reported = [item for item in mesa if item.kind == "POLYGON"]
+    scale = np.tile(_ndc_scale(frame.viewport), 3)
+    check = FeedbackCheck(predicted_counts=_counts(item.kind for item in predicted),
+                          mesa_counts=_counts(item.kind for item in reported),
+                          compared=0, max_position_error=0.0, max_color_error=0.0,
+                          worst_position_source=None, worst_color_source=None,
+                          clipped_sources=[item.source for item in predicted if item.clipped])
+    if any(len(item.vertices) != 3 for item in reported):
+        check.first_mismatch = "Mesa reports a polygon of more than 3 vertices (clipped geometry)"
+        return check
+    predicted_corners = np.array([item.window.reshape(9) for item in predicted]).reshape(-1, 9) * scale
+    reported_corners = np.array([item.vertices[:, :3].reshape(9) for item in reported]).reshape(-1, 9) * scale
+    matched = _match_by_position(predicted_corners, reported_corners)
+    for index, (expected, partner) in enumerate(zip(predicted, matched)):
+        if partner < 0:
+            if check.first_mismatch is None:
+                check.first_mismatch = f"a triangle from {_where(expected.source)} has no partner in Mesa's feedback"
+            continue
+        actual = reported[partner].vertices
+        position_error = float(np.max(np.abs(predicted_corners[index] - reported_corners[partner])))
+        color_error = float(np.max(np.abs(actual[:, 3:7] - expected.colors)))
+        if position_error >= check.max_position_error:
+            check.max_position_error, check.worst_position_source = position_error, expected.source
+        if color_error >= check.max_color_error:
+            check.max_color_error, check.worst_color_source = color_error, expected.source
+        check.compared += 1
+    return check
+
+
+def _counts(kinds) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for kind in kinds:
+        kind = "LINE" if kind in LINE_KINDS else kind
+        counts[kind] = counts.get(kind, 0) + 1
+    return counts
+
+
+def _ndc_scale(viewport: tuple[int, int, int, int]) -> np.ndarray:
+    _, _, width, height = viewport
+    return np.array([2.0 / width, 2.0 / height, 2.0])
+
+
+def compare_feedback(predicted: list[PredictedItem], mesa: list[FeedbackItem],
+                     viewport: tuple[int, int, int, int]) -> FeedbackCheck:
+    """Pairs predicted and reported items in order and measures their differences.
+
+    Items are paired while their kinds and vertex counts agree; the first disagreement
+    ends the pairing (everything after it would be misaligned) and is reported."""
+    reported = [item for item in mesa if item.kind in ("POLYGON", "POINT", *LINE_KINDS)]
+    scale = _ndc_scale(viewport)
+    check = FeedbackCheck(predicted_counts=_counts(item.kind for item in predicted),
+                          mesa_counts=_counts(item.kind for item in reported),
+                          compared=0, max_position_error=0.0, max_color_error=0.0,
+                          worst_position_source=None, worst_color_source=None,
+                          clipped_sources=[item.source for item in predicted if item.clipped])
+    for index, (expected, actual) in enumerate(zip(predicted, reported)):
+        actual_kind = "LINE" if actual.kind in LINE_KINDS else actual.kind
+        if actual_kind != expected.kind or len(actual.vertices) != len(expected.window):
+            check.first_mismatch = (f"item {index}: predicted {expected.kind} of {len(expected.window)} "
+                                    f"vertices from {_where(expected.source)}, Mesa reports "
+                                    f"{actual.kind} of {len(actual.vertices)}")
+            break
+        position_error = float(np.max(np.abs(actual.vertices[:, :3] - expected.window) * scale))
+        color_error = float(np.max(np.abs(actual.vertices[:, 3:7] - expected.colors)))
+        if not np.isfinite(position_error):
+            position_error = float("inf")
+        if position_error > check.max_position_error or check.worst_position_source is None:
+            check.max_position_error = max(position_error, check.max_position_error)
+            check.worst_position_source = expected.source
+        if color_error > check.max_color_error or check.worst_color_source is None:
+            check.max_color_error = max(color_error, check.max_color_error)
+            check.worst_color_source = expected.source
+        check.compared += 1
+    if check.first_mismatch is None and len(predicted) != len(reported):
+        extra = predicted[len(reported)] if len(predicted) > len(reported) else None
+        check.first_mismatch = (f"item {min(len(predicted), len(reported))}: "
+                                + (f"predicted {extra.kind} from {_where(extra.source)} is missing in Mesa's feedback"
+                                   if extra else "Mesa reports more items than predicted"))
+    return check
+
+
+def check_frame(frame: Frame, mesa: list[FeedbackItem]) -> FeedbackCheck:
+    """The imported ``frame`` against Mesa's feedback of the same program and events."""
+    return compare_feedback(predict_feedback(frame), mesa, frame.viewport)
+
+
+def check_script(scene, keys: str = "", clicks: int = 0) -> FeedbackCheck:
+    """Imports ``scene`` and checks its frame against Mesa running the same program."""
+    from ..script.importer import import_script  # the interpreter; imported late, as it is heavy
+    from .harness import reference_feedback
+    result = import_script(scene, keys=keys, clicks=clicks)
+    return check_frame(result.frame, reference_feedback(scene, keys, clicks))

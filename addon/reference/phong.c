@@ -1,0 +1,302 @@
+/* phong.c: the per-fragment lighting program behind phong.h (see there).
+ *
+ * Definition of Phong mode (the Blender side implements the same):
+ * - the vertex stage passes the eye-space position (not divided by w, as GL's
+ *   per-vertex equation uses it), the normal GL's per-vertex equation would
+ *   use (gl_NormalMatrix · n, then normalised under GL_NORMALIZE, scaled by
+ *   the rescale factor under GL_RESCALE_NORMAL, otherwise raw) and the vertex
+ *   colour (for colour material, and as the colour when lighting is off);
+ * - the fragment stage evaluates the GL 1.x equation with the interpolated
+ *   values, renormalising the normal only under GL_NORMALIZE; with two-sided
+ *   lighting a back-facing fragment takes the back material and the negated
+ *   normal; primary and secondary colours are clamped as GL clamps them and
+ *   added; the shade model is ignored.  Lighting off: the interpolated colour.
+ * The equation follows the lighting core (addon/lighting/equation.py): the
+ * specular term needs n·VP > 0; shininess 0 makes its factor 1; directional
+ * lights are not attenuated; the spot test is strict against the cutoff's
+ * cosine clamped at 0; a zero-length direction stays zero.
+ *
+ * Exit status 5: the program did not compile or link (the log is printed).
+ */
+#include "phong.h"
+
+#undef glutCreateWindow
+#undef glEnable
+#undef glDisable
+#undef glLightModeli
+#undef glLightModelf
+#undef glLightModeliv
+#undef glLightModelfv
+#undef glColorMaterial
+
+#include <GL/glut.h>
+#include <GL/glext.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static const char *VERTEX_SHADER =
+    "#version 120\n"
+    "uniform bool u_normalize;\n"
+    "uniform bool u_rescale_normal;\n"
+    "varying vec3 v_eye;\n"
+    "varying vec3 v_normal;\n"
+    "varying vec4 v_color;\n"
+    "void main() {\n"
+    "    vec4 eye = gl_ModelViewMatrix * gl_Vertex;\n"
+    "    vec3 n = gl_NormalMatrix * gl_Normal;\n"
+    "    if (u_normalize) {\n"
+    "        float len = length(n);\n"
+    "        n = len > 0.0 ? n / len : n;\n"
+    "    } else if (u_rescale_normal) {\n"
+    "        float len = length(gl_NormalMatrix[2]);\n"  /* the inverse's third row */
+    "        n = len > 0.0 ? n / len : n;\n"
+    "    }\n"
+    "    v_eye = eye.xyz;\n"
+    "    v_normal = n;\n"
+    "    v_color = gl_Color;\n"
+    "    gl_FrontColor = gl_Color;\n"
+    "    gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;\n"
+    "}\n";
+
+static const char *FRAGMENT_SHADER =
+    "#version 120\n"
+    "uniform bool u_lighting;\n"
+    "uniform bool u_light_on[8];\n"
+    "uniform bool u_normalize;\n"
+    "uniform bool u_local_viewer;\n"
+    "uniform bool u_two_side;\n"
+    "uniform bool u_separate_specular;\n"
+    "uniform bool u_color_material;\n"
+    "uniform bool u_color_material_front;\n"
+    "uniform bool u_color_material_back;\n"
+    "uniform int u_color_material_mode;\n"  /* 0 ambient, 1 diffuse, 2 specular, 3 emission, 4 both */
+    "varying vec3 v_eye;\n"
+    "varying vec3 v_normal;\n"
+    "varying vec4 v_color;\n"
+    "vec3 unit(vec3 v) { float len = length(v); return len > 0.0 ? v / len : v; }\n"
+    "void main() {\n"
+    "    if (!u_lighting) { gl_FragColor = v_color; return; }\n"
+    "    bool back = u_two_side && !gl_FrontFacing;\n"
+    "    vec3 n = u_normalize ? unit(v_normal) : v_normal;\n"
+    "    if (back) n = -n;\n"
+    "    vec4 ambient = back ? gl_BackMaterial.ambient : gl_FrontMaterial.ambient;\n"
+    "    vec4 diffuse = back ? gl_BackMaterial.diffuse : gl_FrontMaterial.diffuse;\n"
+    "    vec4 specular = back ? gl_BackMaterial.specular : gl_FrontMaterial.specular;\n"
+    "    vec4 emission = back ? gl_BackMaterial.emission : gl_FrontMaterial.emission;\n"
+    "    float shininess = back ? gl_BackMaterial.shininess : gl_FrontMaterial.shininess;\n"
+    "    if (u_color_material && (back ? u_color_material_back : u_color_material_front)) {\n"
+    "        if (u_color_material_mode == 0 || u_color_material_mode == 4) ambient = v_color;\n"
+    "        if (u_color_material_mode == 1 || u_color_material_mode == 4) diffuse = v_color;\n"
+    "        if (u_color_material_mode == 2) specular = v_color;\n"
+    "        if (u_color_material_mode == 3) emission = v_color;\n"
+    "    }\n"
+    "    vec3 primary = emission.rgb + gl_LightModel.ambient.rgb * ambient.rgb;\n"
+    "    vec3 secondary = vec3(0.0);\n"
+    "    for (int i = 0; i < 8; i++) {\n"
+    "        if (!u_light_on[i]) continue;\n"
+    "        vec4 position = gl_LightSource[i].position;\n"
+    "        vec3 to_light;\n"
+    "        float strength = 1.0;\n"
+    "        if (position.w == 0.0) {\n"
+    "            to_light = unit(position.xyz);\n"
+    "        } else {\n"
+    "            vec3 offset = position.xyz / position.w - v_eye;\n"
+    "            float d = length(offset);\n"
+    "            to_light = unit(offset);\n"
+    "            strength = 1.0 / (gl_LightSource[i].constantAttenuation\n"
+    "                              + gl_LightSource[i].linearAttenuation * d\n"
+    "                              + gl_LightSource[i].quadraticAttenuation * d * d);\n"
+    "        }\n"
+    "        if (gl_LightSource[i].spotCutoff != 180.0) {\n"
+    "            float spot = dot(-to_light, unit(gl_LightSource[i].spotDirection));\n"
+    "            strength *= spot > max(gl_LightSource[i].spotCosCutoff, 0.0)\n"
+    "                ? pow(max(spot, 0.0), gl_LightSource[i].spotExponent) : 0.0;\n"
+    "        }\n"
+    "        vec3 half_vector = u_local_viewer ? unit(to_light - unit(v_eye))\n"
+    "                                          : unit(to_light + vec3(0.0, 0.0, 1.0));\n"
+    "        float n_dot_l = dot(n, to_light);\n"
+    "        float n_dot_h = dot(n, half_vector);\n"
+    "        float specular_factor = 0.0;\n"
+    "        if (n_dot_l > 0.0)\n"
+    "            specular_factor = shininess == 0.0 ? 1.0 : pow(max(n_dot_h, 0.0), shininess);\n"
+    "        primary += strength * (gl_LightSource[i].ambient.rgb * ambient.rgb\n"
+    "                               + max(n_dot_l, 0.0) * gl_LightSource[i].diffuse.rgb * diffuse.rgb);\n"
+    "        secondary += strength * specular_factor * gl_LightSource[i].specular.rgb * specular.rgb;\n"
+    "    }\n"
+    "    vec3 color = u_separate_specular ? clamp(primary, 0.0, 1.0) + clamp(secondary, 0.0, 1.0)\n"
+    "                                     : primary + secondary;\n"
+    "    gl_FragColor = vec4(clamp(color, 0.0, 1.0), clamp(diffuse.a, 0.0, 1.0));\n"
+    "}\n";
+
+/* The fixed-function state the built-ins do not show, with GL's defaults. */
+static struct {
+    int lighting, light_on[8], normalize, rescale_normal;
+    int local_viewer, two_side, separate_specular;
+    int color_material;
+    GLenum color_material_face, color_material_mode;
+} state = {0, {0}, 0, 0, 0, 0, 0, 0, GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE};
+
+static GLuint program;
+
+static GLint location(const char *name)
+{
+    return glGetUniformLocation(program, name);
+}
+
+static void update_uniforms(void)
+{
+    if (!program)
+        return;  /* before the window exists there is no context; the state is kept */
+    char name[32];
+    glUniform1i(location("u_lighting"), state.lighting);
+    for (int i = 0; i < 8; i++) {
+        snprintf(name, sizeof name, "u_light_on[%d]", i);
+        glUniform1i(location(name), state.light_on[i]);
+    }
+    glUniform1i(location("u_normalize"), state.normalize);
+    glUniform1i(location("u_rescale_normal"), state.rescale_normal);
+    glUniform1i(location("u_local_viewer"), state.local_viewer);
+    glUniform1i(location("u_two_side"), state.two_side);
+    glUniform1i(location("u_separate_specular"), state.separate_specular);
+    glUniform1i(location("u_color_material"), state.color_material);
+    glUniform1i(location("u_color_material_front"), state.color_material_face != GL_BACK);
+    glUniform1i(location("u_color_material_back"), state.color_material_face != GL_FRONT);
+    int mode = 4;
+    switch (state.color_material_mode) {
+    case GL_AMBIENT: mode = 0; break;
+    case GL_DIFFUSE: mode = 1; break;
+    case GL_SPECULAR: mode = 2; break;
+    case GL_EMISSION: mode = 3; break;
+    default: mode = 4; break;
+    }
+    glUniform1i(location("u_color_material_mode"), mode);
+}
+
+static GLuint compile(GLenum kind, const char *source)
+{
+    GLuint shader = glCreateShader(kind);
+    glShaderSource(shader, 1, &source, NULL);
+    glCompileShader(shader);
+    GLint ok;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetShaderInfoLog(shader, sizeof log, NULL, log);
+        fprintf(stderr, "phong: the %s shader does not compile:\n%s\n",
+                kind == GL_VERTEX_SHADER ? "vertex" : "fragment", log);
+        _exit(5);
+    }
+    return shader;
+}
+
+static void install_program(void)
+{
+    program = glCreateProgram();
+    glAttachShader(program, compile(GL_VERTEX_SHADER, VERTEX_SHADER));
+    glAttachShader(program, compile(GL_FRAGMENT_SHADER, FRAGMENT_SHADER));
+    glLinkProgram(program);
+    GLint ok;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetProgramInfoLog(program, sizeof log, NULL, log);
+        fprintf(stderr, "phong: the program does not link:\n%s\n", log);
+        _exit(5);
+    }
+    glUseProgram(program);
+    update_uniforms();
+}
+
+int phong_glutCreateWindow(const char *title)
+{
+    int window = glutCreateWindow(title);
+    install_program();
+    return window;
+}
+
+/* Records a capability the program must know; 1 if it is one. */
+static int track_capability(GLenum cap, int on)
+{
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8)
+        state.light_on[cap - GL_LIGHT0] = on;
+    else if (cap == GL_LIGHTING)
+        state.lighting = on;
+    else if (cap == GL_NORMALIZE)
+        state.normalize = on;
+    else if (cap == GL_RESCALE_NORMAL)
+        state.rescale_normal = on;
+    else if (cap == GL_COLOR_MATERIAL)
+        state.color_material = on;
+    else
+        return 0;
+    return 1;
+}
+
+void phong_glEnable(GLenum cap)
+{
+    glEnable(cap);
+    if (track_capability(cap, 1))
+        update_uniforms();
+}
+
+void phong_glDisable(GLenum cap)
+{
+    glDisable(cap);
+    if (track_capability(cap, 0))
+        update_uniforms();
+}
+
+static void track_light_model(GLenum pname, double value)
+{
+    if (pname == GL_LIGHT_MODEL_LOCAL_VIEWER)
+        state.local_viewer = value != 0.0;
+    else if (pname == GL_LIGHT_MODEL_TWO_SIDE)
+        state.two_side = value != 0.0;
+    else if (pname == GL_LIGHT_MODEL_COLOR_CONTROL) {
+        if ((GLenum) value == GL_SEPARATE_SPECULAR_COLOR)
+            state.separate_specular = 1;
+        else if ((GLenum) value == GL_SINGLE_COLOR)
+            state.separate_specular = 0;  /* anything else is GL_INVALID_ENUM: no change */
+    } else
+        return;
+    update_uniforms();
+}
+
+void phong_glLightModeli(GLenum pname, GLint param)
+{
+    glLightModeli(pname, param);
+    track_light_model(pname, param);
+}
+
+void phong_glLightModelf(GLenum pname, GLfloat param)
+{
+    glLightModelf(pname, param);
+    track_light_model(pname, param);
+}
+
+void phong_glLightModeliv(GLenum pname, const GLint *params)
+{
+    glLightModeliv(pname, params);
+    if (pname != GL_LIGHT_MODEL_AMBIENT)
+        track_light_model(pname, params[0]);
+}
+
+void phong_glLightModelfv(GLenum pname, const GLfloat *params)
+{
+    glLightModelfv(pname, params);
+    if (pname != GL_LIGHT_MODEL_AMBIENT)
+        track_light_model(pname, params[0]);
+}
+
+void phong_glColorMaterial(GLenum face, GLenum mode)
+{
+    glColorMaterial(face, mode);
+    int valid_face = face == GL_FRONT || face == GL_BACK || face == GL_FRONT_AND_BACK;
+    int valid_mode = mode == GL_AMBIENT || mode == GL_DIFFUSE || mode == GL_SPECULAR
+                     || mode == GL_EMISSION || mode == GL_AMBIENT_AND_DIFFUSE;
+    if (valid_face && valid_mode) {
+        state.color_material_face = face;
+        state.color_material_mode = mode;
+        update_uniforms();
+    }
+}
