@@ -9,6 +9,8 @@ Python call per GL call.
 from __future__ import annotations
 
 import functools
+import math
+import struct
 from collections import OrderedDict
 
 import numpy as np
@@ -16,11 +18,16 @@ import numpy as np
 BEGIN, END, NORMAL, VERTEX = range(4)
 
 f32 = np.float32
+_FLOAT = struct.Struct("f")
 
 
 def fl(value) -> float:
-    """A value rounded to float32 (a C ``float``), as a Python float."""
-    return float(np.float32(value))
+    """A value rounded to float32 (a C ``float``), as a Python float; beyond float's
+    range it is ±inf, as the C conversion gives on IEEE machines."""
+    try:
+        return _FLOAT.unpack(_FLOAT.pack(value))[0]
+    except OverflowError:
+        return math.copysign(math.inf, value)
 
 
 class Drawing:
@@ -94,6 +101,16 @@ class DrawingBuilder:
         return Drawing(self.ops, from_arrays)
 
 
+def c_sin(angle: float) -> float:
+    """C's sin: NaN for an infinite angle (where Python's raises ValueError)."""
+    return math.sin(angle) if math.isfinite(angle) else math.nan
+
+
+def c_cos(angle: float) -> float:
+    """C's cos: NaN for an infinite angle."""
+    return math.cos(angle) if math.isfinite(angle) else math.nan
+
+
 # Built drawings kept for reuse, least recently used dropped first, bounded by the
 # calls they hold so that a script sweeping through many large shapes cannot fill memory.
 CACHE_CALL_BUDGET = 2_000_000
@@ -110,7 +127,10 @@ def cached_drawing(build):
         if drawing is not None:
             cache.move_to_end(parameters)
             return drawing
-        drawing = build(*parameters)
+        # float32 overflow (to inf) and 0/0 (to NaN) are what the C libraries compute for
+        # huge and degenerate sizes: results, not faults, so numpy is not to warn of them
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            drawing = build(*parameters)
         size = len(drawing.ops)
         if size <= CACHE_CALL_BUDGET:
             cache[parameters] = drawing

@@ -21,7 +21,7 @@ import math
 from dataclasses import dataclass
 
 from ...gl.enums import GL_LINE_STRIP, GL_POINTS, GL_QUAD_STRIP, GL_TRIANGLE_FAN
-from .drawing import Drawing, DrawingBuilder, cached_drawing, fl
+from .drawing import Drawing, DrawingBuilder, c_cos, c_sin, cached_drawing, fl
 from .limits import check_size, subdivisions
 
 GLU_SMOOTH, GLU_FLAT, GLU_NONE = 100000, 100001, 100002
@@ -163,8 +163,8 @@ def _partial_disk(key: tuple, inner: float, outer: float, slices: int, loops: in
     sines, cosines = [], []
     for i in range(slices + 1):
         angle = fl(angle_offset + ((PI * sweep) / 180.0) * i / slices)
-        sines.append(fl(math.sin(angle)))
-        cosines.append(fl(math.cos(angle)))
+        sines.append(fl(c_sin(angle)))
+        cosines.append(fl(c_cos(angle)))
     if full:
         sines[slices], cosines[slices] = sines[0], cosines[0]
     if normals in (GLU_FLAT, GLU_SMOOTH):

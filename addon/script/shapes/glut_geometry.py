@@ -125,10 +125,11 @@ def cone(base: float, height: float, slices: int, stacks: int) -> tuple[np.ndarr
     base, height = f32(base), f32(height)
     z_step = height / f32(stacks)
     r_step = base / f32(stacks)
-    # height * height is float; the square root and the division are double.
-    length = math.sqrt(float(height * height + base * base))
-    cos_n = f32(float(height) / length)
-    sin_n = f32(float(base) / length)
+    # height * height is float; the square root and the division are double (in C: a
+    # cone of base and height 0 divides 0 by 0, so its side normals are NaN).
+    length = np.float64(math.sqrt(float(height * height + base * base)))
+    cos_n = f32(np.float64(height) / length)
+    sin_n = f32(np.float64(base) / length)
     rings = [(base, f32(0.0), None, -1.0)]
     z, r = f32(0.0), base
     for _ in range(stacks + 1):

@@ -189,7 +189,9 @@ def _normal_scale(gl, name: str, scale: float, wire: bool) -> float:
 
 def _draw(gl, name: str, size, wire: bool) -> None:
     piece = PIECES[name]
-    scale = fl(size) if piece.size_divisor == 1.0 else fl(f32(size) / f32(piece.size_divisor))
+    # (the float division, computed in double and rounded: the same float, and no numpy
+    # warning where a huge size is already inf)
+    scale = fl(size) if piece.size_divisor == 1.0 else fl(fl(size) / fl(piece.size_divisor))
     _drawing(name, scale, _normal_scale(gl, name, scale, wire), wire).replay(gl)
 
 

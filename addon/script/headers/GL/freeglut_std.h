@@ -1,0 +1,305 @@
+/* <GL/freeglut_std.h> for scripts: the GLUT API as freeglut 3.x declares it (values
+ * as freeglut's header).  Fonts are opaque handles: text does not take part in
+ * lighting and is ignored with a warning; each font is a distinct string. */
+#ifndef __FREEGLUT_STD_H__
+#define __FREEGLUT_STD_H__
+
+#include <GL/gl.h>
+#include <GL/glu.h>
+
+#define FREEGLUT_LIB_PRAGMAS            1
+#define FREEGLUT                        1
+#define GLUT_API_VERSION                4
+#define GLUT_XLIB_IMPLEMENTATION        13
+#define FREEGLUT_VERSION_2_0            1
+#define GLUT_KEY_F1                     0x0001
+#define GLUT_KEY_F2                     0x0002
+#define GLUT_KEY_F3                     0x0003
+#define GLUT_KEY_F4                     0x0004
+#define GLUT_KEY_F5                     0x0005
+#define GLUT_KEY_F6                     0x0006
+#define GLUT_KEY_F7                     0x0007
+#define GLUT_KEY_F8                     0x0008
+#define GLUT_KEY_F9                     0x0009
+#define GLUT_KEY_F10                    0x000A
+#define GLUT_KEY_F11                    0x000B
+#define GLUT_KEY_F12                    0x000C
+#define GLUT_KEY_LEFT                   0x0064
+#define GLUT_KEY_UP                     0x0065
+#define GLUT_KEY_RIGHT                  0x0066
+#define GLUT_KEY_DOWN                   0x0067
+#define GLUT_KEY_PAGE_UP                0x0068
+#define GLUT_KEY_PAGE_DOWN              0x0069
+#define GLUT_KEY_HOME                   0x006A
+#define GLUT_KEY_END                    0x006B
+#define GLUT_KEY_INSERT                 0x006C
+#define GLUT_LEFT_BUTTON                0x0000
+#define GLUT_MIDDLE_BUTTON              0x0001
+#define GLUT_RIGHT_BUTTON               0x0002
+#define GLUT_DOWN                       0x0000
+#define GLUT_UP                         0x0001
+#define GLUT_LEFT                       0x0000
+#define GLUT_ENTERED                    0x0001
+#define GLUT_RGB                        0x0000
+#define GLUT_RGBA                       0x0000
+#define GLUT_INDEX                      0x0001
+#define GLUT_SINGLE                     0x0000
+#define GLUT_DOUBLE                     0x0002
+#define GLUT_ACCUM                      0x0004
+#define GLUT_ALPHA                      0x0008
+#define GLUT_DEPTH                      0x0010
+#define GLUT_STENCIL                    0x0020
+#define GLUT_MULTISAMPLE                0x0080
+#define GLUT_STEREO                     0x0100
+#define GLUT_LUMINANCE                  0x0200
+#define GLUT_MENU_NOT_IN_USE            0x0000
+#define GLUT_MENU_IN_USE                0x0001
+#define GLUT_NOT_VISIBLE                0x0000
+#define GLUT_VISIBLE                    0x0001
+#define GLUT_HIDDEN                     0x0000
+#define GLUT_FULLY_RETAINED             0x0001
+#define GLUT_PARTIALLY_RETAINED         0x0002
+#define GLUT_FULLY_COVERED              0x0003
+#define GLUT_WINDOW_X                   0x0064
+#define GLUT_WINDOW_Y                   0x0065
+#define GLUT_WINDOW_WIDTH               0x0066
+#define GLUT_WINDOW_HEIGHT              0x0067
+#define GLUT_WINDOW_BUFFER_SIZE         0x0068
+#define GLUT_WINDOW_STENCIL_SIZE        0x0069
+#define GLUT_WINDOW_DEPTH_SIZE          0x006A
+#define GLUT_WINDOW_RED_SIZE            0x006B
+#define GLUT_WINDOW_GREEN_SIZE          0x006C
+#define GLUT_WINDOW_BLUE_SIZE           0x006D
+#define GLUT_WINDOW_ALPHA_SIZE          0x006E
+#define GLUT_WINDOW_ACCUM_RED_SIZE      0x006F
+#define GLUT_WINDOW_ACCUM_GREEN_SIZE    0x0070
+#define GLUT_WINDOW_ACCUM_BLUE_SIZE     0x0071
+#define GLUT_WINDOW_ACCUM_ALPHA_SIZE    0x0072
+#define GLUT_WINDOW_DOUBLEBUFFER        0x0073
+#define GLUT_WINDOW_RGBA                0x0074
+#define GLUT_WINDOW_PARENT              0x0075
+#define GLUT_WINDOW_NUM_CHILDREN        0x0076
+#define GLUT_WINDOW_COLORMAP_SIZE       0x0077
+#define GLUT_WINDOW_NUM_SAMPLES         0x0078
+#define GLUT_WINDOW_STEREO              0x0079
+#define GLUT_WINDOW_CURSOR              0x007A
+#define GLUT_SCREEN_WIDTH               0x00C8
+#define GLUT_SCREEN_HEIGHT              0x00C9
+#define GLUT_SCREEN_WIDTH_MM            0x00CA
+#define GLUT_SCREEN_HEIGHT_MM           0x00CB
+#define GLUT_MENU_NUM_ITEMS             0x012C
+#define GLUT_DISPLAY_MODE_POSSIBLE      0x0190
+#define GLUT_INIT_WINDOW_X              0x01F4
+#define GLUT_INIT_WINDOW_Y              0x01F5
+#define GLUT_INIT_WINDOW_WIDTH          0x01F6
+#define GLUT_INIT_WINDOW_HEIGHT         0x01F7
+#define GLUT_INIT_DISPLAY_MODE          0x01F8
+#define GLUT_ELAPSED_TIME               0x02BC
+#define GLUT_WINDOW_FORMAT_ID           0x007B
+#define GLUT_HAS_KEYBOARD               0x0258
+#define GLUT_HAS_MOUSE                  0x0259
+#define GLUT_HAS_SPACEBALL              0x025A
+#define GLUT_HAS_DIAL_AND_BUTTON_BOX    0x025B
+#define GLUT_HAS_TABLET                 0x025C
+#define GLUT_NUM_MOUSE_BUTTONS          0x025D
+#define GLUT_NUM_SPACEBALL_BUTTONS      0x025E
+#define GLUT_NUM_BUTTON_BOX_BUTTONS     0x025F
+#define GLUT_NUM_DIALS                  0x0260
+#define GLUT_NUM_TABLET_BUTTONS         0x0261
+#define GLUT_DEVICE_IGNORE_KEY_REPEAT   0x0262
+#define GLUT_DEVICE_KEY_REPEAT          0x0263
+#define GLUT_HAS_JOYSTICK               0x0264
+#define GLUT_OWNS_JOYSTICK              0x0265
+#define GLUT_JOYSTICK_BUTTONS           0x0266
+#define GLUT_JOYSTICK_AXES              0x0267
+#define GLUT_JOYSTICK_POLL_RATE         0x0268
+#define GLUT_OVERLAY_POSSIBLE           0x0320
+#define GLUT_LAYER_IN_USE               0x0321
+#define GLUT_HAS_OVERLAY                0x0322
+#define GLUT_TRANSPARENT_INDEX          0x0323
+#define GLUT_NORMAL_DAMAGED             0x0324
+#define GLUT_OVERLAY_DAMAGED            0x0325
+#define GLUT_VIDEO_RESIZE_POSSIBLE      0x0384
+#define GLUT_VIDEO_RESIZE_IN_USE        0x0385
+#define GLUT_VIDEO_RESIZE_X_DELTA       0x0386
+#define GLUT_VIDEO_RESIZE_Y_DELTA       0x0387
+#define GLUT_VIDEO_RESIZE_WIDTH_DELTA   0x0388
+#define GLUT_VIDEO_RESIZE_HEIGHT_DELTA  0x0389
+#define GLUT_VIDEO_RESIZE_X             0x038A
+#define GLUT_VIDEO_RESIZE_Y             0x038B
+#define GLUT_VIDEO_RESIZE_WIDTH         0x038C
+#define GLUT_VIDEO_RESIZE_HEIGHT        0x038D
+#define GLUT_NORMAL                     0x0000
+#define GLUT_OVERLAY                    0x0001
+#define GLUT_ACTIVE_SHIFT               0x0001
+#define GLUT_ACTIVE_CTRL                0x0002
+#define GLUT_ACTIVE_ALT                 0x0004
+#define GLUT_CURSOR_RIGHT_ARROW         0x0000
+#define GLUT_CURSOR_LEFT_ARROW          0x0001
+#define GLUT_CURSOR_INFO                0x0002
+#define GLUT_CURSOR_DESTROY             0x0003
+#define GLUT_CURSOR_HELP                0x0004
+#define GLUT_CURSOR_CYCLE               0x0005
+#define GLUT_CURSOR_SPRAY               0x0006
+#define GLUT_CURSOR_WAIT                0x0007
+#define GLUT_CURSOR_TEXT                0x0008
+#define GLUT_CURSOR_CROSSHAIR           0x0009
+#define GLUT_CURSOR_UP_DOWN             0x000A
+#define GLUT_CURSOR_LEFT_RIGHT          0x000B
+#define GLUT_CURSOR_TOP_SIDE            0x000C
+#define GLUT_CURSOR_BOTTOM_SIDE         0x000D
+#define GLUT_CURSOR_LEFT_SIDE           0x000E
+#define GLUT_CURSOR_RIGHT_SIDE          0x000F
+#define GLUT_CURSOR_TOP_LEFT_CORNER     0x0010
+#define GLUT_CURSOR_TOP_RIGHT_CORNER    0x0011
+#define GLUT_CURSOR_BOTTOM_RIGHT_CORNER 0x0012
+#define GLUT_CURSOR_BOTTOM_LEFT_CORNER  0x0013
+#define GLUT_CURSOR_INHERIT             0x0064
+#define GLUT_CURSOR_NONE                0x0065
+#define GLUT_CURSOR_FULL_CROSSHAIR      0x0066
+#define GLUT_RED                        0x0000
+#define GLUT_GREEN                      0x0001
+#define GLUT_BLUE                       0x0002
+#define GLUT_KEY_REPEAT_OFF             0x0000
+#define GLUT_KEY_REPEAT_ON              0x0001
+#define GLUT_KEY_REPEAT_DEFAULT         0x0002
+#define GLUT_JOYSTICK_BUTTON_A          0x0001
+#define GLUT_JOYSTICK_BUTTON_B          0x0002
+#define GLUT_JOYSTICK_BUTTON_C          0x0004
+#define GLUT_JOYSTICK_BUTTON_D          0x0008
+#define GLUT_GAME_MODE_ACTIVE           0x0000
+#define GLUT_GAME_MODE_POSSIBLE         0x0001
+#define GLUT_GAME_MODE_WIDTH            0x0002
+#define GLUT_GAME_MODE_HEIGHT           0x0003
+#define GLUT_GAME_MODE_PIXEL_DEPTH      0x0004
+#define GLUT_GAME_MODE_REFRESH_RATE     0x0005
+#define GLUT_GAME_MODE_DISPLAY_CHANGED  0x0006
+
+#define GLUT_STROKE_ROMAN ((void *) "GLUT_STROKE_ROMAN")
+#define GLUT_STROKE_MONO_ROMAN ((void *) "GLUT_STROKE_MONO_ROMAN")
+#define GLUT_BITMAP_9_BY_15 ((void *) "GLUT_BITMAP_9_BY_15")
+#define GLUT_BITMAP_8_BY_13 ((void *) "GLUT_BITMAP_8_BY_13")
+#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *) "GLUT_BITMAP_TIMES_ROMAN_10")
+#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *) "GLUT_BITMAP_TIMES_ROMAN_24")
+#define GLUT_BITMAP_HELVETICA_10 ((void *) "GLUT_BITMAP_HELVETICA_10")
+#define GLUT_BITMAP_HELVETICA_12 ((void *) "GLUT_BITMAP_HELVETICA_12")
+#define GLUT_BITMAP_HELVETICA_18 ((void *) "GLUT_BITMAP_HELVETICA_18")
+
+void glutInit(int* pargc, char** argv);
+void glutInitWindowPosition(int x, int y);
+void glutInitWindowSize(int width, int height);
+void glutInitDisplayMode(unsigned int displayMode);
+void glutInitDisplayString(const char* displayMode);
+void glutMainLoop(void);
+int glutCreateWindow(const char* title);
+int glutCreateSubWindow(int window, int x, int y, int width, int height);
+void glutDestroyWindow(int window);
+void glutSetWindow(int window);
+int glutGetWindow(void);
+void glutSetWindowTitle(const char* title);
+void glutSetIconTitle(const char* title);
+void glutReshapeWindow(int width, int height);
+void glutPositionWindow(int x, int y);
+void glutShowWindow(void);
+void glutHideWindow(void);
+void glutIconifyWindow(void);
+void glutPushWindow(void);
+void glutPopWindow(void);
+void glutFullScreen(void);
+void glutPostWindowRedisplay(int window);
+void glutPostRedisplay(void);
+void glutSwapBuffers(void);
+void glutWarpPointer(int x, int y);
+void glutSetCursor(int cursor);
+void glutEstablishOverlay(void);
+void glutRemoveOverlay(void);
+void glutUseLayer(GLenum layer);
+void glutPostOverlayRedisplay(void);
+void glutPostWindowOverlayRedisplay(int window);
+void glutShowOverlay(void);
+void glutHideOverlay(void);
+int glutCreateMenu(void (* callback)( int menu ));
+void glutDestroyMenu(int menu);
+int glutGetMenu(void);
+void glutSetMenu(int menu);
+void glutAddMenuEntry(const char* label, int value);
+void glutAddSubMenu(const char* label, int subMenu);
+void glutChangeToMenuEntry(int item, const char* label, int value);
+void glutChangeToSubMenu(int item, const char* label, int value);
+void glutRemoveMenuItem(int item);
+void glutAttachMenu(int button);
+void glutDetachMenu(int button);
+void glutTimerFunc(unsigned int time, void (* callback)( int ), int value);
+void glutIdleFunc(void (* callback)( void ));
+void glutKeyboardFunc(void (* callback)( unsigned char, int, int ));
+void glutSpecialFunc(void (* callback)( int, int, int ));
+void glutReshapeFunc(void (* callback)( int, int ));
+void glutVisibilityFunc(void (* callback)( int ));
+void glutDisplayFunc(void (* callback)( void ));
+void glutMouseFunc(void (* callback)( int, int, int, int ));
+void glutMotionFunc(void (* callback)( int, int ));
+void glutPassiveMotionFunc(void (* callback)( int, int ));
+void glutEntryFunc(void (* callback)( int ));
+void glutKeyboardUpFunc(void (* callback)( unsigned char, int, int ));
+void glutSpecialUpFunc(void (* callback)( int, int, int ));
+void glutJoystickFunc(void (* callback)( unsigned int, int, int, int ), int pollInterval);
+void glutMenuStateFunc(void (* callback)( int ));
+void glutMenuStatusFunc(void (* callback)( int, int, int ));
+void glutOverlayDisplayFunc(void (* callback)( void ));
+void glutWindowStatusFunc(void (* callback)( int ));
+void glutSpaceballMotionFunc(void (* callback)( int, int, int ));
+void glutSpaceballRotateFunc(void (* callback)( int, int, int ));
+void glutSpaceballButtonFunc(void (* callback)( int, int ));
+void glutButtonBoxFunc(void (* callback)( int, int ));
+void glutDialsFunc(void (* callback)( int, int ));
+void glutTabletMotionFunc(void (* callback)( int, int ));
+void glutTabletButtonFunc(void (* callback)( int, int, int, int ));
+int glutGet(GLenum query);
+int glutDeviceGet(GLenum query);
+int glutGetModifiers(void);
+int glutLayerGet(GLenum query);
+void glutBitmapCharacter(void* font, int character);
+int glutBitmapWidth(void* font, int character);
+void glutStrokeCharacter(void* font, int character);
+int glutStrokeWidth(void* font, int character);
+GLfloat glutStrokeWidthf(void* font, int character);
+int glutBitmapLength(void* font, const unsigned char* string);
+int glutStrokeLength(void* font, const unsigned char* string);
+GLfloat glutStrokeLengthf(void* font, const unsigned char *string);
+void glutWireCube(double size);
+void glutSolidCube(double size);
+void glutWireSphere(double radius, GLint slices, GLint stacks);
+void glutSolidSphere(double radius, GLint slices, GLint stacks);
+void glutWireCone(double base, double height, GLint slices, GLint stacks);
+void glutSolidCone(double base, double height, GLint slices, GLint stacks);
+void glutWireTorus(double innerRadius, double outerRadius, GLint sides, GLint rings);
+void glutSolidTorus(double innerRadius, double outerRadius, GLint sides, GLint rings);
+void glutWireDodecahedron(void);
+void glutSolidDodecahedron(void);
+void glutWireOctahedron(void);
+void glutSolidOctahedron(void);
+void glutWireTetrahedron(void);
+void glutSolidTetrahedron(void);
+void glutWireIcosahedron(void);
+void glutSolidIcosahedron(void);
+void glutWireTeapot(double size);
+void glutSolidTeapot(double size);
+void glutGameModeString(const char* string);
+int glutEnterGameMode(void);
+void glutLeaveGameMode(void);
+int glutGameModeGet(GLenum query);
+int glutVideoResizeGet(GLenum query);
+void glutSetupVideoResizing(void);
+void glutStopVideoResizing(void);
+void glutVideoResize(int x, int y, int width, int height);
+void glutVideoPan(int x, int y, int width, int height);
+void glutSetColor(int color, GLfloat red, GLfloat green, GLfloat blue);
+GLfloat glutGetColor(int color, int component);
+void glutCopyColormap(int window);
+void glutIgnoreKeyRepeat(int ignore);
+void glutSetKeyRepeat(int repeatMode);
+void glutForceJoystickFunc(void);
+int glutExtensionSupported(const char* extension);
+void glutReportErrors(void);
+
+#endif /* __FREEGLUT_STD_H__ */

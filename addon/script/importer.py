@@ -1,0 +1,85 @@
+"""Importing a GLUT-era C scene script: the frame (or frames) one run of it draws.
+
+``import_script(path, keys, clicks, all_frames, limits)`` compiles the script with
+the interpreter (``program``), runs ``main`` with the libc, GL, GLU and GLUT
+libraries, and returns what glutMainLoop's one-frame event loop drew (see
+``glut_library`` for the event order, which is the Mesa reference runtime's).
+
+Everything that goes wrong is a ``ScriptError`` naming the file, line and column:
+the script's own faults, the calls outside the imported subset, an exit before
+the frame, a bad ``keys`` request. GL errors the script causes (an invalid enum,
+glEnd without glBegin...) are not: GL ignores such calls and so does the import,
+recording each in ``ImportResult.gl_errors`` and as a warning in ``log``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..gl.state import GLErrorRecord
+from ..scene.description import Frame
+from .gl_library import GLLibrary
+from .glu_library import GLULibrary
+from .glut_library import GLUTLibrary, parse_keys
+from .interface import LogEntry, ScriptContext, ScriptError, SourcePosition
+
+
+@dataclass
+class ImportResult:
+    path: Path
+    frames: list[Frame]             # one, or with all_frames one per event (and after reshape)
+    log: list[LogEntry] = field(default_factory=list)           # printf output and warnings
+    gl_errors: list[GLErrorRecord] = field(default_factory=list)  # GL errors, with positions
+
+    @property
+    def frame(self) -> Frame:
+        return self.frames[-1]
+
+    def warnings(self) -> list[LogEntry]:
+        return [entry for entry in self.log if entry.kind == "warning"]
+
+    def printed_lines(self) -> list[str]:
+        """What the script printed (printf, puts...), one entry per output line."""
+        return [entry.text for entry in self.log if entry.kind == "print"]
+
+
+def _libraries(context: ScriptContext, gl: GLLibrary, glut: GLUTLibrary) -> dict:
+    from .libc import LIBC
+    libraries = dict(LIBC)
+    libraries.update(gl.functions)
+    libraries.update(GLULibrary(gl).functions)
+    libraries.update(glut.functions)
+    libc_exit = libraries.get("exit")
+    if libc_exit is not None:
+        def exit_noting_where(*args):
+            glut.exit_position = context.position  # callbacks restore the position as they unwind
+            return libc_exit(*args)
+        libraries["exit"] = exit_noting_where
+    return libraries
+
+
+def import_script(path, keys: str = "", clicks: int = 0, all_frames: bool = False,
+                  limits=None) -> ImportResult:
+    """Runs the script's one frame (after ``keys`` and ``clicks``) and returns it."""
+    from .program import Limits, compile_script
+    path = Path(path)
+    where = SourcePosition(str(path), 1, 1)
+    try:
+        events = parse_keys(keys)
+    except ScriptError as error:
+        raise ScriptError(error.message, where) from None
+    if not isinstance(clicks, int) or clicks < 0:
+        raise ScriptError(f"clicks must be a count of 0 or more, not {clicks!r}", where)
+    limits = limits or Limits()
+    context = ScriptContext()
+    gl = GLLibrary(context, list_memory_bytes=limits.memory_bytes)
+    glut = GLUTLibrary(gl, events, clicks, all_frames)
+    libraries = _libraries(context, gl, glut)
+    program = compile_script(path, limits=limits, library_names=frozenset(libraries))
+    status = program.run(libraries, context)
+    if not glut.finished:
+        if glut.in_main_loop:  # a callback returned through the loop without a frame
+            raise ScriptError("the program's frame was not drawn", where)
+        raise ScriptError(f"the program ended (status {status}) before glutMainLoop drew its frame",
+                          glut.exit_position or where)
+    return ImportResult(path=path, frames=glut.frames, log=context.log, gl_errors=list(gl.state.errors))

@@ -1,0 +1,3 @@
+// expect: script 2:1 #error this script refuses
+#error this script refuses
+int main(void) { return 0; }

@@ -1,0 +1,3 @@
+// expect: script 2:1 absolute path
+#include "/etc/passwd"
+int main(void) { return 0; }

@@ -1,0 +1,3 @@
+// expect: script 2:1 leaves the script's folder
+#include "sub/../../secret.h"
+int main(void) { return 0; }

@@ -1,0 +1,3 @@
+// expect: script 2:1 absolute path
+#include </etc/hostname>
+int main(void) { return 0; }
