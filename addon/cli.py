@@ -11,6 +11,7 @@ COMMANDS = {
     "test": ("legacy_gl.addon.commands.test", "run the test suite (extra arguments go to pytest)"),
     "reference": ("legacy_gl.addon.reference.harness", "render a scene's C file with Mesa (llvmpipe)"),
     "compare": ("legacy_gl.addon.reference.compare", "per-pixel error between two PNG images, in 8-bit levels"),
+    "render": ("legacy_gl.addon.commands.render", "import a scene's C file into Blender and render it headless"),
 }
 
 

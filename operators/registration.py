@@ -1,9 +1,12 @@
 """Registers everything Blender-facing, in dependency order."""
 from __future__ import annotations
 
-from . import properties
+from .. import nodes
+from . import import_operator, panels, properties
 
-MODULES = (properties,)
+# properties first (the rest refers to them); the node groups' handler keeps per-vertex
+# colours and changed keys current when lights, camera or GL properties are edited.
+MODULES = (properties, import_operator, panels, nodes)
 
 
 def register() -> None:

@@ -1,0 +1,74 @@
+"""``./legacygl render SCENE.c -o OUT.png``: import a script into background Blender and render it.
+
+The venv's bpy module is Blender: the script is interpreted, built into an empty
+scene, rendered once (Cycles on the CPU or EEVEE) and written as an 8-bit PNG;
+``--blend`` also saves the .blend. Exit status 0 on success, 2 on a script error
+(its message names file, line and column), 1 on any other failure.
+"""
+from __future__ import annotations
+
+import re
+import sys
+import time
+from pathlib import Path
+
+SHADINGS = ("auto", "flat", "gouraud", "phong")
+ENGINES = ("cycles", "eevee")
+
+
+def _size(text: str) -> tuple[int, int]:
+    match = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
+    if not match or int(match[1]) < 1 or int(match[2]) < 1:
+        raise ValueError(text)
+    return int(match[1]), int(match[2])
+
+
+_size.__name__ = "size (WxH)"  # argparse names the type in its error message
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("scene", type=Path, help="the GLUT C program to import")
+    parser.add_argument("-o", "--output", type=Path, required=True, help="the PNG to write")
+    parser.add_argument("--keys", default="", help="keys to replay first, e.g. ts or <F1>")
+    parser.add_argument("--clicks", type=int, default=0, help="left clicks to replay (default 0)")
+    parser.add_argument("--shading", choices=SHADINGS, default="auto",
+                        help="auto follows the script's glShadeModel (default)")
+    parser.add_argument("--engine", choices=ENGINES, default="cycles", help="default: cycles")
+    parser.add_argument("--size", type=_size, default=None,
+                        help="output size WxH (default: the script's window)")
+    parser.add_argument("--blend", type=Path, default=None, help="also save the scene as this .blend")
+
+
+def run(args) -> int:
+    from ..script.interface import ScriptError
+
+    if args.clicks < 0:
+        print(f"legacygl render: --clicks must be 0 or more, not {args.clicks}", file=sys.stderr)
+        return 1
+    if not args.scene.is_file():
+        print(f"legacygl render: {args.scene}: no such file", file=sys.stderr)
+        return 1
+    started = time.perf_counter()
+    try:
+        import bpy
+
+        from ...operators import pipeline
+        pipeline.empty_file()
+        scene = bpy.context.scene
+        pipeline.import_into(scene, args.scene, args.keys, args.clicks, args.shading.upper(),
+                             render_size=args.size)
+        imported = time.perf_counter()
+        seconds = pipeline.render_png(scene, args.engine, args.output)
+        if args.blend is not None:
+            args.blend.parent.mkdir(parents=True, exist_ok=True)
+            bpy.ops.wm.save_as_mainfile(filepath=str(args.blend.resolve()), check_existing=False)
+    except ScriptError as error:
+        print(f"legacygl render: {error}", file=sys.stderr)
+        return 2
+    except Exception as error:  # the message is the report; a traceback would bury it
+        print(f"legacygl render: {args.scene}: {type(error).__name__}: {error}", file=sys.stderr)
+        return 1
+    width, height = scene.render.resolution_x, scene.render.resolution_y
+    print(f"{args.output} ({width}x{height}, {args.engine}, shading {args.shading}): "
+          f"import {imported - started:.2f} s, render {seconds:.2f} s")
+    return 0

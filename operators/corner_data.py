@@ -1,0 +1,163 @@
+"""Per-corner data of one batch, as GL would rasterise it (no bpy here).
+
+Every triangle owns its three corners, so each corner carries its vertex's
+exact values; under flat shading all three carry the provoking vertex's. Faces
+GL culls (GL_CULL_FACE, facing from the window-space signed area and
+glFrontFace) are left out, since the camera is GL's. ``lit`` / ``lit_back`` are
+the numpy core's colours (primary + secondary, unclamped sum: GL adds them per
+fragment and the framebuffer clamps).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..addon.gl.enums import GL_BACK, GL_CW, GL_FRONT, GL_FRONT_AND_BACK
+from ..addon.lighting.equation import light_vertices
+from ..addon.scene.description import Batch, SceneDescription
+from ..addon.scene.window import window_coordinates
+from .camera import renderable_projection
+
+
+# Mesa's rasteriser (llvmpipe) snaps window coordinates to 1/256 of a pixel before it
+# decides coverage; snapping the mesh's projected vertices the same way makes Blender's
+# ray hits agree with GL's coverage even where a pixel centre lies almost on an edge.
+SUBPIXEL_STEPS = 256
+
+
+@dataclass
+class CornerData:
+    positions: np.ndarray      # (3T, 3) world positions of the corners (their own vertex)
+    lit_positions: np.ndarray  # (3T, 3) where the lighting is evaluated (provoking vertex when flat)
+    normals: np.ndarray        # (3T, 3) world normals as GL's equation uses them
+    colors: np.ndarray         # (3T, 4) current colours
+    lit: np.ndarray            # (3T, 4) lit front colour
+    lit_back: np.ndarray | None  # (3T, 4) lit back colour, with two-sided lighting
+    triangle_count: int
+    # (3T,) 1 / the eye-space w of each corner's vertex, where some w is not 1 (glVertex4):
+    # GL weighs its interpolation by 1 / clip w, which is the camera's weight times 1 / w.
+    inverse_w: np.ndarray | None = None
+
+
+def front_facing(batch: Batch, description: SceneDescription) -> np.ndarray:
+    """(T,) whether GL sees each triangle's front: window-space signed area and glFrontFace."""
+    window = window_coordinates(batch.eye_positions, batch.projection, description.viewport)
+    a, b, c = (window[batch.triangles[:, k], :2] for k in range(3))
+    area = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
+    counter_clockwise = area > 0
+    return ~counter_clockwise if batch.front_face == GL_CW else counter_clockwise
+
+
+def snapped_window(batch: Batch, viewport, steps: int = SUBPIXEL_STEPS) -> tuple[np.ndarray, np.ndarray]:
+    """(V, 3) window coordinates of the vertices, x and y snapped to GL's subpixel grid, and
+    (V,) whether each is in front of the eye (only those have window coordinates)."""
+    eye = np.asarray(batch.eye_positions, dtype=np.float64)
+    clip = eye @ np.asarray(batch.projection, dtype=np.float64).T
+    visible = clip[:, 3] > 0
+    window = np.zeros((len(eye), 3))
+    x, y, width, height = viewport
+    ndc = clip[visible, :3] / clip[visible, 3:4]
+    window[visible, 0] = np.round(((ndc[:, 0] + 1.0) * width / 2.0 + x) * steps) / steps
+    window[visible, 1] = np.round(((ndc[:, 1] + 1.0) * height / 2.0 + y) * steps) / steps
+    window[visible, 2] = (ndc[:, 2] + 1.0) / 2.0
+    return window, visible
+
+
+def unproject(window: np.ndarray, projection: np.ndarray, viewport) -> np.ndarray:
+    """(N, 3) window coordinates → (N, 3) eye coordinates under ``projection``."""
+    x, y, width, height = viewport
+    ndc = np.stack([(window[:, 0] - x) * 2.0 / width - 1.0, (window[:, 1] - y) * 2.0 / height - 1.0,
+                    window[:, 2] * 2.0 - 1.0, np.ones(len(window))], axis=1)
+    eye = ndc @ np.linalg.inv(projection).T
+    return eye[:, :3] / eye[:, 3:4]
+
+
+def corner_eye_positions(batch: Batch, corners: np.ndarray, description: SceneDescription,
+                         corner_depths: np.ndarray | None = None) -> np.ndarray:
+    """(C, 3) eye positions of the mesh's corners: where the camera sees each corner at the
+    window position GL gave its vertex (snapped to GL's subpixel grid, a move of under 1/256
+    pixel), at GL's window depth or at ``corner_depths`` (drawing order without the depth test).
+    Through the camera's projection, so a batch drawn under another projection (an overlay)
+    lands where GL put it. Vertices on or behind the eye plane keep their eye position."""
+    window, visible = snapped_window(batch, description.viewport)
+    window, visible = window[corners], visible[corners]
+    if corner_depths is not None:
+        window[:, 2] = corner_depths
+    eye = np.asarray(batch.eye_positions, dtype=np.float64)[corners]
+    result = eye[:, :3] / eye[:, 3:4]
+    if visible.any():
+        result[visible] = unproject(window[visible], renderable_projection(description.projection),
+                                    description.viewport)
+    return result
+
+
+def kept_triangles(batch: Batch, description: SceneDescription) -> np.ndarray:
+    """(T,) bool: the triangles GL does not cull."""
+    count = len(batch.triangles)
+    if batch.cull_face is None:
+        return np.ones(count, dtype=bool)
+    if batch.cull_face == GL_FRONT_AND_BACK:
+        return np.zeros(count, dtype=bool)
+    front = front_facing(batch, description)
+    if batch.cull_face == GL_BACK:
+        return front
+    if batch.cull_face == GL_FRONT:
+        return ~front
+    raise ValueError(f"unknown cull face mode {batch.cull_face:#x}")
+
+
+def lit_vertex_colors(batch: Batch) -> tuple[np.ndarray, np.ndarray | None]:
+    """(V, 4) front and (V, 4) back colours (back only where some setup lights two-sided)."""
+    count = batch.eye_positions.shape[0]
+    front = np.zeros((count, 4))
+    back = None
+    groups: dict[int, list[int]] = {}
+    setups = {}
+    for index, setup in enumerate(batch.vertex_setups):
+        groups.setdefault(id(setup), []).append(index)
+        setups[id(setup)] = setup
+    for key, indices in groups.items():
+        setup, rows = setups[key], np.asarray(indices)
+        if not setup.lighting:
+            front[rows] = np.clip(batch.colors[rows], 0.0, 1.0)
+            continue
+        lit = light_vertices(setup, batch.eye_positions[rows], batch.eye_normals[rows], batch.colors[rows])
+        front[rows] = lit.front
+        if lit.front_secondary is not None:
+            front[rows, :3] += lit.front_secondary
+        if lit.back is not None:
+            if back is None:
+                back = front.copy()
+            back[rows] = lit.back
+            if lit.back_secondary is not None:
+                back[rows, :3] += lit.back_secondary
+    if back is not None:
+        # Vertices lit one-sided (or unlit) show the same colour from both sides.
+        two_sided = np.zeros(count, dtype=bool)
+        for key, indices in groups.items():
+            two_sided[indices] = setups[key].lighting and setups[key].model.two_side
+        back[~two_sided] = front[~two_sided]
+    return front, back
+
+
+def corner_data(batch: Batch, description: SceneDescription, flat: bool,
+                triangle_depths: np.ndarray | None = None) -> CornerData:
+    """``triangle_depths``: (T,) window depths replacing GL's (see draw_order)."""
+    kept = kept_triangles(batch, description) if len(batch.triangles) else np.zeros(0, dtype=bool)
+    triangles, provoking = batch.triangles[kept], batch.provoking[kept]
+    corners = triangles.reshape(-1)
+    corner_depths = None if triangle_depths is None else np.repeat(np.asarray(triangle_depths)[kept], 3)
+    # What each corner's lighting comes from: its own vertex, or the provoking one.
+    source = np.repeat(provoking, 3) if flat else corners
+    world = description.world_positions(batch)
+    eye = corner_eye_positions(batch, corners, description, corner_depths)
+    mesh_world = np.c_[eye, np.ones(len(eye))] @ description.eye_to_world.T
+    normals = description.world_normals(batch)
+    front, back = lit_vertex_colors(batch)
+    w = np.asarray(batch.eye_positions, dtype=np.float64)[corners, 3]
+    inverse_w = None if np.all(w == 1.0) else 1.0 / w
+    return CornerData(positions=mesh_world[:, :3], lit_positions=world[source], normals=normals[source],
+                      colors=batch.colors[source], lit=front[source],
+                      lit_back=None if back is None else back[source], triangle_count=len(triangles),
+                      inverse_w=inverse_w)

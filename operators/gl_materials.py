@@ -1,0 +1,127 @@
+"""One Blender material per GL lighting setup, its ``legacy_gl`` properties filled.
+
+The node tree comes from the node-group generator (``nodes.materials.install_shading``)
+when it is available; otherwise from :func:`install_baked_shading`, which shows the
+numpy core's lit colours baked into the ``gl_lit`` / ``gl_lit_back`` corner
+attributes (GL-exact for the camera and lights as imported).
+"""
+from __future__ import annotations
+
+from ..addon.gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_CW, GL_DIFFUSE,
+                              GL_EMISSION, GL_FRONT, GL_FRONT_AND_BACK, GL_SPECULAR)
+from ..addon.gl.state import LightingSetup, Material
+
+_FACE_NAMES = {GL_FRONT: "FRONT", GL_BACK: "BACK", GL_FRONT_AND_BACK: "FRONT_AND_BACK"}
+_MODE_NAMES = {GL_AMBIENT: "AMBIENT", GL_DIFFUSE: "DIFFUSE", GL_SPECULAR: "SPECULAR",
+               GL_EMISSION: "EMISSION", GL_AMBIENT_AND_DIFFUSE: "AMBIENT_AND_DIFFUSE"}
+SHADING_MODES = ("FLAT", "GOURAUD", "PHONG")
+INVERSE_W = "gl_inverse_w"  # corner attribute: 1 / eye w, where a vertex had w != 1
+OVER_W = "_over_w"          # suffix of a colour attribute premultiplied by it
+
+
+def _fill_face(face, material: Material) -> None:
+    face.ambient, face.diffuse = material.ambient, material.diffuse
+    face.specular, face.emission = material.specular, material.emission
+    face.shininess = material.shininess
+
+
+def fill_properties(material, setup: LightingSetup, flat: bool, light_objects: dict[int, object]) -> None:
+    """``light_objects``: GL light index → its empty, for the setup's enabled lights."""
+    gl = material.legacy_gl
+    gl.is_gl = True
+    gl.lighting = setup.lighting
+    _fill_face(gl.front, setup.front)
+    _fill_face(gl.back, setup.back)
+    gl.model_ambient = setup.model.ambient
+    gl.local_viewer = setup.model.local_viewer
+    gl.two_side = setup.model.two_side
+    gl.separate_specular = setup.model.separate_specular
+    if setup.color_material is None:
+        gl.color_material_face = "NONE"
+    else:
+        face, mode = setup.color_material
+        gl.color_material_face = _FACE_NAMES[face]
+        gl.color_material_mode = _MODE_NAMES[mode]
+    gl.normalize = setup.normalize
+    gl.rescale_normal = setup.rescale_normal
+    gl.shade_model = "FLAT" if flat else "SMOOTH"
+    gl.lights.clear()
+    for index, _light in setup.enabled_lights:
+        gl.lights.add().light = light_objects[index]
+
+
+def _colour_attribute(tree, name: str, rational: bool):
+    """The socket giving a baked colour attribute, interpolated as GL does: with vertices of
+    w != 1 as (colour / w) interpolated over (1 / w) interpolated."""
+    attribute = tree.nodes.new("ShaderNodeAttribute")
+    attribute.attribute_type = "GEOMETRY"
+    attribute.attribute_name = name + OVER_W if rational else name
+    if not rational:
+        return attribute.outputs["Color"]
+    weight = tree.nodes.new("ShaderNodeAttribute")
+    weight.attribute_type = "GEOMETRY"
+    weight.attribute_name = INVERSE_W
+    divide = tree.nodes.new("ShaderNodeVectorMath")
+    divide.operation = "DIVIDE"
+    tree.links.new(attribute.outputs["Color"], divide.inputs[0])
+    tree.links.new(weight.outputs["Fac"], divide.inputs[1])
+    return divide.outputs["Vector"]
+
+
+def install_baked_shading(material, two_sided: bool, front_face: int, rational: bool = False) -> None:
+    """Emission (strength 1) of the baked ``gl_lit`` colour; with two-sided lighting the
+    back colour ``gl_lit_back`` where GL sees the back (Blender's backfacing, inverted for GL_CW).
+    ``rational``: the mesh has vertices of w != 1 (see ``_colour_attribute``)."""
+    tree = material.node_tree
+    tree.nodes.clear()
+    output = tree.nodes.new("ShaderNodeOutputMaterial")
+    emission = tree.nodes.new("ShaderNodeEmission")
+    emission.inputs["Strength"].default_value = 1.0
+    front = _colour_attribute(tree, "gl_lit", rational)
+    tree.links.new(emission.outputs["Emission"], output.inputs["Surface"])
+    if not two_sided:
+        tree.links.new(front, emission.inputs["Color"])
+        return
+    back = _colour_attribute(tree, "gl_lit_back", rational)
+    geometry = tree.nodes.new("ShaderNodeNewGeometry")
+    mix = tree.nodes.new("ShaderNodeMix")
+    mix.data_type = "RGBA"
+    mix.clamp_factor = True
+    tree.links.new(geometry.outputs["Backfacing"], mix.inputs["Factor"])
+    # Blender's front is GL's front for GL_CCW (the mesh keeps GL's winding).
+    first, second = (back, front) if front_face == GL_CW else (front, back)
+    tree.links.new(first, mix.inputs["A"])
+    tree.links.new(second, mix.inputs["B"])
+    tree.links.new(mix.outputs["Result"], emission.inputs["Color"])
+
+
+def node_shading_available() -> bool:
+    try:
+        from ..nodes import materials  # noqa: F401 - engineer B1's node groups
+    except ImportError:
+        return False
+    return hasattr(materials, "install_shading")
+
+
+def build_material(name: str, setup: LightingSetup, mode: str, front_face: int,
+                   light_objects: dict[int, object], two_sided: bool, rational: bool = False):
+    """A material with its GL properties and the baked shading (``mode``: FLAT, GOURAUD or
+    PHONG; ``two_sided``: the mesh has back colours, some vertex lit two-sided). Replace the
+    shading with :func:`install_node_shading` once the material's objects are in the scene."""
+    import bpy
+
+    if mode not in SHADING_MODES:
+        raise ValueError(f"unknown shading mode {mode!r}")
+    material = bpy.data.materials.new(name)
+    if material.node_tree is None:
+        material.use_nodes = True
+    fill_properties(material, setup, mode == "FLAT", light_objects)
+    material["gl_front_face"] = "CW" if front_face == GL_CW else "CCW"
+    install_baked_shading(material, two_sided, front_face, rational)
+    return material
+
+
+def install_node_shading(material, mode: str) -> None:
+    """The generated node groups (engineer B1's ``nodes.materials``) for ``material``."""
+    from ..nodes.materials import install_shading
+    install_shading(material, mode)

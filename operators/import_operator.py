@@ -1,0 +1,56 @@
+"""File > Import > Legacy GL script (.c): the import as a Blender operator."""
+from __future__ import annotations
+
+import bpy
+from bpy.props import EnumProperty, IntProperty, StringProperty
+from bpy_extras.io_utils import ImportHelper
+
+from ..addon.script.interface import ScriptError
+
+_SHADING_ITEMS = [("AUTO", "Auto", "Follow the script's glShadeModel"),
+                  ("FLAT", "Flat", "One colour per face, from GL's provoking vertex"),
+                  ("GOURAUD", "Gouraud", "Lit per vertex, interpolated: GL-exact"),
+                  ("PHONG", "Phong", "Lit per pixel")]
+
+
+class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
+    """Import a GLUT-era C scene script (interpreted, never compiled or run) lit as GL 1.x did"""
+    bl_idname = "import_scene.legacy_gl"
+    bl_label = "Import Legacy GL Script"
+    bl_options = {"REGISTER", "UNDO", "PRESET"}
+
+    filename_ext = ".c"
+    filter_glob: StringProperty(default="*.c", options={"HIDDEN"})
+    keys: StringProperty(name="Keys", default="",
+                         description="Keys replayed before the frame, e.g. ts or <F1>")
+    clicks: IntProperty(name="Left clicks", default=0, min=0, max=10000,
+                        description="Left mouse clicks replayed before the frame")
+    shading: EnumProperty(name="Shading", items=_SHADING_ITEMS, default="AUTO")
+
+    def execute(self, context):
+        from . import pipeline
+        try:
+            built = pipeline.import_into(context.scene, self.filepath, self.keys, self.clicks, self.shading)
+        except ScriptError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        except Exception as error:  # the file is unchanged (see scene_builder); say why
+            self.report({"ERROR"}, f"{self.filepath}: {type(error).__name__}: {error}")
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"Imported {len(built.objects)} objects, {len(built.lights)} GL lights "
+                              f"into collection {built.collection.name!r}")
+        return {"FINISHED"}
+
+
+def _menu_entry(self, context):
+    self.layout.operator(IMPORT_SCENE_OT_legacy_gl.bl_idname, text="Legacy GL script (.c)")
+
+
+def register() -> None:
+    bpy.utils.register_class(IMPORT_SCENE_OT_legacy_gl)
+    bpy.types.TOPBAR_MT_file_import.append(_menu_entry)
+
+
+def unregister() -> None:
+    bpy.types.TOPBAR_MT_file_import.remove(_menu_entry)
+    bpy.utils.unregister_class(IMPORT_SCENE_OT_legacy_gl)

@@ -1,0 +1,92 @@
+"""Points and lines as Blender can render them: thin quads covering GL's fragments.
+
+A renderer samples surfaces, so each one-pixel-wide GL line becomes a quad one
+pixel across its minor axis (x-major lines: ±0.5 pixel in y), which covers the
+pixel centres GL's diamond-exit rule picks; a size-1 point becomes a one-pixel
+square around it. The quads are built in window coordinates and taken back to
+world space at each end's depth, so the depth test against the surfaces holds.
+Colours are lit (or not) as GL does for points and lines; flat shading gives a
+segment its second vertex's colour (GL's provoking vertex for lines).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..addon.gl.enums import GL_FLAT, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS
+from ..addon.gl.state import Primitive
+from ..addon.lighting.equation import eye_positions, shade_primitive
+from ..addon.scene.description import SceneDescription
+from .camera import renderable_projection
+from .corner_data import unproject
+
+
+def segments(mode: int, count: int) -> np.ndarray:
+    """(S, 2) vertex index pairs GL draws for a line primitive."""
+    if mode == GL_LINES:
+        return np.arange(count - count % 2).reshape(-1, 2)
+    if mode in (GL_LINE_STRIP, GL_LINE_LOOP) and count >= 2:
+        pairs = np.stack([np.arange(count - 1), np.arange(1, count)], axis=1)
+        if mode == GL_LINE_LOOP:
+            pairs = np.vstack([pairs, [[count - 1, 0]]])
+        return pairs
+    return np.zeros((0, 2), dtype=int)
+
+
+def _to_window(eye: np.ndarray, projection: np.ndarray, viewport) -> np.ndarray:
+    """(N, 4) eye → (N, 3) window coordinates (depth in [0, 1])."""
+    clip = eye @ projection.T
+    x, y, width, height = viewport
+    ndc = clip[:, :3] / clip[:, 3:4]
+    return np.stack([(ndc[:, 0] + 1) * width / 2 + x, (ndc[:, 1] + 1) * height / 2 + y,
+                     (ndc[:, 2] + 1) / 2], axis=1)
+
+
+def _quad_triangles(corners: np.ndarray) -> np.ndarray:
+    """(Q, 4, k) quad corners in order around → (2Q·3, k) triangle corners."""
+    return corners[:, [0, 1, 2, 0, 2, 3]].reshape(-1, corners.shape[2])
+
+
+def line_and_point_corners(primitive: Primitive, description: SceneDescription, depth: float | None = None
+                           ) -> tuple[np.ndarray, np.ndarray] | None:
+    """World positions (C, 3) and colours (C, 4) of the triangles standing for a point or
+    line primitive; None when it draws nothing. ``depth``: a window depth replacing GL's
+    (drawing order without the depth test, see draw_order)."""
+    count = primitive.positions.shape[0]
+    projection = np.asarray(primitive.projection, dtype=np.float64)
+    eye = eye_positions(primitive.modelview, primitive.positions)
+    if (eye @ projection.T)[:, 3].min(initial=1.0) <= 0:
+        return None  # crosses the eye plane: GL would clip it; not modelled
+    lit = shade_primitive(primitive)
+    colours = lit.front.copy()
+    if lit.front_secondary is not None:
+        colours[:, :3] += lit.front_secondary
+    window = _to_window(eye, projection, description.viewport)
+    if primitive.mode == GL_POINTS:
+        offsets = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])
+        quads = np.repeat(window[:, None, :], 4, axis=1)
+        quads[:, :, :2] += offsets
+        quad_colours = np.repeat(colours[:, None, :], 4, axis=1)
+    else:
+        pairs = segments(primitive.mode, count)
+        if len(pairs) == 0:
+            return None
+        start, end = window[pairs[:, 0]], window[pairs[:, 1]]
+        x_major = np.abs(end[:, 0] - start[:, 0]) >= np.abs(end[:, 1] - start[:, 1])
+        across = np.where(x_major[:, None], [[0.0, 0.5]], [[0.5, 0.0]])
+        quads = np.stack([start, end, end, start], axis=1)
+        quads[:, 0, :2] -= across
+        quads[:, 1, :2] -= across
+        quads[:, 2, :2] += across
+        quads[:, 3, :2] += across
+        if primitive.shade_model == GL_FLAT:
+            ends = np.stack([pairs[:, 1]] * 4, axis=1)
+        else:
+            ends = np.stack([pairs[:, 0], pairs[:, 1], pairs[:, 1], pairs[:, 0]], axis=1)
+        quad_colours = colours[ends]
+    flat_window = quads.reshape(-1, 3)
+    if depth is not None:
+        flat_window[:, 2] = depth
+    # Back through the camera's projection: an overlay drawn under another one lands where GL put it.
+    eye_corners = unproject(flat_window, renderable_projection(description.projection), description.viewport)
+    world = (np.c_[eye_corners, np.ones(len(eye_corners))] @ description.eye_to_world.T)[:, :3]
+    return (_quad_triangles(world.reshape(-1, 4, 3)), _quad_triangles(quad_colours))

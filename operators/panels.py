@@ -1,0 +1,83 @@
+"""Properties-editor panels showing the GL parameters of the active material and GL light."""
+from __future__ import annotations
+
+import bpy
+
+
+def _face(layout, face, title: str) -> None:
+    box = layout.box()
+    box.label(text=title)
+    for name in ("ambient", "diffuse", "specular", "emission"):
+        box.prop(face, name)
+    box.prop(face, "shininess")
+
+
+class MATERIAL_PT_legacy_gl(bpy.types.Panel):
+    bl_label = "Legacy GL"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "material"
+
+    @classmethod
+    def poll(cls, context):
+        material = context.material
+        return material is not None and material.legacy_gl.is_gl
+
+    def draw(self, context):
+        gl = context.material.legacy_gl
+        layout = self.layout
+        layout.prop(gl, "lighting")
+        layout.prop(gl, "shade_model")
+        column = layout.column(heading="Light model")
+        column.prop(gl, "model_ambient")
+        column.prop(gl, "local_viewer")
+        column.prop(gl, "two_side")
+        column.prop(gl, "separate_specular")
+        row = layout.row()
+        row.prop(gl, "color_material_face")
+        row.prop(gl, "color_material_mode")
+        row = layout.row()
+        row.prop(gl, "normalize")
+        row.prop(gl, "rescale_normal")
+        _face(layout, gl.front, "Front material")
+        _face(layout, gl.back, "Back material")
+        box = layout.box()
+        box.label(text="Lights")
+        for reference in gl.lights:
+            box.prop(reference, "light", text="")
+        if gl.group_key:
+            layout.label(text=f"Node group key: {gl.group_key}")
+
+
+class OBJECT_PT_legacy_gl_light(bpy.types.Panel):
+    bl_label = "Legacy GL light"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "object"
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.object
+        return obj is not None and obj.legacy_gl_light.is_light
+
+    def draw(self, context):
+        light = context.object.legacy_gl_light
+        layout = self.layout
+        layout.label(text=f"GL_LIGHT{light.index}")
+        layout.prop(light, "enabled")
+        for name in ("ambient", "diffuse", "specular", "positional", "spot_direction", "spot_exponent",
+                     "spot_cutoff", "constant_attenuation", "linear_attenuation", "quadratic_attenuation"):
+            layout.prop(light, name)
+
+
+CLASSES = (MATERIAL_PT_legacy_gl, OBJECT_PT_legacy_gl_light)
+
+
+def register() -> None:
+    for cls in CLASSES:
+        bpy.utils.register_class(cls)
+
+
+def unregister() -> None:
+    for cls in reversed(CLASSES):
+        bpy.utils.unregister_class(cls)

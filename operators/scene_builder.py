@@ -1,0 +1,246 @@
+"""Builds one imported frame into a Blender scene, in a collection of its own.
+
+The datablocks that exist before the build are noted; if anything fails, every
+datablock created since is removed and the scene's camera and world are put back,
+so a failed import leaves the file as it was. Nothing that existed before is
+modified except the scene's camera, world, render and colour settings.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..addon.gl.enums import GL_FLAT
+from ..addon.scene.description import Batch, SceneDescription
+from . import camera as camera_module
+from . import gl_lights, gl_materials, render_settings
+from .corner_data import CornerData, corner_data
+from .draw_order import DepthPlan, plan_depths
+from .line_geometry import line_and_point_corners
+
+SHADING_OPTIONS = ("AUTO", "FLAT", "GOURAUD", "PHONG")
+
+
+@dataclass
+class BuiltScene:
+    collection: object
+    camera: object
+    world: object
+    objects: list = field(default_factory=list)
+    materials: list = field(default_factory=list)
+    lights: list = field(default_factory=list)
+    pixel_aspect: tuple[float, float] = (1.0, 1.0)
+    window_size: tuple[int, int] = (0, 0)
+
+
+# The ID collections an import (or the node groups it installs) may add to.
+_DATA_COLLECTIONS = ("objects", "meshes", "materials", "cameras", "worlds", "collections",
+                     "node_groups", "images", "texts", "lights", "actions")
+
+
+class _Snapshot:
+    """The datablocks that existed before the build, so that anything new can be removed."""
+
+    def __init__(self, scene):
+        import bpy
+        self.scene = scene
+        self.before = {name: {id_block.as_pointer() for id_block in getattr(bpy.data, name)}
+                       for name in _DATA_COLLECTIONS}
+        self.camera, self.world = scene.camera, scene.world
+
+    def restore(self) -> None:
+        import bpy
+        self.scene.camera, self.scene.world = self.camera, self.world
+        for name in _DATA_COLLECTIONS:
+            data = getattr(bpy.data, name)
+            new = [id_block for id_block in data if id_block.as_pointer() not in self.before[name]]
+            if new:
+                bpy.data.batch_remove(new)
+
+
+def batch_mode(batch: Batch, shading: str) -> str:
+    """The per-material mode: ``auto`` follows glShadeModel."""
+    if shading == "AUTO":
+        return "FLAT" if batch.shade_model == GL_FLAT else "GOURAUD"
+    return shading
+
+
+def _source_label(batch: Batch, script_name: str) -> str:
+    for source in batch.sources:
+        if source and len(source) > 1 and source[1] is not None:
+            return f"{script_name}:{source[1]}"
+    return script_name
+
+
+def _write_mesh(mesh, corners: CornerData) -> None:
+    count = corners.triangle_count
+    mesh.vertices.add(3 * count)
+    mesh.vertices.foreach_set("co", corners.positions.astype(np.float32).ravel())
+    mesh.loops.add(3 * count)
+    mesh.loops.foreach_set("vertex_index", np.arange(3 * count, dtype=np.int32))
+    mesh.polygons.add(count)
+    mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * count, 3, dtype=np.int32))
+    mesh.update(calc_edges=True)
+    vectors = {"gl_normal": corners.normals, "gl_position": corners.lit_positions}
+    for name, values in vectors.items():
+        mesh.attributes.new(name, "FLOAT_VECTOR", "CORNER").data.foreach_set(
+            "vector", values.astype(np.float32).ravel())
+    colours = {"gl_color": corners.colors, "gl_lit": corners.lit}
+    if corners.lit_back is not None:
+        colours["gl_lit_back"] = corners.lit_back
+    if corners.inverse_w is not None:
+        # GL's interpolation weights carry 1/w: interpolate colour/w and 1/w, then divide.
+        mesh.attributes.new(gl_materials.INVERSE_W, "FLOAT", "CORNER").data.foreach_set(
+            "value", corners.inverse_w.astype(np.float32))
+        for name in list(colours):
+            if name.startswith("gl_lit"):
+                colours[name + gl_materials.OVER_W] = colours[name] * corners.inverse_w[:, None]
+    for name, values in colours.items():
+        mesh.color_attributes.new(name, "FLOAT_COLOR", "CORNER").data.foreach_set(
+            "color", values.astype(np.float32).ravel())
+    mesh.validate(clean_customdata=False)
+
+
+def _lines_and_points(description: SceneDescription, script_name: str, depths: DepthPlan):
+    """One object holding every point and line of the frame (thin quads, baked colours)."""
+    import bpy
+    positions, colours = [], []
+    for primitive in description.unlit_primitives:
+        corners = line_and_point_corners(primitive, description, depths.unlit_depths.get(id(primitive)))
+        if corners is not None:
+            positions.append(corners[0])
+            colours.append(corners[1])
+    if not positions:
+        return None
+    positions, colours = np.concatenate(positions), np.concatenate(colours)
+    zero = np.zeros_like(positions)
+    corners = CornerData(positions=positions, lit_positions=positions, normals=zero, colors=colours,
+                         lit=colours, lit_back=None, triangle_count=len(positions) // 3)
+    mesh = bpy.data.meshes.new(f"{script_name} points and lines")
+    _write_mesh(mesh, corners)
+    material = bpy.data.materials.new(f"{script_name} points and lines")
+    if material.node_tree is None:
+        material.use_nodes = True
+    gl_materials.install_baked_shading(material, two_sided=False, front_face=0)
+    mesh.materials.append(material)
+    return bpy.data.objects.new(f"{script_name} points and lines", mesh)
+
+
+def clear_colour_levels(colour) -> tuple[float, float, float]:
+    """The clear colour as it reaches GL's 8-bit window: each channel clamped, ×255 and
+    rounded, given back as the centre of that level (level / 255). EEVEE keeps the
+    background in half floats, which would round a value on a level's edge (0.1 → 25.5)
+    down; the level's centre survives any engine's rounding."""
+    return tuple(float(np.floor(min(max(float(c), 0.0), 1.0) * 255.0 + 0.5)) / 255.0 for c in colour[:3])
+
+
+def _world_with_colour(name: str, colour) -> object:
+    import bpy
+    world = bpy.data.worlds.new(name)
+    if world.node_tree is None:
+        world.use_nodes = True
+    shown = clear_colour_levels(colour)
+    background = next(node for node in world.node_tree.nodes if node.type == "BACKGROUND")
+    background.inputs["Color"].default_value = (*shown, 1.0)
+    background.inputs["Strength"].default_value = 1.0
+    world.color = shown
+    world["gl_clear_color"] = [float(c) for c in colour]  # the value glClearColor set, as given
+    return world
+
+
+def _scaled_window(description: SceneDescription, render_size):
+    if render_size is None or tuple(render_size) == tuple(description.window_size):
+        return tuple(description.window_size), tuple(description.viewport)
+    sx = render_size[0] / description.window_size[0]
+    sy = render_size[1] / description.window_size[1]
+    x, y, width, height = description.viewport
+    return tuple(render_size), (x * sx, y * sy, width * sx, height * sy)
+
+
+def build_scene(scene, description: SceneDescription, script: str | Path, shading: str = "AUTO",
+                use_nodes: bool | None = None, render_size: tuple[int, int] | None = None) -> BuiltScene:
+    """Adds ``description`` to ``scene`` under a new collection named after the script.
+
+    ``shading``: AUTO, FLAT, GOURAUD or PHONG. ``use_nodes``: the generated node groups
+    (default: when available), otherwise the baked numpy colours. ``render_size``: pixels of the
+    output (default the script's window), showing the same view, scaled."""
+    import bpy
+
+    shading = shading.upper()
+    if shading not in SHADING_OPTIONS:
+        raise ValueError(f"unknown shading {shading!r}: choose one of {', '.join(SHADING_OPTIONS)}")
+    if use_nodes is None:
+        use_nodes = gl_materials.node_shading_available()
+    if shading == "PHONG" and not use_nodes:
+        raise RuntimeError("Phong shading needs the generated node groups (legacy_gl.nodes.materials)")
+    script_name = Path(script).name
+    snapshot = _Snapshot(scene)
+    try:
+        collection = bpy.data.collections.new(script_name)
+        eye_to_world = description.eye_to_world
+        window_size, viewport = _scaled_window(description, render_size)
+        depths = plan_depths(description)
+        camera, settings = camera_module.build_camera(f"{script_name} camera", description.projection,
+                                                      description.view, viewport, window_size,
+                                                      depths.clip_range)
+        collection.objects.link(camera)
+        world = _world_with_colour(f"{script_name} clear colour", description.clear_color)
+
+        light_objects: dict[tuple, object] = {}
+        materials: dict[tuple, object] = {}
+        modes: dict[str, str] = {}
+        built = BuiltScene(collection=collection, camera=camera, world=world,
+                           pixel_aspect=settings.pixel_aspect, window_size=window_size)
+        for batch in description.batches:
+            mode = batch_mode(batch, shading)
+            corners = corner_data(batch, description, flat=mode == "FLAT",
+                                  triangle_depths=depths.triangle_depths.get(id(batch)))
+            if corners.triangle_count == 0:
+                continue
+            lights_by_index = {}
+            for index, light in batch.setup.enabled_lights:
+                key = (index, light)
+                if key not in light_objects:
+                    empty = gl_lights.build_light(f"{script_name} GL_LIGHT{index}", index, light, eye_to_world)
+                    collection.objects.link(empty)
+                    light_objects[key] = empty
+                    built.lights.append(empty)
+                lights_by_index[index] = light_objects[key]
+            label = _source_label(batch, script_name)
+            rational = corners.inverse_w is not None
+            material_key = (batch.setup, mode, batch.front_face, corners.lit_back is not None, rational)
+            if material_key not in materials:
+                material = gl_materials.build_material(
+                    f"{label} GL material", batch.setup, mode, batch.front_face, lights_by_index,
+                    two_sided=corners.lit_back is not None, rational=rational)
+                materials[material_key] = material
+                modes[material.name] = mode
+                built.materials.append(material)
+            mesh = bpy.data.meshes.new(label)
+            _write_mesh(mesh, corners)
+            mesh.materials.append(materials[material_key])
+            obj = bpy.data.objects.new(label, mesh)
+            collection.objects.link(obj)
+            built.objects.append(obj)
+        lines = _lines_and_points(description, script_name, depths)
+        if lines is not None:
+            collection.objects.link(lines)
+            built.objects.append(lines)
+        scene.collection.children.link(collection)
+        # The node groups read the scene camera and the materials' users: install them last.
+        scene.camera = camera
+        scene.world = world
+        if use_nodes:
+            for material in built.materials:
+                gl_materials.install_node_shading(material, modes[material.name])
+    except BaseException:
+        snapshot.restore()
+        raise
+    scene.legacy_gl.source = str(script)
+    scene.legacy_gl.frame_label = description.label
+    scene.legacy_gl.shading = shading
+    render_settings.configure_colour_management(scene)
+    render_settings.configure_output(scene, *window_size, settings.pixel_aspect)
+    return built

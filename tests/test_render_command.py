@@ -1,0 +1,90 @@
+"""``./legacygl render``: headless import and render, its options and its exit statuses."""
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from legacy_gl.addon.reference import compare, harness, images
+
+ROOT = Path(__file__).resolve().parents[1]
+LIGHT = ROOT / "examples" / "light.c"
+
+
+def _render(*arguments) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "legacy_gl.addon.cli", "render", *map(str, arguments)],
+                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+
+
+def _assert_matches(image, reference) -> None:
+    error = compare.compare_images(image, reference)
+    print(error.summary())
+    assert error.within_1 >= 0.999 and error.mean_abs <= 0.1, error.summary()
+
+
+def test_render_writes_mesa_s_picture_and_the_blend(tmp_path):
+    output, blend = tmp_path / "light.png", tmp_path / "light.blend"
+    result = _render(LIGHT, "-o", output, "--blend", blend)
+    assert result.returncode == 0, result.stderr
+    assert "render" in result.stdout and str(output) in result.stdout
+    _assert_matches(images.read_png(output), harness.render_reference(LIGHT))
+    import bpy
+
+    from legacy_gl.operators import pipeline
+    pipeline.ensure_registered()
+    bpy.ops.wm.open_mainfile(filepath=str(blend))
+    material = next(m for m in bpy.data.materials if m.legacy_gl.is_gl)
+    assert material.legacy_gl.front.shininess == 50.0 and bpy.context.scene.legacy_gl.source.endswith("light.c")
+
+
+def test_shading_flat_renders_what_gl_flat_draws(tmp_path):
+    """--shading flat on light.c against Mesa running light.c changed to glShadeModel(GL_FLAT);
+    auto on the changed copy follows its glShadeModel."""
+    flat_copy = tmp_path / "light_flat.c"
+    flat_copy.write_text(LIGHT.read_text().replace("glShadeModel (GL_SMOOTH)", "glShadeModel (GL_FLAT)"))
+    reference = harness.render_reference(flat_copy)
+    forced, automatic = tmp_path / "forced.png", tmp_path / "auto.png"
+    assert _render(LIGHT, "-o", forced, "--shading", "flat").returncode == 0
+    assert _render(flat_copy, "-o", automatic).returncode == 0
+    _assert_matches(images.read_png(forced), reference)
+    _assert_matches(images.read_png(automatic), reference)
+    smooth = harness.render_reference(LIGHT)
+    assert compare.compare_images(images.read_png(forced), smooth).within_1 < 0.9  # flat really differs
+
+
+def test_eevee_and_size(tmp_path):
+    output = tmp_path / "small.png"
+    result = _render(LIGHT, "-o", output, "--engine", "eevee", "--size", "120x90")
+    assert result.returncode == 0, result.stderr
+    image = images.read_png(output)
+    assert image.shape[:2] == (90, 120)
+    assert image[45, 60].max() > 100 and image[2, 2].max() == 0  # the sphere centred, background black
+
+
+def test_a_script_error_exits_2_with_the_interpreter_s_message(tmp_path):
+    broken = tmp_path / "broken.c"
+    broken.write_text('#include <GL/glut.h>\nvoid display(void) {\n    glFrobnicate(1);\n}\n'
+                      'int main(int argc, char **argv) {\n    glutInit(&argc, argv);\n'
+                      '    glutCreateWindow("x");\n    glutDisplayFunc(display);\n    glutMainLoop();\n'
+                      '    return 0;\n}\n')
+    output = tmp_path / "never.png"
+    result = _render(broken, "-o", output)
+    assert result.returncode == 2, result.stderr
+    assert "broken.c:3:" in result.stderr and "glFrobnicate" in result.stderr
+    assert not output.exists()
+
+
+@pytest.mark.parametrize("arguments, message", [
+    (["missing.c", "-o", "x.png"], "no such file"),
+    ([LIGHT, "-o", "x.png", "--clicks", "-1"], "--clicks"),
+])
+def test_bad_arguments_exit_1_with_a_reason(tmp_path, arguments, message):
+    result = _render(*arguments)
+    assert result.returncode == 1 and message in result.stderr
+
+
+def test_a_malformed_size_is_refused():
+    result = _render(LIGHT, "-o", "x.png", "--size", "big")
+    assert result.returncode == 2 and "size" in result.stderr  # argparse's usage error
