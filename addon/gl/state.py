@@ -139,6 +139,7 @@ class Primitive:
     front_face: int
     cull_face: int | None        # the culled face while GL_CULL_FACE is on
     position: tuple | None       # where glBegin was called
+    depth_test: bool = False     # GL_DEPTH_TEST enabled at glEnd
 
 
 _LIGHT_VECTOR_PARAMS = {GL_AMBIENT: "ambient", GL_DIFFUSE: "diffuse", GL_SPECULAR: "specular"}
@@ -584,7 +585,8 @@ class GLState:
             shade_model=self.shade_model,
             front_face=self.front_face,
             cull_face=self.cull_face_mode if GL_CULL_FACE in self.enabled else None,
-            position=primitive.position))
+            position=primitive.position,
+            depth_test=GL_DEPTH_TEST in self.enabled))
 
     @property
     def inside_begin_end(self) -> bool:

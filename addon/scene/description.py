@@ -20,7 +20,7 @@ import numpy as np
 
 from ..gl.state import LightingSetup, Primitive
 from ..lighting.equation import eye_normals, eye_positions
-from .triangulate import triangulate
+from .triangulate import rasterised_triangles
 
 
 @dataclass
@@ -48,6 +48,8 @@ class Batch:
     vertex_setups: list[LightingSetup]    # (V,) the setup each vertex was given (glMaterial in begin/end)
     triangles: np.ndarray                 # (T, 3) indices into the vertices, GL's winding
     provoking: np.ndarray                 # (T,) provoking vertex of each triangle (flat shading)
+    depth_test: bool = False              # GL_DEPTH_TEST on when drawn
+    draw_order: np.ndarray | None = None  # (T,) position of each triangle in the frame's drawing order
     sources: list[tuple] = field(default_factory=list)  # (file, line, column) of each glBegin
 
 
@@ -60,6 +62,7 @@ class SceneDescription:
     view: np.ndarray                      # world → eye (identity when the script set none)
     batches: list[Batch]
     unlit_primitives: list[Primitive]     # points and lines: recorded, not lit
+    unlit_draw_order: list[int] = field(default_factory=list)  # one per unlit primitive, same numbering
     label: str = ""
 
     @property
@@ -84,7 +87,7 @@ def _is_rigid(matrix: np.ndarray) -> bool:
 
 def _batch_key(primitive: Primitive, setup: LightingSetup) -> tuple:
     return (id(setup), primitive.shade_model, primitive.front_face, primitive.cull_face,
-            primitive.projection.tobytes())
+            primitive.depth_test, primitive.projection.tobytes())
 
 
 def describe(frame: Frame) -> SceneDescription:
@@ -93,14 +96,20 @@ def describe(frame: Frame) -> SceneDescription:
     grouped: dict[tuple, dict] = {}
     setups_by_id: dict[int, LightingSetup] = {}
     unlit: list[Primitive] = []
+    unlit_order: list[int] = []
     projection = np.eye(4)
+    drawn = 0  # triangles and unlit primitives so far: the frame's drawing order
     for primitive in frame.primitives:
         count = primitive.positions.shape[0]
-        triangles, provoking = triangulate(primitive.mode, count)
+        triangles, provoking = rasterised_triangles(primitive.mode, count)
         if len(triangles) == 0:
             if count:
                 unlit.append(primitive)
+                unlit_order.append(drawn)
+                drawn += 1
             continue
+        order = np.arange(drawn, drawn + len(triangles))
+        drawn += len(triangles)
         projection = primitive.projection
         eye = eye_positions(primitive.modelview, primitive.positions)
         normals = np.empty((count, 3))
@@ -118,7 +127,7 @@ def describe(frame: Frame) -> SceneDescription:
             parts = grouped.setdefault(key, {"primitive": primitive, "setup": setup, "eye": [],
                                              "normals": [], "colors": [], "setups": [],
                                              "triangles": [], "provoking": [], "sources": [],
-                                             "count": 0})
+                                             "order": [], "count": 0})
             offset = parts["count"]
             parts["eye"].append(eye)
             parts["normals"].append(normals)
@@ -126,6 +135,7 @@ def describe(frame: Frame) -> SceneDescription:
             parts["setups"] += vertex_setups
             parts["triangles"].append(triangles[chosen] + offset)
             parts["provoking"].append(provoking[chosen] + offset)
+            parts["order"].append(order[chosen])
             parts["sources"].append(primitive.position)
             parts["count"] += count
     batches = []
@@ -137,7 +147,9 @@ def describe(frame: Frame) -> SceneDescription:
             eye_positions=np.concatenate(parts["eye"]), eye_normals=np.concatenate(parts["normals"]),
             colors=np.concatenate(parts["colors"]), vertex_setups=parts["setups"],
             triangles=np.concatenate(parts["triangles"]), provoking=np.concatenate(parts["provoking"]),
-            sources=parts["sources"]))
+            sources=parts["sources"], depth_test=primitive.depth_test,
+            draw_order=np.concatenate(parts["order"])))
     return SceneDescription(window_size=frame.window_size, viewport=frame.viewport,
                             clear_color=frame.clear_color, projection=projection, view=view,
-                            batches=batches, unlit_primitives=unlit, label=frame.label)
+                            batches=batches, unlit_primitives=unlit, unlit_draw_order=unlit_order,
+                            label=frame.label)

@@ -7,6 +7,12 @@ Vertex order is kept so that the winding, and so the facing, stays GL's.
 tests/test_triangulate.py checks every type with 0 to 12 vertices against Mesa's
 feedback (corners, in order) and, under GL_FLAT, its rendered colours (provoking
 vertex); Mesa agrees with every split below.
+
+One split differs between what Mesa reports and what it draws: feedback gives a
+quad as (0, 1, 3), (1, 2, 3), but llvmpipe rasterises it along the other diagonal,
+(0, 1, 2), (0, 2, 3) (tests/test_blender_parity.py shows it on a rendered frame).
+``triangulate`` is the split feedback reports; ``rasterised_triangles`` the one
+the frame shows, which is what Blender must draw.
 """
 from __future__ import annotations
 
@@ -50,3 +56,12 @@ def triangulate(mode: int, count: int) -> tuple[np.ndarray, np.ndarray]:
             provoking.append(0)
     return (np.asarray(triangles, dtype=np.int64).reshape(-1, 3),
             np.asarray(provoking, dtype=np.int64))
+
+
+def rasterised_triangles(mode: int, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """Like ``triangulate``, but split as llvmpipe draws: quads along their 0–2 diagonal."""
+    triangles, provoking = triangulate(mode, count)
+    if mode == GL_QUADS and len(triangles):
+        first = np.arange(0, 4 * (len(triangles) // 2), 4)
+        triangles = np.stack([first, first + 1, first + 2, first, first + 2, first + 3], axis=1).reshape(-1, 3)
+    return triangles, provoking
