@@ -11,6 +11,8 @@ COMMANDS = {
     "test": ("legacy_gl.addon.commands.test", "run the test suite (extra arguments go to pytest)"),
     "reference": ("legacy_gl.addon.reference.harness", "render a scene's C file with Mesa (llvmpipe)"),
     "compare": ("legacy_gl.addon.reference.compare", "per-pixel error between two PNG images, in 8-bit levels"),
+    "import": ("legacy_gl.addon.commands.import_scene", "interpret a scene's C file and summarise its frame"),
+    "check": ("legacy_gl.addon.commands.check", "check an imported scene against Mesa running the same program"),
     "render": ("legacy_gl.addon.commands.render", "import a scene's C file into Blender and render it headless"),
 }
 
@@ -28,7 +30,11 @@ def main(argv: list[str] | None = None) -> int:
     if extra and args.command != "test":
         parser.error(f"unrecognized arguments: {' '.join(extra)}")
     args.extra = extra
-    return modules[args.command].run(args)
+    try:
+        return modules[args.command].run(args)
+    except BrokenPipeError:  # the reader (head, less) went away: not an error of ours
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":

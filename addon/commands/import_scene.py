@@ -1,0 +1,79 @@
+"""``./legacygl import SCENE.c``: interpret a script and summarise what its frame draws.
+
+No Blender and no Mesa: the script is parsed and interpreted (never compiled or
+run), and the frame's camera, lights, batches and log are printed. ``--frames``
+turns the events into a sequence of frames (each click or key, one frame).
+Exit status 0, or 2 on a script error (file:line:column: cause).
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ..gl.enums import GL_FLAT
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("scene", type=Path, help="the GLUT C program to interpret")
+    parser.add_argument("--keys", default="", help="keys to replay first, e.g. ts or <F1>")
+    parser.add_argument("--clicks", type=int, default=0, help="left clicks to replay (default 0)")
+    parser.add_argument("--frames", action="store_true", help="one frame per event, not only the last")
+    parser.add_argument("--steps", type=int, default=None, help="step budget (default 50 million)")
+
+
+def _light_lines(setup) -> list[str]:
+    lines = []
+    for index, light in setup.enabled_lights:
+        kind = "directional" if light.is_directional else ("spot" if light.is_spot else "positional")
+        lines.append(f"    GL_LIGHT{index}: {kind}, eye position {tuple(round(v, 4) for v in light.position)}"
+                     f", diffuse {tuple(round(v, 3) for v in light.diffuse)}")
+    return lines
+
+
+def summarise(frame) -> str:
+    from ..scene.description import describe
+    description = describe(frame)
+    width, height = description.window_size
+    lines = [f"  window {width}x{height}, viewport {description.viewport}, "
+             f"clear colour {tuple(round(v, 3) for v in description.clear_color)}",
+             f"  viewing transform: {'gluLookAt' if frame.view is not None else 'none (identity)'}"]
+    seen = set()
+    for batch in description.batches:
+        sources = sorted({f"line {s[1]}" for s in batch.sources if s})
+        lines.append(f"  batch: {len(batch.triangles)} triangles, "
+                     f"{'lit' if batch.setup.lighting else 'unlit'}, "
+                     f"{'flat' if batch.shade_model == GL_FLAT else 'smooth'}, drawn at {', '.join(sources[:4])}"
+                     f"{' ...' if len(sources) > 4 else ''}")
+        if batch.setup.lighting and id(batch.setup) not in seen:
+            seen.add(id(batch.setup))
+            lines += _light_lines(batch.setup)
+    if description.unlit_primitives:
+        count = sum(p.positions.shape[0] for p in description.unlit_primitives)
+        lines.append(f"  points and lines: {len(description.unlit_primitives)} primitives, {count} vertices")
+    finite = all(np.isfinite(b.eye_positions).all() for b in description.batches)
+    lines.append(f"  triangles in all: {sum(len(b.triangles) for b in description.batches)}"
+                 f"{'' if finite else ' (some positions are not finite)'}")
+    return "\n".join(lines)
+
+
+def run(args) -> int:
+    from ..script.importer import import_script
+    from ..script.interface import ScriptError
+    from ..script.program import Limits
+    limits = Limits(step_budget=args.steps) if args.steps else None
+    try:
+        result = import_script(args.scene, keys=args.keys, clicks=args.clicks,
+                               all_frames=args.frames, limits=limits)
+    except ScriptError as error:
+        print(f"legacygl import: {error}", file=sys.stderr)
+        return 2
+    for entry in result.log:
+        where = f"{entry.position}: " if entry.position else ""
+        print(f"{entry.kind}: {where}{entry.text.rstrip()}")
+    for number, frame in enumerate(result.frames):
+        label = frame.label or ("the frame" if len(result.frames) == 1 else f"frame {number}")
+        print(f"{args.scene} — {label}:")
+        print(summarise(frame))
+    return 0

@@ -1,0 +1,54 @@
+"""The Blender-free commands around the importer: ``import`` and ``check``."""
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+from legacy_gl.addon.reference import harness
+from legacy_gl.addon.scene.description import describe
+from legacy_gl.addon.script.importer import import_script
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def legacygl(*arguments: str) -> subprocess.CompletedProcess:
+    return subprocess.run([str(ROOT / "legacygl"), *arguments], cwd=ROOT, capture_output=True,
+                          text=True, timeout=180)
+
+
+def test_import_summarises_each_frame_of_an_event_sequence():
+    result = legacygl("import", "examples/movelight.c", "--clicks", "2", "--frames")
+    assert result.returncode == 0, result.stderr
+    assert [line for line in result.stdout.splitlines() if line.startswith("examples/movelight.c")] == [
+        "examples/movelight.c — after reshape:", "examples/movelight.c — after click 1:",
+        "examples/movelight.c — after click 2:"]
+    # The light turns between frames: the printed eye positions differ.
+    positions = [line for line in result.stdout.splitlines() if "GL_LIGHT0" in line]
+    assert len(positions) == 3 and len(set(positions)) == 3
+
+
+def test_import_counts_the_triangles_mesa_draws():
+    result = legacygl("import", "examples/light.c")
+    assert result.returncode == 0, result.stderr
+    mesa_polygons = [p for p in harness.reference_feedback(ROOT / "examples" / "light.c") if p.kind == "POLYGON"]
+    ours = sum(len(b.triangles) for b in describe(import_script(ROOT / "examples" / "light.c").frame).batches)
+    assert ours == len(mesa_polygons)
+    assert f"triangles in all: {ours}" in result.stdout
+
+
+def test_import_of_a_bad_script_exits_2_with_its_position():
+    result = legacygl("import", "tests/scripts/hostile/assertion.c")
+    assert result.returncode == 2
+    assert result.stderr.startswith("legacygl import: tests/scripts/hostile/assertion.c:6:")
+    assert "Traceback" not in result.stderr
+
+
+def test_check_agrees_with_mesa_on_tent_with_keys():
+    result = legacygl("check", "examples/tent.c", "--keys", "ts")
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "items predicted {'POLYGON': 4}, Mesa {'POLYGON': 4}" in result.stdout
+
+
+def test_check_fails_when_the_tolerance_is_below_float_rounding():
+    result = legacygl("check", "examples/light.c", "--tolerance", "1e-12")
+    assert result.returncode == 1, result.stdout + result.stderr
