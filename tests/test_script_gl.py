@@ -19,8 +19,8 @@ from legacy_gl.addon.gl.enums import *  # noqa: F403
 from legacy_gl.addon.reference.harness import reference_feedback
 from legacy_gl.addon.reference.import_check import compare_feedback, predict_feedback
 from legacy_gl.addon.script.display_lists import GL_COMPILE, GL_COMPILE_AND_EXECUTE
-from legacy_gl.addon.script.gl_library import (GL_2_BYTES, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT,
-                                               GLLibrary, declared_functions)
+from legacy_gl.addon.script.declarations import declared_functions
+from legacy_gl.addon.script.gl_library import GL_2_BYTES, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GLLibrary
 from legacy_gl.addon.script.glu_library import GLULibrary
 from legacy_gl.addon.script.glut_library import GLUTLibrary, KeyEvent, parse_keys
 from legacy_gl.addon.script.interface import ScriptContext, ScriptError, ScriptExit, SourcePosition

@@ -477,7 +477,7 @@ def test_probe_sees_the_normal_a_shape_leaves_behind():
 def test_freeglut_shapes_leave_the_current_normal_also_from_a_display_list():
     """Mesa: a freeglut shape (vertex arrays) leaves the current normal as it was, drawn
     directly and called from a display list alike.  Our replay restores it on GLState;
-    a display-list recorder must keep it too (see the report for I2)."""
+    test_imported_shapes_leave_the_normal_as_mesa_also_in_lists checks the import's lists."""
     scene = Path(__file__).resolve().parent / "scenes" / "shapes" / "normal_after_shapes.c"
     probes = [p for p in reference_feedback(scene) if p.kind == "POINT"]
     assert len(probes) == 2
@@ -505,6 +505,155 @@ def test_freeglut_shapes_leave_the_current_normal_also_from_a_display_list():
     assert gl.current_normal == tuple(np.float32([0.0, 0.6, 0.8]).tolist())
 
 
+# -- through the importer ----------------------------------------------------------------
+
+SHAPE_SCENES = Path(__file__).resolve().parent / "scenes" / "shapes"
+
+
+def test_imported_shapes_leave_the_normal_as_mesa_also_in_lists():
+    """A script's freeglut shape leaves the current normal as it was, drawn directly, from a
+    GL_COMPILE list and from a GL_COMPILE_AND_EXECUTE list (compiled and called again): the
+    probe points after each are lit as Mesa lights them.  (Mesa's feedback of a list holding
+    a vertex-array shape adds triangles of its own, so only the probes are compared.)"""
+    from legacy_gl.addon.reference.import_check import predict_feedback
+    from legacy_gl.addon.script.importer import import_script
+    scene = SHAPE_SCENES / "shapes_keep_the_normal.c"
+    ours = [item for item in predict_feedback(import_script(scene).frame) if item.kind == "POINT"]
+    mesa = [item for item in reference_feedback(scene) if item.kind == "POINT"]
+    assert len(ours) == len(mesa) == 4
+    mesa_colours = np.array([item.vertices[0, 3:7] for item in mesa])
+    for first in range(4):   # each probe's normal differs, so a wrong one shows
+        for second in range(first):
+            assert np.abs(mesa_colours[first] - mesa_colours[second]).max() > 0.05
+    our_colours = np.array([item.colors[0] for item in ours])
+    assert np.abs(our_colours - mesa_colours).max() <= COLOR_TOLERANCE, (our_colours, mesa_colours)
+
+
+def test_imported_teapots_share_freeglut_normal_history():
+    """Two teapots of different sizes in one script: the frame matches Mesa's feedback, and
+    the second teapot's normals are freeglut's bit for bit, which carry the first size's
+    rounding (a teapot drawn alone at the second size has other normals)."""
+    from legacy_gl.addon.reference.import_check import check_script
+    from legacy_gl.addon.script.importer import import_script
+    scene = SHAPE_SCENES / "two_teapots.c"
+    check = check_script(scene)
+    assert check.passes(1e-5, COLOR_TOLERANCE), check.summary()
+    second = import_script(scene).frame.primitives[1]
+    after_first = library_calls(("glutSolidTeapot 0.3", "glutSolidTeapot 0.2"))[1]
+    alone = library_calls(("glutSolidTeapot 0.2",))[0]
+    normals = lambda calls: [c[1:] for c in calls if c[0] == "N"]
+    assert normals(after_first) != normals(alone)
+    assert [tuple(n) for n in second.normals.tolist()] == normals(after_first)
+
+
+def test_imported_degenerate_shapes_and_the_teaspoon_draw_as_mesa():
+    """Shapes of zero and negative size, and the teaspoon: where freeglut's normals are NaN
+    (0/0), the import draws what Mesa draws (lit with ambient and emission only); a teapot
+    after one of size 0 inherits its NaN normals, in freeglut and in the import."""
+    from legacy_gl.addon.reference.import_check import check_script
+    from legacy_gl.addon.script.importer import import_script
+    scene = SHAPE_SCENES / "degenerate_shapes.c"
+    check = check_script(scene)
+    assert check.passes(1e-5, COLOR_TOLERANCE), check.summary()
+    primitives = import_script(scene).frame.primitives
+    teapot_after_size_0 = next(p for p in primitives if p.position[1] == 25)
+    unlit = np.all(teapot_after_size_0.normals == 0.0, axis=1)
+    assert unlit.mean() > 0.9, unlit.mean()
+
+
+# Degenerate and extreme arguments: each call is one scene; the import must succeed or
+# fail with a ScriptError naming the problem (never a Python exception, which the
+# interpreter reports as an "internal error", and never a numpy warning).
+ODD_SIZES = ("0.0", "-0.0", "-1.5", "nan_value", "1e30", "1e300", "-1e300", "1e-30")
+ODD_COUNTS = ("0", "-1", "1", "2", "2147483647", "-2147483647 - 1")
+SHAPE_PARAMETERS = {   # C name -> (argument kinds: s size, n count, o offset array), ordinary values
+    "Sphere": ("snn", ("0.5", "5", "4")), "Cube": ("s", ("0.5",)), "Cone": ("ssnn", ("0.5", "0.5", "5", "3")),
+    "Cylinder": ("ssnn", ("0.5", "0.5", "5", "3")), "Torus": ("ssnn", ("0.2", "0.5", "5", "6")),
+    "Teapot": ("s", ("0.5",)), "Teacup": ("s", ("0.5",)), "Teaspoon": ("s", ("0.5",)),
+    "SierpinskiSponge": ("nos", ("1", "offset", "0.5")),
+    "Tetrahedron": ("", ()), "Octahedron": ("", ()), "Dodecahedron": ("", ()), "Icosahedron": ("", ()),
+    "RhombicDodecahedron": ("", ()),
+}
+QUADRIC_PARAMETERS = {
+    "gluSphere": ("snn", ("0.5", "5", "4")), "gluCylinder": ("sssnn", ("0.5", "0.25", "0.5", "5", "3")),
+    "gluDisk": ("ssnn", ("0.1", "0.5", "5", "2")),
+    "gluPartialDisk": ("ssnnss", ("0.1", "0.5", "5", "2", "30.0", "120.0")),
+}
+
+
+def odd_argument_lists(kinds: str, ordinary: tuple) -> list[tuple]:
+    """Every size zero, every size negative (with ordinary and with zero or negative counts),
+    then each argument in turn set to each odd value."""
+    odd = {"s": ODD_SIZES, "n": ODD_COUNTS, "o": ("offset", "nan_offset", "huge_offset")}
+    lists = []
+    for size, count, offset in (("0.0", None, "zero_offset"), ("-0.5", None, "offset"),
+                                ("0.0", "0", "zero_offset"), ("-0.5", "-3", "offset")):
+        lists.append(tuple({"s": size, "o": offset}.get(kind, count or value)
+                           for kind, value in zip(kinds, ordinary)))
+    for index, kind in enumerate(kinds):
+        lists += [ordinary[:index] + (value,) + ordinary[index + 1:] for value in odd[kind]]
+    return lists or [()]
+
+
+def odd_shape_calls() -> list[str]:
+    calls = []
+    for name, (kinds, ordinary) in SHAPE_PARAMETERS.items():
+        for arguments in odd_argument_lists(kinds, ordinary):
+            calls += [f"glut{kind}{name}({', '.join(arguments)})" for kind in ("Solid", "Wire")]
+    for name, (kinds, ordinary) in QUADRIC_PARAMETERS.items():
+        for arguments in odd_argument_lists(kinds, ordinary):
+            for style in ("GLU_FILL", "GLU_LINE"):
+                calls.append(f"gluQuadricDrawStyle(q, {style}); {name}(q, {', '.join(arguments)})")
+    return calls
+
+
+ODD_SCENE = """#include <GL/glut.h>
+static GLUquadric *q;
+static double zero = 0.0;
+static void display(void)
+{
+    double nan_value = zero / zero;
+    double offset[3] = {0.1, 0.2, 0.3}, zero_offset[3] = {0.0, 0.0, 0.0};
+    double nan_offset[3] = {0.0, zero / zero, 0.0}, huge_offset[3] = {1e300, 0.0, -1e300};
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glScalef(0.25f, 0.25f, 0.25f);
+    CALL;
+}
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_RGB | GLUT_SINGLE);
+    glutCreateWindow("odd shape arguments");
+    q = gluNewQuadric();
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
+"""
+
+
+def test_odd_shape_arguments_import_or_fail_with_a_script_error(tmp_path):
+    import warnings
+    from legacy_gl.addon.script.importer import import_script
+    from legacy_gl.addon.script.interface import ScriptError
+    outcomes = {"imported": 0, "script errors": 0}
+    for number, call in enumerate(odd_shape_calls()):
+        scene = tmp_path / f"odd_{number}.c"
+        scene.write_text(ODD_SCENE.replace("CALL", call))
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            try:
+                import_script(scene)
+                outcomes["imported"] += 1
+            except ScriptError as error:
+                assert "internal error" not in error.message, f"{call}: {error}"
+                assert error.position is not None and error.position.line == 12, f"{call}: {error}"
+                outcomes["script errors"] += 1
+    print(f"\n{sum(outcomes.values())} odd shape calls: {outcomes}")
+    assert outcomes["imported"] > 0 and outcomes["script errors"] > 0
+
+
 # -- the exact call streams ---------------------------------------------------------------
 
 CALLS_PROGRAM = Path(__file__).resolve().parent / "scenes" / "shapes" / "shape_calls.c"
@@ -521,10 +670,17 @@ def call_line(case: Case) -> str:
 @functools.cache
 def library_streams() -> list[list[tuple]]:
     """The calls freeglut and libGLU make for each case, captured by shape_calls.c."""
+    return library_calls(tuple(call_line(c) for c in CASES))
+
+
+@functools.cache
+def library_calls(lines: tuple[str, ...]) -> list[list[tuple]]:
+    """The calls freeglut and libGLU make for each line of shape_calls.c's input, in one
+    process (one GL context)."""
     import subprocess
     from legacy_gl.addon.reference import build, xdisplay
     program = build.compile_program([CALLS_PROGRAM], ["-rdynamic"], name="shape_calls")
-    result = subprocess.run([str(program)], input="".join(call_line(c) + "\n" for c in CASES),
+    result = subprocess.run([str(program)], input="".join(line + "\n" for line in lines),
                             capture_output=True, text=True, env=xdisplay.display_env(), timeout=60)
     assert result.returncode == 0, result.stderr
     streams: list[list[tuple]] = []

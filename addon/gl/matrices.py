@@ -11,7 +11,8 @@ import numpy as np
 
 def to_float32(matrix: np.ndarray) -> np.ndarray:
     """Rounds to float32 (what GL keeps) but returns float64 for further maths."""
-    return np.asarray(matrix, dtype=np.float32).astype(np.float64)
+    with np.errstate(over="ignore"):   # beyond float32's range GL keeps ±inf, as this does
+        return np.asarray(matrix, dtype=np.float32).astype(np.float64)
 
 
 def identity() -> np.ndarray:

@@ -185,8 +185,9 @@ def _batch_colours(batch: Batch) -> tuple[np.ndarray, np.ndarray]:
 
 
 def predict_description_triangles(frame: Frame) -> list[PredictedItem]:
-    """Mesa's triangles as ``describe(frame)`` has them (batch by batch, not in drawing order)."""
-    description = describe(frame)
+    """Mesa's triangles as ``describe(frame)`` has them (batch by batch, not in drawing order),
+    split as feedback reports them (quads are drawn along the other diagonal; see triangulate)."""
+    description = describe(frame, split=triangulate)
     items = []
     for batch in description.batches:
         window = window_coordinates(batch.eye_positions, batch.projection, description.viewport)

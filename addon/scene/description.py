@@ -90,8 +90,11 @@ def _batch_key(primitive: Primitive, setup: LightingSetup) -> tuple:
             primitive.depth_test, primitive.projection.tobytes())
 
 
-def describe(frame: Frame) -> SceneDescription:
-    """Groups a frame's filled primitives into batches of GL-split triangles."""
+def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
+    """Groups a frame's filled primitives into batches of GL-split triangles.
+
+    ``split`` is how a primitive becomes triangles: as llvmpipe draws it (the default,
+    what Blender must show) or ``triangulate.triangulate``, as feedback reports it."""
     view = frame.view if frame.view is not None and _is_rigid(frame.view) else np.eye(4)
     grouped: dict[tuple, dict] = {}
     setups_by_id: dict[int, LightingSetup] = {}
@@ -101,7 +104,7 @@ def describe(frame: Frame) -> SceneDescription:
     drawn = 0  # triangles and unlit primitives so far: the frame's drawing order
     for primitive in frame.primitives:
         count = primitive.positions.shape[0]
-        triangles, provoking = rasterised_triangles(primitive.mode, count)
+        triangles, provoking = split(primitive.mode, count)
         if len(triangles) == 0:
             if count:
                 unlit.append(primitive)

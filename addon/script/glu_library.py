@@ -19,7 +19,10 @@ from typing import Callable
 
 import numpy as np
 
-from .gl_library import TEXTURES, GLLibrary, c_string, declared_functions
+from .declarations import declared_functions
+from .gl_entry_points import TEXTURES
+from .gl_library import GLLibrary
+from .gl_values import c_string
 from .interface import ScriptError
 from .shape_gl import draw_shape, shapes_module
 
@@ -108,7 +111,7 @@ class GLULibrary:
 
     def _implemented(self) -> dict[str, Callable]:
         gl = self.gl
-        state, emit, check = gl.state, gl.emit, gl._check_finite
+        state, emit, check = gl.state, gl.emit, gl.check_finite
 
         def look_at(*args):
             check("gluLookAt", *args)
@@ -164,10 +167,10 @@ class GLULibrary:
             return c_string({100800: "1.3", 100801: ""}.get(name, "")) if name in (100800, 100801) else None
 
         def load(function, pointer, count, integers=False):
-            return gl._load(function, pointer, count, integers)
+            return gl.load(function, pointer, count, integers)
 
         def store(function, pointer, value):
-            gl._store(function, pointer, [value])
+            gl.store(function, pointer, [value])
 
         def project(x, y, z, model, proj, view, win_x, win_y, win_z):
             window = project_point((x, y, z), load("gluProject", model, 16), load("gluProject", proj, 16),

@@ -33,7 +33,8 @@ from dataclasses import dataclass
 from typing import Callable
 
 from ..scene.description import Frame
-from .gl_library import GLLibrary, declared_functions, header_constant
+from .declarations import declared_functions, header_constant
+from .gl_library import GLLibrary
 from .shape_gl import draw_shape, shapes_module
 from .interface import ScriptError, ScriptExit, SourcePosition
 
@@ -226,7 +227,7 @@ class GLUTLibrary:
         shape_name = _shape_function_name(name)
 
         def call(*args):
-            self.gl._check_finite(name, *args)
+            self.gl.check_finite(name, *args)
             draw = getattr(shapes_module(), shape_name, None)
             if draw is None:
                 raise ScriptError(f"{name} is not supported by the importer (no freeglut-exact geometry for it)")

@@ -4,7 +4,7 @@
 script's own glBegin/glEnd/glNormal3f/glVertex3f entry points, so that a shape drawn
 while a display list is compiled is recorded like any other calls.
 
-Two things freeglut does beyond its vertices are kept:
+Three things freeglut does beyond its vertices are kept:
 
 * freeglut draws with vertex arrays, which leave GL's current normal as it was, drawn
   directly or from a display list (Mesa, measured by the shape tests). Drawn

@@ -7,9 +7,14 @@ Each parameter set is built once and replayed from a cache afterwards.
 
 Two optional attributes of ``gl`` make the replay exact beyond the vertices:
 ``current_normal`` (read before a freeglut shape and restored after it, because
-freeglut's vertex arrays leave GL's current normal unchanged) and ``shape_context``
+freeglut's vertex arrays leave GL's current normal unchanged; None: nothing to
+restore, as while a display list is compiled) and ``shape_context``
 (the lasting GL context behind a per-call wrapper: freeglut's teapot keeps the
 normals of its first call per context).
+
+Sizes the C libraries overflow or divide by zero with give what C gives (±inf,
+NaN), without numpy warnings; what a GL then does with such values is the GL's
+business (the script importer's ``shape_gl`` says what it does).
 """
 from .glu_quadrics import (GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_LINE, GLU_NONE, GLU_OUTSIDE,
                            GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH, Quadric, glu_cylinder, glu_disk,

@@ -331,22 +331,19 @@ def _sphere(key: tuple, radius: float, slices: int, stacks: int) -> Drawing:
                 upper, lower = (j + 1, j) if outside else (j, j + 1)
                 s3, c3 = sin2b[upper], cos2b[upper]
                 s4, c4 = sin2b[lower], cos2b[lower]
+            # each strip step: the upper ring's vertex, then the lower one's (seen from outside)
+            (first_ring, first_z), (second_ring, second_z) = (
+                ((ring_high, z_high), (ring_low, z_low)) if outside else ((ring_low, z_low), (ring_high, z_high)))
             out.begin(GL_QUAD_STRIP)
             for i in range(slices + 1):
                 if normals == GLU_SMOOTH:
                     smooth(i, s3, c3)
-                if outside:
-                    vertex(ring_high, i, z_high)
-                else:
-                    vertex(ring_low, i, z_low)
+                vertex(first_ring, i, first_z)
                 if normals == GLU_SMOOTH:
                     smooth(i, s4, c4)
                 elif normals == GLU_FLAT:
                     flat(i, s4, c4)
-                if outside:
-                    vertex(ring_low, i, z_low)
-                else:
-                    vertex(ring_high, i, z_high)
+                vertex(second_ring, i, second_z)
             out.end()
     elif style == GLU_POINT:
         out.begin(GL_POINTS)

@@ -142,15 +142,34 @@ def cone(base: float, height: float, slices: int, stacks: int) -> tuple[np.ndarr
     return positions, normals
 
 
-def solid_cone(base: float, height: float, slices: int, stacks: int) -> Geometry:
-    if slices <= 0 or stacks < 1:
-        return EMPTY
-    positions, normals = cone(base, height, slices, stacks)
+def _base_and_side_strips(slices: int, stacks: int) -> list[list[int]]:
+    """The cone's and cylinder's strips (vertex 0 the base centre, then rings of ``slices``):
+    the base fan as a strip through the centre, then one strip per stack between
+    consecutive side rings."""
     strips = [[index for j in range(slices) for index in (0, j + 1)] + [0, 1]]
     for i in range(stacks):
         offset = 1 + (i + 1) * slices
         strips.append([index for j in range(slices) for index in (offset + j, offset + j + slices)]
                       + [offset, offset + slices])
+    return strips
+
+
+def _side_wires(slices: int, stacks: int, loops: int):
+    """The wire cone's and cylinder's lines: one segment per slice from the first side ring
+    to the last, and a loop around each of the first ``loops`` side rings."""
+    lines = [index for i in range(slices)
+             for index in (1 + i + slices, 1 + i + (stacks + 1) * slices)]
+    parts = [(GL_LINES, _ushort(lines))]
+    parts += [(GL_LINE_LOOP, _ushort([1 + (i + 1) * slices + j for j in range(slices)]))
+              for i in range(loops)]
+    return parts
+
+
+def solid_cone(base: float, height: float, slices: int, stacks: int) -> Geometry:
+    if slices <= 0 or stacks < 1:
+        return EMPTY
+    positions, normals = cone(base, height, slices, stacks)
+    strips = _base_and_side_strips(slices, stacks)
     return positions, normals, [(GL_TRIANGLE_STRIP, _ushort(strip)) for strip in strips]
 
 
@@ -158,12 +177,7 @@ def wire_cone(base: float, height: float, slices: int, stacks: int) -> Geometry:
     if slices <= 0 or stacks < 1:
         return EMPTY
     positions, normals = cone(base, height, slices, stacks)
-    lines = [index for i in range(slices)
-             for index in (1 + i + slices, 1 + i + (stacks + 1) * slices)]
-    parts = [(GL_LINES, _ushort(lines))]
-    parts += [(GL_LINE_LOOP, _ushort([1 + (i + 1) * slices + j for j in range(slices)]))
-              for i in range(stacks)]
-    return positions, normals, parts
+    return positions, normals, _side_wires(slices, stacks, stacks)
 
 
 def cylinder(radius: float, height: float, slices: int, stacks: int) -> tuple[np.ndarray, np.ndarray]:
@@ -191,11 +205,7 @@ def solid_cylinder(radius: float, height: float, slices: int, stacks: int) -> Ge
         return EMPTY
     positions, normals = cylinder(radius, height, slices, stacks)
     last = len(positions) - 1
-    strips = [[index for j in range(slices) for index in (0, j + 1)] + [0, 1]]
-    for i in range(stacks):
-        offset = 1 + (i + 1) * slices
-        strips.append([index for j in range(slices) for index in (offset + j, offset + j + slices)]
-                      + [offset, offset + slices])
+    strips = _base_and_side_strips(slices, stacks)
     offset = 1 + (stacks + 2) * slices
     strips.append([index for j in range(slices) for index in (offset + j, last)] + [offset, last])
     return positions, normals, [(GL_TRIANGLE_STRIP, _ushort(strip)) for strip in strips]
@@ -205,12 +215,7 @@ def wire_cylinder(radius: float, height: float, slices: int, stacks: int) -> Geo
     if slices <= 0 or stacks < 1:
         return EMPTY
     positions, normals = cylinder(radius, height, slices, stacks)
-    lines = [index for i in range(slices)
-             for index in (1 + i + slices, 1 + i + (stacks + 1) * slices)]
-    parts = [(GL_LINES, _ushort(lines))]
-    parts += [(GL_LINE_LOOP, _ushort([1 + (i + 1) * slices + j for j in range(slices)]))
-              for i in range(stacks + 1)]
-    return positions, normals, parts
+    return positions, normals, _side_wires(slices, stacks, stacks + 1)
 
 
 def torus(inner_radius: float, outer_radius: float, sides: int, rings: int) -> tuple[np.ndarray, np.ndarray]:

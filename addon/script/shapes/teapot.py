@@ -195,25 +195,14 @@ def _draw(gl, name: str, size, wire: bool) -> None:
     _drawing(name, scale, _normal_scale(gl, name, scale, wire), wire).replay(gl)
 
 
-def solid_teapot(gl, size) -> None:
-    _draw(gl, "teapot", size, wire=False)
+def _piece_drawer(name: str, wire: bool):
+    """The shape function (``draw(gl, size)``) of one piece of the tea set, in one style."""
+    def draw(gl, size) -> None:
+        _draw(gl, name, size, wire)
+    draw.__name__ = f"{'wire' if wire else 'solid'}_{name}"
+    return draw
 
 
-def wire_teapot(gl, size) -> None:
-    _draw(gl, "teapot", size, wire=True)
-
-
-def solid_teacup(gl, size) -> None:
-    _draw(gl, "teacup", size, wire=False)
-
-
-def wire_teacup(gl, size) -> None:
-    _draw(gl, "teacup", size, wire=True)
-
-
-def solid_teaspoon(gl, size) -> None:
-    _draw(gl, "teaspoon", size, wire=False)
-
-
-def wire_teaspoon(gl, size) -> None:
-    _draw(gl, "teaspoon", size, wire=True)
+solid_teapot, wire_teapot = _piece_drawer("teapot", False), _piece_drawer("teapot", True)
+solid_teacup, wire_teacup = _piece_drawer("teacup", False), _piece_drawer("teacup", True)
+solid_teaspoon, wire_teaspoon = _piece_drawer("teaspoon", False), _piece_drawer("teaspoon", True)
