@@ -7,6 +7,8 @@ matrices, as GL would have stored them at glLightfv time.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import bpy
 import numpy as np
 
@@ -22,10 +24,14 @@ class SetupError(ValueError):
 
 
 def eye_from_world(camera: bpy.types.Object) -> np.ndarray:
+    """World → GL eye coordinates: the camera's frame, moved back to GL's eye along the
+    camera's -Z by ``camera["gl_eye_offset"]`` where the builder stood the camera off it."""
     location, rotation, _ = camera.matrix_world.decompose()
     world_from_eye = np.eye(4)
     world_from_eye[:3, :3] = np.array(rotation.to_matrix())
     world_from_eye[:3, 3] = np.array(location)
+    offset = float(camera.get("gl_eye_offset", 0.0) or 0.0)
+    world_from_eye[:3, 3] -= offset * world_from_eye[:3, 2]
     return np.linalg.inv(world_from_eye)
 
 
@@ -88,7 +94,21 @@ def lighting_setup(material: bpy.types.Material, camera: bpy.types.Object | None
     return setup, slots
 
 
+# Stands for a material that varies per corner: every term may be non-zero somewhere.
+_ANY_MATERIAL = Material(ambient=(1.0, 1.0, 1.0, 1.0), diffuse=(1.0, 1.0, 1.0, 1.0), specular=(1.0, 1.0, 1.0, 1.0),
+                         emission=(1.0, 1.0, 1.0, 1.0), shininess=1.0)
+
+
+def keyed_setup(material: bpy.types.Material, camera=None) -> tuple[LightingSetup, list]:
+    """The setup whose key the material's group has: with ``material_per_corner`` every
+    material term is taken as used (the corners' values are read from attributes)."""
+    setup, slots = lighting_setup(material, camera)
+    if material.legacy_gl.material_per_corner:
+        setup = replace(setup, front=_ANY_MATERIAL, back=_ANY_MATERIAL)
+    return setup, slots
+
+
 def material_key(material: bpy.types.Material, camera=None) -> tuple[LightingKey, list[bpy.types.Object]]:
     """The material's lighting key and the light objects feeding its slots, in slot order."""
-    setup, slots = lighting_setup(material, camera)
+    setup, slots = keyed_setup(material, camera)
     return lighting_key(setup), [slots[i] for i in contributing_lights(setup)] if setup.lighting else []

@@ -93,6 +93,20 @@ def _material_components(material: bpy.types.Material, face: str, what: str) -> 
     raise DriverError(f"no driver for material input {face} {what!r}")
 
 
+def _camera_eye(camera: bpy.types.Object) -> list[Component]:
+    """GL's eye in world space: the camera's location, moved along its -Z axis by
+    ``camera["gl_eye_offset"]`` where the scene builder stood the camera off GL's eye
+    (an orthographic near plane at or behind the eye, which Blender cannot start at)."""
+    if not camera.get(EYE_OFFSET_PROPERTY):
+        return _column(camera, 3)
+    return [Component("l - o * z", [Variable("l", camera, f"matrix_world[3][{row}]"),
+                                    Variable("z", camera, f"matrix_world[2][{row}]"),
+                                    Variable("o", camera, f'["{EYE_OFFSET_PROPERTY}"]')])
+            for row in range(3)]
+
+
+EYE_OFFSET_PROPERTY = "gl_eye_offset"
+
 _MATERIAL_FLAGS = {"Lighting on": "lighting", "Two-sided": "two_side", "Local viewer": "local_viewer",
                    "Separate specular": "separate_specular", "Normalize": "normalize"}
 
@@ -113,7 +127,7 @@ def components(name: str, material: bpy.types.Material, lights: list[bpy.types.O
     if words[0] == "Camera":
         if camera is None:
             raise DriverError(f"material {material.name!r}: the scene has no camera to light it from")
-        return _column(camera, 3) if words[1] == "position" else _column(camera, 2)
+        return _camera_eye(camera) if words[1] == "position" else _column(camera, 2)
     raise DriverError(f"no driver for group input {name!r}")
 
 
@@ -134,6 +148,9 @@ def add_driver(owner: bpy.types.ID, path: str, index: int, component: Component)
     driver.expression = component.expression
     for modifier in list(fcurve.modifiers):  # driver_add puts a generator on; the value is the expression
         fcurve.modifiers.remove(modifier)
+    # Removing the generator leaves a (0, 0)–(1, 1) Bézier segment, which maps the driver's
+    # value through a curve solve: tiny values (an attenuation of 5e-7) came out 0.
+    fcurve.keyframe_points.clear()
 
 
 def remove_drivers(owner: bpy.types.ID, path_prefix: str) -> None:

@@ -30,6 +30,8 @@ from ..addon.lighting.key import (ABSENT, ANY_KIND, COLOR, DIRECTIONAL, EITHER, 
 from .graph import FLT_MAX, Graph
 
 SIDE_NAMES = ("Front", "Back")
+MATERIAL_VALUES = ("ambient", "diffuse", "specular", "emission", "alpha", "shininess")
+PER_CORNER_SUFFIX = " | material per corner"
 
 
 @dataclass
@@ -40,6 +42,9 @@ class GeometrySources:
     color: Callable
     color_alpha: Callable
     backfacing: Callable | None = None
+    # ``material(side, value)``: a socket with the corner's own material value ("front"/"back";
+    # "ambient"... "alpha", "shininess"), for materials that vary per corner; None: group inputs.
+    material: Callable | None = None
 
 
 @dataclass
@@ -67,6 +72,9 @@ class EquationEmitter:
         return self._cache[name]
 
     def param(self, name: str, kind: str = "VECTOR", default=None):
+        side, _, value = name.partition(" ")
+        if self.sources.material is not None and side in SIDE_NAMES and value in MATERIAL_VALUES:
+            return self._once(name, lambda: self.sources.material(side.lower(), value))
         return self.g.input(name, kind, default)
 
     def flag(self, name: str):
@@ -308,50 +316,78 @@ SHADER_PREFIX = "GL lighting"
 VERTEX_PREFIX = "GL vertex lighting"
 LIT_ATTRIBUTE = "gl_lit"
 LIT_BACK_ATTRIBUTE = "gl_lit_back"
+INVERSE_W_ATTRIBUTE = "gl_inverse_w"  # the scene builder's (operators/gl_materials.INVERSE_W)
+OVER_W_SUFFIX = "_over_w"
+RATIONAL_SUFFIX = " | over w"
 
 
 def group_name(prefix: str, key: LightingKey) -> str:
     return f"{prefix} [{key.name_token()}]"
 
 
-def _existing(key: LightingKey, tree_type: str):
-    """The group already built for ``key`` (found by its full key: names may be digests)."""
+def group_key_text(key: LightingKey, per_corner: bool = False) -> str:
+    """What identifies a group: the key, and whether it reads the material from corner attributes."""
+    return str(key) + (PER_CORNER_SUFFIX if per_corner else "")
+
+
+def _existing(key_text: str, tree_type: str):
+    """The group already built for ``key_text`` (found by its full key: names may be digests)."""
     for group in bpy.data.node_groups:
-        if group.bl_idname == tree_type and group.get("legacy_gl_key") == str(key):
+        if group.bl_idname == tree_type and group.get("legacy_gl_key") == key_text:
             return group
     return None
 
 
-def shader_group(key: LightingKey) -> bpy.types.ShaderNodeTree:
-    """The per-pixel group of a key (created once, then shared)."""
-    name = group_name(SHADER_PREFIX, key)
-    group = _existing(key, "ShaderNodeTree")
+def _corner_material_name(side: str, value: str) -> str:
+    return f"gl_{side}_{value}"  # written by the scene builder (operators/corner_materials.py)
+
+
+def _float_value(value: str) -> bool:
+    return value in ("alpha", "shininess")
+
+
+def shader_group(key: LightingKey, per_corner: bool = False) -> bpy.types.ShaderNodeTree:
+    """The per-pixel group of a key (created once, then shared). ``per_corner``: the
+    material comes from the corner attributes, interpolated, instead of group inputs."""
+    key_text = group_key_text(key, per_corner)
+    group = _existing(key_text, "ShaderNodeTree")
     if group is not None:
         return group
-    group = bpy.data.node_groups.new(name, "ShaderNodeTree")
-    group["legacy_gl_key"] = str(key)
+    group = bpy.data.node_groups.new(group_name(SHADER_PREFIX, key) + ("*" if per_corner else ""), "ShaderNodeTree")
+    group["legacy_gl_key"] = key_text
     graph = Graph(group)
+
+    def corner_material(side: str, value: str):
+        node = graph.node("ShaderNodeAttribute", attribute_type="GEOMETRY",
+                          attribute_name=_corner_material_name(side, value))
+        return node.outputs["Fac" if _float_value(value) else "Vector"]
+
     sources = GeometrySources(position=lambda: graph.input("Position"), normal=lambda: graph.input("Normal"),
                               color=lambda: graph.input("Color"),
                               color_alpha=lambda: graph.input("Color alpha", "FLOAT", 1.0),
-                              backfacing=lambda: graph.input("Backfacing", "FLOAT", 0.0))
+                              backfacing=lambda: graph.input("Backfacing", "FLOAT", 0.0),
+                              material=corner_material if per_corner else None)
     outputs = EquationEmitter(graph, key, sources).emit_select()
     graph.output("Color", outputs["Color"])
     graph.output("Alpha", outputs["Alpha"], "FLOAT")
     return group
 
 
-def vertex_group(key: LightingKey) -> bpy.types.GeometryNodeTree:
+def vertex_group(key: LightingKey, per_corner: bool = False, rational: bool = False) -> bpy.types.GeometryNodeTree:
     """The per-vertex geometry-nodes group of a key: stores gl_lit (and gl_lit_back) on corners.
 
     Flat shading reads the provoking vertex's position from a ``gl_position`` corner
-    attribute where the mesh has one (its normal and colour are already copied)."""
-    name = group_name(VERTEX_PREFIX, key)
-    group = _existing(key, "GeometryNodeTree")
+    attribute where the mesh has one (its normal and colour are already copied).
+    ``per_corner``: each corner's material from its ``gl_front_*`` / ``gl_back_*`` attributes.
+    Where the mesh has ``gl_inverse_w`` (vertices with w != 1), the colours are also stored
+    premultiplied by it (``gl_lit_over_w``...), for GL's interpolation (``rational``)."""
+    key_text = group_key_text(key, per_corner) + (RATIONAL_SUFFIX if rational else "")
+    group = _existing(key_text, "GeometryNodeTree")
     if group is not None:
         return group
-    group = bpy.data.node_groups.new(name, "GeometryNodeTree")
-    group["legacy_gl_key"] = str(key)
+    group = bpy.data.node_groups.new(group_name(VERTEX_PREFIX, key) + ("*" if per_corner else "")
+                                     + ("/w" if rational else ""), "GeometryNodeTree")
+    group["legacy_gl_key"] = key_text
     graph = Graph(group)
     geometry = graph.input("Geometry", "GEOMETRY")
     selection = graph.node("GeometryNodeMaterialSelection")
@@ -382,12 +418,21 @@ def vertex_group(key: LightingKey) -> bpy.types.GeometryNodeTree:
         graph.feed(split.inputs[0], color_attribute())
         return split.outputs["Alpha"]
 
+    def corner_material(side: str, value: str):
+        return named(_corner_material_name(side, value), "FLOAT" if _float_value(value) else "FLOAT_VECTOR"
+                     ).outputs["Attribute"]
+
     sources = GeometrySources(position=position, normal=lambda: named("gl_normal", "FLOAT_VECTOR").outputs["Attribute"],
-                              color=color_attribute, color_alpha=color_alpha)
+                              color=color_attribute, color_alpha=color_alpha,
+                              material=corner_material if per_corner else None)
     outputs = EquationEmitter(graph, key, sources).emit_both()
     stored = [(LIT_ATTRIBUTE, outputs["Color"], outputs["Alpha"])]
     if "Back Color" in outputs:
         stored.append((LIT_BACK_ATTRIBUTE, outputs["Back Color"], outputs["Back Alpha"]))
+    if rational:
+        inverse_w = named(INVERSE_W_ATTRIBUTE, "FLOAT").outputs["Attribute"]
+        stored += [(attribute + OVER_W_SUFFIX, graph.scale(color, inverse_w), graph.mul(alpha, inverse_w))
+                   for attribute, color, alpha in stored]
     for attribute, color, alpha in stored:
         split = graph.node("ShaderNodeSeparateXYZ")
         graph.feed(split.inputs[0], color)

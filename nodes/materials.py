@@ -1,14 +1,21 @@
 """Installs GL shading on a material: the key's node group, its drivers, the per-vertex colours.
 
-* ``PHONG``: the material evaluates the key's shader group per pixel (interpolated
-  world position and ``gl_normal``, Blender's Backfacing as GL's facing).
+* ``PHONG``: the material evaluates the key's shader group per pixel (the interpolated
+  ``gl_position``, where GL lights the vertex, and ``gl_normal``; Blender's Backfacing
+  as GL's facing; with vertices of w != 1 every value interpolated over 1/w as GL's
+  varyings are).
 * ``GOURAUD`` / ``FLAT``: the material shows the corner attribute ``gl_lit`` (the
-  back colour ``gl_lit_back`` on back faces with two-sided lighting) as an Emission of
-  strength 1; the corners are lit by the numpy core (``NUMPY``, kept current by a
+  back colour ``gl_lit_back`` on back faces with two-sided lighting; ``gl_lit_over_w``
+  over ``gl_inverse_w`` where vertices have w != 1) as an Emission of strength 1; the corners are lit by the numpy core (``NUMPY``, kept current by a
   depsgraph handler) or by a geometry-nodes modifier running the key's group
   (``GEOMETRY_NODES``, kept current by drivers).
 
-Everything built here is named ``GL ...`` so that installing again replaces it.
+A material with ``legacy_gl.material_per_corner`` (glMaterial between vertices) gets
+groups that read each corner's material from its ``gl_front_*`` / ``gl_back_*``
+attributes instead of inputs driven by the material's properties.
+
+Everything built here is named ``GL ...`` (the baked shading the builder made first,
+``GL baked ...``, too) so that installing again replaces it.
 """
 from __future__ import annotations
 
@@ -17,14 +24,17 @@ import bpy
 from ..addon.lighting.key import LightingKey, all_on_key
 from . import drivers
 from .blender_setup import material_key
-from .equation_group import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, shader_group, vertex_group
+from .equation_group import (INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX,
+                             group_key_text, shader_group, vertex_group)
 from .graph import node_count as _node_count
 from .vertex_colors import write_corner_colors
 
 MODES = ("GOURAUD", "FLAT", "PHONG")
 METHODS = ("NUMPY", "GEOMETRY_NODES")
 # Measured (tests/benchmarks/vertex_colors.py, 2 cores): geometry nodes 2.4 ms / 19.8 ms per update for
-# 2k / 200k corners, numpy 5.7 ms / 285 ms; both within 2e-5 of the float64 core.
+# 2k / 200k corners, numpy 5.7 ms / 285 ms; both within 2e-5 of the float64 core. At scales.c's 1e6
+# coordinates geometry nodes' float32 gives the numpy core's colours to 0.000 levels (the error once
+# seen there was the drivers' F-curve, see drivers.add_driver), so geometry nodes stay the default.
 DEFAULT_METHOD = "GEOMETRY_NODES"
 _PREFIX = "GL "
 _GEOMETRY_INPUTS = ("Position", "Normal", "Color", "Color alpha", "Backfacing", "Geometry", "Material")
@@ -71,8 +81,8 @@ def _node(tree, type_name: str, name: str, location, **settings):
 
 
 def _front_face(material: bpy.types.Material) -> str:
-    """GL's glFrontFace winding of the material's faces: the scene builder's "gl_front_face"."""
-    winding = getattr(material.legacy_gl, "front_face", None) or material.get("gl_front_face", "CCW")
+    """GL's glFrontFace winding of the material's faces (``material.legacy_gl.front_face``)."""
+    winding = material.legacy_gl.front_face
     if winding not in ("CCW", "CW"):
         raise ValueError(f"material {material.name!r}: front-face winding {winding!r} is not CCW or CW")
     return winding
@@ -115,38 +125,83 @@ def _drive(owner: bpy.types.ID, path_of, names_and_sockets, material, lights, ca
             drivers.add_driver(owner, path_of(index), component_index if len(parts) > 1 else -1, component)
 
 
+def _per_corner(material) -> bool:
+    return bool(material.legacy_gl.material_per_corner)
+
+
+def _rational(material) -> bool:
+    """Some mesh of the material has vertices of w != 1 (the ``gl_inverse_w`` attribute)."""
+    return any(INVERSE_W_ATTRIBUTE in obj.data.attributes for obj in _users(material))
+
+
+def _varying(tree, attribute: str, output: str, location, rational: bool):
+    """A corner attribute interpolated as GL interpolates a varying: with vertices of w != 1,
+    (value / w) interpolated over (1 / w) interpolated."""
+    name = f"{attribute} {output}"
+    if not rational:
+        return _node(tree, "ShaderNodeAttribute", name, location, attribute_name=attribute).outputs[output]
+    value = _node(tree, "ShaderNodeAttribute", name, location, attribute_name=attribute + OVER_W_SUFFIX)
+    weight = _node(tree, "ShaderNodeAttribute", name + " 1/w", (location[0], location[1] - 100),
+                   attribute_name=INVERSE_W_ATTRIBUTE)
+    kind = "ShaderNodeMath" if output == "Alpha" else "ShaderNodeVectorMath"
+    divide = _node(tree, kind, name + " over 1/w", (location[0] + 150, location[1]), operation="DIVIDE")
+    tree.links.new(value.outputs[output], divide.inputs[0])
+    tree.links.new(weight.outputs["Fac"], divide.inputs[1])
+    return divide.outputs[0]
+
+
 def _install_phong(material, key: LightingKey, lights) -> None:
     tree = material.node_tree
-    group = shader_group(key)
+    group = shader_group(key, _per_corner(material))
     node = _node(tree, "ShaderNodeGroup", "lighting", (0, 0), node_tree=group)
-    geometry = None
-    normal = _node(tree, "ShaderNodeAttribute", "normal", (-500, 0), attribute_name="gl_normal")
-    color = _node(tree, "ShaderNodeAttribute", "color", (-500, -200), attribute_name="gl_color")
-    feeds = {"Normal": normal.outputs["Vector"], "Color": color.outputs["Color"],
-             "Color alpha": color.outputs["Alpha"]}
+    rational = _rational(material)
+    # Where GL lights the fragment: the interpolated gl_position (the vertices' eye x, y, z
+    # in the world), not the surface hit, which the builder may have moved in depth to
+    # reproduce drawing order without the depth test.
+    users = _users(material)
+    if users and all("gl_position" in obj.data.attributes for obj in users):
+        position = lambda: _varying(tree, "gl_position", "Vector", (-500, 200), rational)
+    else:  # a mesh not made by the scene builder: its surface is where it is lit
+        position = lambda: _node(tree, "ShaderNodeNewGeometry", "position", (-500, 200)).outputs["Position"]
+    feeds = {"Position": position,
+             "Normal": lambda: _varying(tree, "gl_normal", "Vector", (-500, 0), rational),
+             "Color": lambda: _varying(tree, "gl_color", "Color", (-500, -200), rational),
+             "Color alpha": lambda: _varying(tree, "gl_color", "Alpha", (-500, -400), rational)}
     for socket in node.inputs:
-        if socket.name == "Position":
-            geometry = geometry or _node(tree, "ShaderNodeNewGeometry", "position", (-500, 200))
-            tree.links.new(geometry.outputs["Position"], socket)
+        if socket.name in feeds:
+            tree.links.new(feeds[socket.name](), socket)
         elif socket.name == "Backfacing":
             tree.links.new(_facing(tree, material), socket)
-        elif socket.name in feeds:
-            tree.links.new(feeds[socket.name], socket)
     _drive(tree, lambda i: f'nodes["{node.name}"].inputs[{i}].default_value',
            [(s.name, s.type) for s in node.inputs], material, lights, _camera())
     _emit(tree, node.outputs["Color"])
 
 
+def _lit_colour(tree, attribute: str, label: str, location, rational: bool):
+    """The corner colour ``attribute`` as GL interpolates it: where vertices have w != 1,
+    (colour / w) interpolated over (1 / w) interpolated."""
+    if not rational:
+        return _node(tree, "ShaderNodeAttribute", label, location, attribute_name=attribute).outputs["Color"]
+    over_w = _node(tree, "ShaderNodeAttribute", label, location, attribute_name=attribute + OVER_W_SUFFIX)
+    weight = _node(tree, "ShaderNodeAttribute", label + " 1/w", (location[0], location[1] - 100),
+                   attribute_name=INVERSE_W_ATTRIBUTE)
+    divide = _node(tree, "ShaderNodeVectorMath", label + " over 1/w", (location[0] + 150, location[1]),
+                   operation="DIVIDE")
+    tree.links.new(over_w.outputs["Color"], divide.inputs[0])
+    tree.links.new(weight.outputs["Fac"], divide.inputs[1])
+    return divide.outputs["Vector"]
+
+
 def _install_vertex_display(material, key: LightingKey) -> None:
     tree = material.node_tree
-    front = _node(tree, "ShaderNodeAttribute", "lit", (-300, 0), attribute_name=LIT_ATTRIBUTE)
-    color = front.outputs["Color"]
+    rational = _rational(material)
+    color = front = _lit_colour(tree, LIT_ATTRIBUTE, "lit", (-400, 0), rational)
     if key.back is not None:
-        back = _node(tree, "ShaderNodeAttribute", "lit back", (-300, -200), attribute_name=LIT_BACK_ATTRIBUTE)
+        back = _lit_colour(tree, LIT_BACK_ATTRIBUTE, "lit back", (-400, -250), rational)
         mix = _node(tree, "ShaderNodeMix", "facing", (0, -100), data_type="RGBA", clamp_factor=False)
         tree.links.new(_facing(tree, material), mix.inputs["Factor"])
-        tree.links.new(front.outputs["Color"], mix.inputs[6])
-        tree.links.new(back.outputs["Color"], mix.inputs[7])
+        tree.links.new(front, mix.inputs[6])
+        tree.links.new(back, mix.inputs[7])
         color = mix.outputs[2]
     _emit(tree, color)
 
@@ -166,7 +221,7 @@ def remove_vertex_modifier(obj: bpy.types.Object, material: bpy.types.Material) 
 def install_vertex_modifier(obj: bpy.types.Object, material, key: LightingKey, lights) -> bpy.types.Modifier:
     """A geometry-nodes modifier lighting ``material``'s corners of ``obj`` with the key's group."""
     remove_vertex_modifier(obj, material)
-    group = vertex_group(key)
+    group = vertex_group(key, _per_corner(material), INVERSE_W_ATTRIBUTE in obj.data.attributes)
     name = _modifier_name(material)
     modifier = obj.modifiers.new(name, "NODES")
     modifier.node_group = group
@@ -177,6 +232,10 @@ def install_vertex_modifier(obj: bpy.types.Object, material, key: LightingKey, l
     _drive(obj, lambda i: f'modifiers["{name}"]["{inputs[i].identifier}"]',
            [(item.name, item.socket_type) for item in inputs], material, lights, _camera())
     return modifier
+
+
+def _group_key(key: LightingKey, material, all_on: bool) -> str:
+    return group_key_text(all_on_key() if all_on else key, _per_corner(material))
 
 
 def install_shading(material: bpy.types.Material, mode: str, method: str | None = None,
@@ -210,7 +269,7 @@ def install_shading(material: bpy.types.Material, mode: str, method: str | None 
                 install_vertex_modifier(obj, material, key, lights)
             else:
                 write_corner_colors(obj, material, _camera())
-    material.legacy_gl.group_key = str(key)
+    material.legacy_gl.group_key = _group_key(key, material, all_on)
     material[MODE_PROPERTY] = mode
     material[METHOD_PROPERTY] = method
     material[ALL_ON_PROPERTY] = all_on
@@ -227,7 +286,7 @@ def refresh(scene: bpy.types.Scene | None = None) -> None:
             continue
         mode, method, all_on = material[MODE_PROPERTY], material[METHOD_PROPERTY], bool(material[ALL_ON_PROPERTY])
         key, lights = material_key(material)
-        current = "all-on" if all_on else str(key)
+        current = _group_key(all_on_key() if all_on else key, material, all_on)
         slots = ",".join(light.name for light in lights)
         if current != material.legacy_gl.group_key or (not all_on and slots != material[SLOTS_PROPERTY]):
             install_shading(material, mode, method, all_on)

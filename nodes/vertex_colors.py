@@ -13,12 +13,16 @@ corner attribute where the mesh has one.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+from types import SimpleNamespace
+
 import bpy
 import numpy as np
 
+from ..addon.gl.state import Material
 from ..addon.lighting.equation import light_vertices
 from .blender_setup import eye_from_world, lighting_setup
-from .equation_group import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE
+from .equation_group import INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX
 
 
 class MeshAttributeError(ValueError):
@@ -58,6 +62,69 @@ def _ensure_color_attribute(mesh: bpy.types.Mesh, name: str):
     return attribute
 
 
+_SIDES = ("front", "back")
+_COLOUR_TERMS = ("ambient", "diffuse", "specular", "emission")
+
+
+def _corner_materials(mesh: bpy.types.Mesh, mask: np.ndarray) -> np.ndarray:
+    """(C, 28) each corner's front and back material (RGB terms, alpha, shininess) from the
+    ``gl_front_*`` / ``gl_back_*`` attributes (operators/corner_materials.py)."""
+    columns = []
+    for side in _SIDES:
+        for term in _COLOUR_TERMS:
+            values = _corner_attribute(mesh, f"gl_{side}_{term}", 3, "vector")
+            if values is None:
+                raise MeshAttributeError(f"mesh {mesh.name!r}: no 'gl_{side}_{term}' corner attribute "
+                                         f"for its per-corner material")
+            columns.append(values[mask])
+        for value in ("alpha", "shininess"):
+            values = _corner_attribute(mesh, f"gl_{side}_{value}", 1, "value")
+            if values is None:
+                raise MeshAttributeError(f"mesh {mesh.name!r}: no 'gl_{side}_{value}' corner attribute "
+                                         f"for its per-corner material")
+            columns.append(values[mask])
+    return np.concatenate(columns, axis=1)
+
+
+def _material_from_row(row: np.ndarray, offset: int) -> Material:
+    terms = {term: tuple(row[offset + 3 * i: offset + 3 * i + 3]) for i, term in enumerate(_COLOUR_TERMS)}
+    alpha, shininess = row[offset + 12], row[offset + 13]
+    return Material(ambient=terms["ambient"] + (1.0,), diffuse=terms["diffuse"] + (float(alpha),),
+                    specular=terms["specular"] + (1.0,), emission=terms["emission"] + (1.0,),
+                    shininess=float(shininess))
+
+
+def _light(setup, mesh, mask, eye_positions, eye_normals, colors, dtype, per_corner: bool):
+    """``light_vertices`` for the corners; with a per-corner material, once per distinct material."""
+    if not per_corner:
+        return light_vertices(setup, eye_positions, eye_normals, colors, dtype=dtype)
+    materials = _corner_materials(mesh, mask)
+    distinct, which = np.unique(materials, axis=0, return_inverse=True)
+    which = which.reshape(-1)
+    parts = {}
+    for index, row in enumerate(distinct):
+        rows = np.flatnonzero(which == index)
+        corner_setup = replace(setup, front=_material_from_row(row, 0), back=_material_from_row(row, 14))
+        parts[index] = (rows, light_vertices(corner_setup, eye_positions[rows], eye_normals[rows], colors[rows],
+                                             dtype=dtype))
+    return _merged(parts, len(materials))
+
+
+def _merged(parts: dict, count: int):
+    """The per-material parts ({index: (rows, LitColors)}) as one result with LitColors' fields."""
+    fields = {}
+    for name in ("front", "front_secondary", "back", "back_secondary"):
+        first = next(iter(parts.values()))[1]
+        if getattr(first, name) is None:
+            fields[name] = None
+            continue
+        merged = np.zeros((count, getattr(first, name).shape[1]))
+        for rows, lit in parts.values():
+            merged[rows] = getattr(lit, name)
+        fields[name] = merged
+    return SimpleNamespace(**fields)
+
+
 def corner_colors(obj: bpy.types.Object, material: bpy.types.Material, camera: bpy.types.Object,
                   dtype=np.float64) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
     """(front RGBA, back RGBA or None, corner mask) for the corners of ``material``'s faces."""
@@ -86,7 +153,8 @@ def corner_colors(obj: bpy.types.Object, material: bpy.types.Material, camera: b
     if setup.normalize:
         length = np.linalg.norm(eye_normals, axis=1, keepdims=True)
         eye_normals = np.where(length > 0, eye_normals / np.where(length > 0, length, 1), 0)
-    lit = light_vertices(setup, eye_positions, eye_normals, colors, dtype=dtype)
+    lit = _light(setup, mesh, mask, eye_positions, eye_normals, colors, dtype,
+                 per_corner=material.legacy_gl.material_per_corner)
 
     def with_secondary(primary, secondary):
         if secondary is not None:
@@ -103,7 +171,12 @@ def write_corner_colors(obj: bpy.types.Object, material: bpy.types.Material, cam
     """Light ``material``'s corners of ``obj`` and store them in gl_lit (and gl_lit_back)."""
     mesh = obj.data
     front, back, mask = corner_colors(obj, material, camera)
-    for name, values in ((LIT_ATTRIBUTE, front), (LIT_BACK_ATTRIBUTE, back)):
+    outputs = [(LIT_ATTRIBUTE, front), (LIT_BACK_ATTRIBUTE, back)]
+    inverse_w = _corner_attribute(mesh, INVERSE_W_ATTRIBUTE, 1, "value")
+    if inverse_w is not None:  # vertices of w != 1: GL's interpolation needs colour / w too
+        outputs += [(name + OVER_W_SUFFIX, None if values is None else values * inverse_w[mask])
+                    for name, values in outputs]
+    for name, values in outputs:
         if values is None:
             continue
         attribute = _ensure_color_attribute(mesh, name)

@@ -18,6 +18,7 @@ from ..addon.lighting.equation import light_vertices
 from ..addon.scene.description import Batch, SceneDescription
 from ..addon.scene.window import window_coordinates
 from .camera import renderable_projection
+from .corner_materials import corner_materials, materials_vary
 
 
 # Mesa's rasteriser (llvmpipe) snaps window coordinates to 1/256 of a pixel before it
@@ -29,7 +30,8 @@ SUBPIXEL_STEPS = 256
 @dataclass
 class CornerData:
     positions: np.ndarray      # (3T, 3) world positions of the corners (their own vertex)
-    lit_positions: np.ndarray  # (3T, 3) where the lighting is evaluated (provoking vertex when flat)
+    lit_positions: np.ndarray  # (3T, 3) where the lighting is evaluated (provoking vertex when flat;
+    #                            the eye x, y, z undivided by w, taken to the world, as GL lights it)
     normals: np.ndarray        # (3T, 3) world normals as GL's equation uses them
     colors: np.ndarray         # (3T, 4) current colours
     lit: np.ndarray            # (3T, 4) lit front colour
@@ -38,6 +40,8 @@ class CornerData:
     # (3T,) 1 / the eye-space w of each corner's vertex, where some w is not 1 (glVertex4):
     # GL weighs its interpolation by 1 / clip w, which is the camera's weight times 1 / w.
     inverse_w: np.ndarray | None = None
+    # Each corner's own material (corner_materials), where glMaterial changed it between vertices.
+    materials: dict[str, np.ndarray] | None = None
 
 
 def front_facing(batch: Batch, description: SceneDescription) -> np.ndarray:
@@ -142,22 +146,30 @@ def lit_vertex_colors(batch: Batch) -> tuple[np.ndarray, np.ndarray | None]:
 
 
 def corner_data(batch: Batch, description: SceneDescription, flat: bool,
-                triangle_depths: np.ndarray | None = None) -> CornerData:
-    """``triangle_depths``: (T,) window depths replacing GL's (see draw_order)."""
+                triangle_depths: np.ndarray | None = None, per_fragment: bool = False) -> CornerData:
+    """``triangle_depths``: (T,) window depths replacing GL's (see draw_order).
+    ``per_fragment`` (Phong mode): a corner's material is the one its glBegin/glEnd block
+    started with, as a per-fragment program sees it (a uniform), not its vertex's own."""
     kept = kept_triangles(batch, description) if len(batch.triangles) else np.zeros(0, dtype=bool)
     triangles, provoking = batch.triangles[kept], batch.provoking[kept]
     corners = triangles.reshape(-1)
     corner_depths = None if triangle_depths is None else np.repeat(np.asarray(triangle_depths)[kept], 3)
     # What each corner's lighting comes from: its own vertex, or the provoking one.
     source = np.repeat(provoking, 3) if flat else corners
-    world = description.world_positions(batch)
+    # GL lights a vertex at its eye position's x, y, z, not divided by w (glVertex4).
+    eye_xyz = np.asarray(batch.eye_positions, dtype=np.float64)[:, :3]
+    world = (np.c_[eye_xyz, np.ones(len(eye_xyz))] @ description.eye_to_world.T)[:, :3]
     eye = corner_eye_positions(batch, corners, description, corner_depths)
     mesh_world = np.c_[eye, np.ones(len(eye))] @ description.eye_to_world.T
     normals = description.world_normals(batch)
     front, back = lit_vertex_colors(batch)
     w = np.asarray(batch.eye_positions, dtype=np.float64)[corners, 3]
     inverse_w = None if np.all(w == 1.0) else 1.0 / w
+    materials = None
+    setups = batch.block_setups if per_fragment and batch.block_setups else batch.vertex_setups
+    if materials_vary([setups[i] for i in source], batch.setup):
+        materials = corner_materials(setups, source)
     return CornerData(positions=mesh_world[:, :3], lit_positions=world[source], normals=normals[source],
                       colors=batch.colors[source], lit=front[source],
                       lit_back=None if back is None else back[source], triangle_count=len(triangles),
-                      inverse_w=inverse_w)
+                      inverse_w=inverse_w, materials=materials)

@@ -50,18 +50,27 @@ def fill_properties(material, setup: LightingSetup, flat: bool, light_objects: d
         gl.lights.add().light = light_objects[index]
 
 
+BAKED_PREFIX = "GL baked "  # the baked shading's nodes; the node groups' install removes them
+
+
+def _new_node(tree, type_name: str, label: str):
+    node = tree.nodes.new(type_name)
+    node.name = node.label = BAKED_PREFIX + label
+    return node
+
+
 def _colour_attribute(tree, name: str, rational: bool):
     """The socket giving a baked colour attribute, interpolated as GL does: with vertices of
     w != 1 as (colour / w) interpolated over (1 / w) interpolated."""
-    attribute = tree.nodes.new("ShaderNodeAttribute")
+    attribute = _new_node(tree, "ShaderNodeAttribute", name)
     attribute.attribute_type = "GEOMETRY"
     attribute.attribute_name = name + OVER_W if rational else name
     if not rational:
         return attribute.outputs["Color"]
-    weight = tree.nodes.new("ShaderNodeAttribute")
+    weight = _new_node(tree, "ShaderNodeAttribute", f"{name} {INVERSE_W}")
     weight.attribute_type = "GEOMETRY"
     weight.attribute_name = INVERSE_W
-    divide = tree.nodes.new("ShaderNodeVectorMath")
+    divide = _new_node(tree, "ShaderNodeVectorMath", f"{name} over w")
     divide.operation = "DIVIDE"
     tree.links.new(attribute.outputs["Color"], divide.inputs[0])
     tree.links.new(weight.outputs["Fac"], divide.inputs[1])
@@ -74,8 +83,8 @@ def install_baked_shading(material, two_sided: bool, front_face: int, rational: 
     ``rational``: the mesh has vertices of w != 1 (see ``_colour_attribute``)."""
     tree = material.node_tree
     tree.nodes.clear()
-    output = tree.nodes.new("ShaderNodeOutputMaterial")
-    emission = tree.nodes.new("ShaderNodeEmission")
+    output = _new_node(tree, "ShaderNodeOutputMaterial", "output")
+    emission = _new_node(tree, "ShaderNodeEmission", "emission")
     emission.inputs["Strength"].default_value = 1.0
     front = _colour_attribute(tree, "gl_lit", rational)
     tree.links.new(emission.outputs["Emission"], output.inputs["Surface"])
@@ -83,8 +92,8 @@ def install_baked_shading(material, two_sided: bool, front_face: int, rational: 
         tree.links.new(front, emission.inputs["Color"])
         return
     back = _colour_attribute(tree, "gl_lit_back", rational)
-    geometry = tree.nodes.new("ShaderNodeNewGeometry")
-    mix = tree.nodes.new("ShaderNodeMix")
+    geometry = _new_node(tree, "ShaderNodeNewGeometry", "geometry")
+    mix = _new_node(tree, "ShaderNodeMix", "facing")
     mix.data_type = "RGBA"
     mix.clamp_factor = True
     tree.links.new(geometry.outputs["Backfacing"], mix.inputs["Factor"])
@@ -116,7 +125,7 @@ def build_material(name: str, setup: LightingSetup, mode: str, front_face: int,
     if material.node_tree is None:
         material.use_nodes = True
     fill_properties(material, setup, mode == "FLAT", light_objects)
-    material["gl_front_face"] = "CW" if front_face == GL_CW else "CCW"
+    material.legacy_gl.front_face = "CW" if front_face == GL_CW else "CCW"
     install_baked_shading(material, two_sided, front_face, rational)
     return material
 

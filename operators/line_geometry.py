@@ -14,10 +14,10 @@ import numpy as np
 
 from ..addon.gl.enums import GL_FLAT, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS
 from ..addon.gl.state import Primitive
-from ..addon.lighting.equation import eye_positions, shade_primitive
+from ..addon.lighting.equation import eye_normals, eye_positions, shade_primitive
 from ..addon.scene.description import SceneDescription
 from .camera import renderable_projection
-from .corner_data import unproject
+from .corner_data import CornerData, unproject
 
 
 def segments(mode: int, count: int) -> np.ndarray:
@@ -46,26 +46,65 @@ def _quad_triangles(corners: np.ndarray) -> np.ndarray:
     return corners[:, [0, 1, 2, 0, 2, 3]].reshape(-1, corners.shape[2])
 
 
-def line_and_point_corners(primitive: Primitive, description: SceneDescription, depth: float | None = None
-                           ) -> tuple[np.ndarray, np.ndarray] | None:
+def line_and_point_corners(primitive: Primitive, description: SceneDescription, depth: float | None = None,
+                           smooth: bool = False) -> tuple[np.ndarray, np.ndarray] | None:
     """World positions (C, 3) and colours (C, 4) of the triangles standing for a point or
     line primitive; None when it draws nothing. ``depth``: a window depth replacing GL's
-    (drawing order without the depth test, see draw_order)."""
+    (drawing order without the depth test, see draw_order). ``smooth``: ignore flat shading."""
+    quads = _quads(primitive, description, depth, smooth)
+    if quads is None:
+        return None
+    world, ends = quads
+    lit = shade_primitive(primitive)
+    colours = lit.front.copy()
+    if lit.front_secondary is not None:
+        colours[:, :3] += lit.front_secondary
+    return world, colours[ends]
+
+
+def per_fragment_line_corners(primitive: Primitive, description: SceneDescription, depth: float | None = None
+                              ) -> CornerData | None:
+    """A lit line primitive as corner data for Phong mode: every corner carries its end's
+    lighting position, normal and colour, interpolated along the line like a per-fragment
+    program's varyings (the shade model is ignored, as Phong mode defines)."""
+    if primitive.mode == GL_POINTS or not primitive.setups[primitive.setup_index[0]].lighting:
+        return None
+    quads = _quads(primitive, description, depth, smooth=True)
+    if quads is None:
+        return None
+    world, ends = quads
+    eye = eye_positions(primitive.modelview, primitive.positions)
+    normals = np.empty((len(eye), 3))
+    for index, setup in enumerate(primitive.setups):
+        rows = primitive.setup_index == index
+        normals[rows] = eye_normals(setup, primitive.modelview, primitive.normals[rows])
+    to_world = description.eye_to_world
+    lit_positions = (np.c_[eye[:, :3], np.ones(len(eye))] @ to_world.T)[:, :3]  # x, y, z undivided by w
+    lit = shade_primitive(primitive)
+    colours = lit.front.copy()
+    if lit.front_secondary is not None:
+        colours[:, :3] += lit.front_secondary
+    return CornerData(positions=world, lit_positions=lit_positions[ends], normals=(normals @ to_world[:3, :3].T)[ends],
+                      colors=np.asarray(primitive.colors, dtype=np.float64)[ends], lit=colours[ends], lit_back=None,
+                      triangle_count=len(world) // 3)
+
+
+def _quads(primitive: Primitive, description: SceneDescription, depth: float | None, smooth: bool = False
+           ) -> tuple[np.ndarray, np.ndarray] | None:
+    """(C, 3) world positions of the triangles covering the primitive's fragments and (C,)
+    the vertex whose values each corner carries; None when it draws nothing. ``smooth``:
+    ignore flat shading (each corner its own end)."""
     count = primitive.positions.shape[0]
     projection = np.asarray(primitive.projection, dtype=np.float64)
     eye = eye_positions(primitive.modelview, primitive.positions)
     if (eye @ projection.T)[:, 3].min(initial=1.0) <= 0:
         return None  # crosses the eye plane: GL would clip it; not modelled
-    lit = shade_primitive(primitive)
-    colours = lit.front.copy()
-    if lit.front_secondary is not None:
-        colours[:, :3] += lit.front_secondary
     window = _to_window(eye, projection, description.viewport)
     if primitive.mode == GL_POINTS:
         offsets = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])
         quads = np.repeat(window[:, None, :], 4, axis=1)
         quads[:, :, :2] += offsets
-        quad_colours = np.repeat(colours[:, None, :], 4, axis=1)
+        ends = np.repeat(np.arange(count)[:, None], 4, axis=1)
     else:
         pairs = segments(primitive.mode, count)
         if len(pairs) == 0:
@@ -78,15 +117,14 @@ def line_and_point_corners(primitive: Primitive, description: SceneDescription, 
         quads[:, 1, :2] -= across
         quads[:, 2, :2] += across
         quads[:, 3, :2] += across
-        if primitive.shade_model == GL_FLAT:
+        if primitive.shade_model == GL_FLAT and not smooth:
             ends = np.stack([pairs[:, 1]] * 4, axis=1)
         else:
             ends = np.stack([pairs[:, 0], pairs[:, 1], pairs[:, 1], pairs[:, 0]], axis=1)
-        quad_colours = colours[ends]
     flat_window = quads.reshape(-1, 3)
     if depth is not None:
         flat_window[:, 2] = depth
     # Back through the camera's projection: an overlay drawn under another one lands where GL put it.
     eye_corners = unproject(flat_window, renderable_projection(description.projection), description.viewport)
     world = (np.c_[eye_corners, np.ones(len(eye_corners))] @ description.eye_to_world.T)[:, :3]
-    return (_quad_triangles(world.reshape(-1, 4, 3)), _quad_triangles(quad_colours))
+    return _quad_triangles(world.reshape(-1, 4, 3)), _quad_triangles(ends[:, :, None])[:, 0]

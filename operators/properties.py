@@ -80,6 +80,13 @@ class LegacyGLMaterial(bpy.types.PropertyGroup):
     rescale_normal: BoolProperty(update=_tag_owner, name="GL_RESCALE_NORMAL", default=False)
     shade_model: EnumProperty(update=_tag_owner, name="Shade model", items=[("SMOOTH", "Smooth", ""), ("FLAT", "Flat", "")],
                               default="SMOOTH")
+    front_face: EnumProperty(update=_tag_owner, name="Front face",
+                             items=[("CCW", "Counter-clockwise", "GL_CCW"), ("CW", "Clockwise", "GL_CW")],
+                             default="CCW", description="glFrontFace: the winding of GL's front faces")
+    material_per_corner: BoolProperty(
+        update=_tag_owner, name="Material per corner", default=False,
+        description="glMaterial changed between vertices: each face corner carries its own material "
+                    "(gl_front_* / gl_back_* attributes), which replaces the front and back values here")
     group_key: StringProperty(name="Node group key", description="the lighting key of the group it uses")
 
 

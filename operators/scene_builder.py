@@ -18,7 +18,7 @@ from . import camera as camera_module
 from . import gl_lights, gl_materials, render_settings
 from .corner_data import CornerData, corner_data
 from .draw_order import DepthPlan, plan_depths
-from .line_geometry import line_and_point_corners
+from .line_geometry import line_and_point_corners, per_fragment_line_corners
 
 SHADING_OPTIONS = ("AUTO", "FLAT", "GOURAUD", "PHONG")
 
@@ -84,6 +84,9 @@ def _write_mesh(mesh, corners: CornerData) -> None:
     mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * count, 3, dtype=np.int32))
     mesh.update(calc_edges=True)
     vectors = {"gl_normal": corners.normals, "gl_position": corners.lit_positions}
+    if corners.inverse_w is not None:  # Phong interpolates these as GL does its varyings (see below)
+        vectors.update({name + gl_materials.OVER_W: values * corners.inverse_w[:, None]
+                        for name, values in list(vectors.items())})
     for name, values in vectors.items():
         mesh.attributes.new(name, "FLOAT_VECTOR", "CORNER").data.foreach_set(
             "vector", values.astype(np.float32).ravel())
@@ -95,20 +98,74 @@ def _write_mesh(mesh, corners: CornerData) -> None:
         mesh.attributes.new(gl_materials.INVERSE_W, "FLOAT", "CORNER").data.foreach_set(
             "value", corners.inverse_w.astype(np.float32))
         for name in list(colours):
-            if name.startswith("gl_lit"):
-                colours[name + gl_materials.OVER_W] = colours[name] * corners.inverse_w[:, None]
+            colours[name + gl_materials.OVER_W] = colours[name] * corners.inverse_w[:, None]
     for name, values in colours.items():
         mesh.color_attributes.new(name, "FLOAT_COLOR", "CORNER").data.foreach_set(
             "color", values.astype(np.float32).ravel())
+    for name, values in (corners.materials or {}).items():
+        vector = values.ndim == 2
+        mesh.attributes.new(name, "FLOAT_VECTOR" if vector else "FLOAT", "CORNER").data.foreach_set(
+            "vector" if vector else "value", values.astype(np.float32).ravel())
     mesh.validate(clean_customdata=False)
 
 
-def _lines_and_points(description: SceneDescription, script_name: str, depths: DepthPlan):
-    """One object holding every point and line of the frame (thin quads, baked colours)."""
+@dataclass
+class _BuildContext:
+    """What the objects of one build share: the lights and materials made so far."""
+    script_name: str
+    collection: object
+    eye_to_world: np.ndarray
+    built: BuiltScene
+    modes: dict
+    light_objects: dict = field(default_factory=dict)
+    materials: dict = field(default_factory=dict)
+
+
+def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: CornerData,
+                    context: _BuildContext) -> None:
+    """A mesh object of ``corners`` with the material of ``setup`` (shared where equal)."""
+    import bpy
+    lights_by_index = {}
+    for index, light in setup.enabled_lights:
+        key = (index, light)
+        if key not in context.light_objects:
+            empty = gl_lights.build_light(f"{context.script_name} GL_LIGHT{index}", index, light,
+                                          context.eye_to_world)
+            context.collection.objects.link(empty)
+            context.light_objects[key] = empty
+            context.built.lights.append(empty)
+        lights_by_index[index] = context.light_objects[key]
+    rational = corners.inverse_w is not None
+    per_corner = corners.materials is not None
+    material_key = (setup, mode, front_face, corners.lit_back is not None, rational, per_corner)
+    if material_key not in context.materials:
+        material = gl_materials.build_material(
+            f"{label} GL material", setup, mode, front_face, lights_by_index,
+            two_sided=corners.lit_back is not None, rational=rational)
+        material.legacy_gl.material_per_corner = per_corner
+        context.materials[material_key] = material
+        context.modes[material.name] = mode
+        context.built.materials.append(material)
+    mesh = bpy.data.meshes.new(label)
+    _write_mesh(mesh, corners)
+    mesh.materials.append(context.materials[material_key])
+    obj = bpy.data.objects.new(label, mesh)
+    context.collection.objects.link(obj)
+    context.built.objects.append(obj)
+
+
+def _lines_and_points(description: SceneDescription, script_name: str, depths: DepthPlan, skip=frozenset(),
+                      smooth: bool = False):
+    """One object holding every point and line of the frame (thin quads, baked colours);
+    ``skip``: ids of primitives built otherwise (lines lit per fragment); ``smooth``: ignore
+    flat shading (Phong mode interpolates every line's colours)."""
     import bpy
     positions, colours = [], []
     for primitive in description.unlit_primitives:
-        corners = line_and_point_corners(primitive, description, depths.unlit_depths.get(id(primitive)))
+        if id(primitive) in skip:
+            continue
+        corners = line_and_point_corners(primitive, description, depths.unlit_depths.get(id(primitive)),
+                                         smooth=smooth)
         if corners is not None:
             positions.append(corners[0])
             colours.append(corners[1])
@@ -188,43 +245,31 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
         collection.objects.link(camera)
         world = _world_with_colour(f"{script_name} clear colour", description.clear_color)
 
-        light_objects: dict[tuple, object] = {}
-        materials: dict[tuple, object] = {}
         modes: dict[str, str] = {}
         built = BuiltScene(collection=collection, camera=camera, world=world,
                            pixel_aspect=settings.pixel_aspect, window_size=window_size)
+        context = _BuildContext(script_name, collection, eye_to_world, built, modes)
         for batch in description.batches:
             mode = batch_mode(batch, shading)
             corners = corner_data(batch, description, flat=mode == "FLAT",
-                                  triangle_depths=depths.triangle_depths.get(id(batch)))
+                                  triangle_depths=depths.triangle_depths.get(id(batch)),
+                                  per_fragment=mode == "PHONG")
             if corners.triangle_count == 0:
                 continue
-            lights_by_index = {}
-            for index, light in batch.setup.enabled_lights:
-                key = (index, light)
-                if key not in light_objects:
-                    empty = gl_lights.build_light(f"{script_name} GL_LIGHT{index}", index, light, eye_to_world)
-                    collection.objects.link(empty)
-                    light_objects[key] = empty
-                    built.lights.append(empty)
-                lights_by_index[index] = light_objects[key]
-            label = _source_label(batch, script_name)
-            rational = corners.inverse_w is not None
-            material_key = (batch.setup, mode, batch.front_face, corners.lit_back is not None, rational)
-            if material_key not in materials:
-                material = gl_materials.build_material(
-                    f"{label} GL material", batch.setup, mode, batch.front_face, lights_by_index,
-                    two_sided=corners.lit_back is not None, rational=rational)
-                materials[material_key] = material
-                modes[material.name] = mode
-                built.materials.append(material)
-            mesh = bpy.data.meshes.new(label)
-            _write_mesh(mesh, corners)
-            mesh.materials.append(materials[material_key])
-            obj = bpy.data.objects.new(label, mesh)
-            collection.objects.link(obj)
-            built.objects.append(obj)
-        lines = _lines_and_points(description, script_name, depths)
+            _add_lit_object(_source_label(batch, script_name), batch.setup, mode, batch.front_face, corners, context)
+        per_fragment_lines = set()
+        if shading == "PHONG":
+            # Lit lines are lit per fragment too (points have one vertex: nothing to interpolate).
+            for primitive in description.unlit_primitives:
+                corners = per_fragment_line_corners(primitive, description, depths.unlit_depths.get(id(primitive)))
+                if corners is None:
+                    continue
+                per_fragment_lines.add(id(primitive))
+                label = f"{script_name}:{primitive.position[1]}" if primitive.position else script_name
+                _add_lit_object(label, primitive.setups[primitive.setup_index[0]], "PHONG", primitive.front_face,
+                                corners, context)
+        lines = _lines_and_points(description, script_name, depths, skip=per_fragment_lines,
+                                  smooth=shading == "PHONG")
         if lines is not None:
             collection.objects.link(lines)
             built.objects.append(lines)

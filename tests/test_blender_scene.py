@@ -13,10 +13,12 @@ import numpy as np
 import pytest
 
 from legacy_gl.addon.gl import matrices
-from legacy_gl.addon.gl.enums import (GL_BACK, GL_COLOR_MATERIAL, GL_CULL_FACE, GL_CW, GL_DIFFUSE, GL_FLAT,
+from legacy_gl.addon.gl.enums import (GL_BACK, GL_COLOR_MATERIAL, GL_CULL_FACE, GL_CW, GL_DEPTH_TEST, GL_DIFFUSE, GL_FLAT,
                                       GL_FRONT, GL_LIGHT0, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHTING,
                                       GL_MODELVIEW, GL_POSITION, GL_PROJECTION, GL_QUADS, GL_SHININESS,
-                                      GL_SMOOTH, GL_SPECULAR, GL_SPOT_CUTOFF, GL_SPOT_DIRECTION, GL_TRIANGLES)
+                                      GL_SMOOTH, GL_SPECULAR, GL_SPOT_CUTOFF, GL_SPOT_DIRECTION, GL_TRIANGLES,
+                                      GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LINEAR_ATTENUATION,
+                                      GL_QUADRATIC_ATTENUATION)
 from legacy_gl.addon.gl.state import GLState
 from legacy_gl.addon.lighting.equation import light_vertices
 from legacy_gl.addon.scene.description import Frame, describe
@@ -120,7 +122,13 @@ def test_a_projection_that_is_not_gl_is_refused():
 # -- meshes, lights, materials -----------------------------------------------------------
 def test_mesh_corners_carry_gl_data(scene):
     view = matrices.look_at((0.5, 1.0, 4.0), (0.0, 0.0, -5.0), (0.0, 1.0, 0.0))
-    description = describe(_frame(lambda gl: _lit_quad(gl, scale=2.5), view=view))
+    def draw(gl):
+        # With the depth test, the builder keeps GL's depths (without it, it re-places the
+        # triangles in depth to reproduce the drawing order, see operators/draw_order.py).
+        gl.glEnable(GL_DEPTH_TEST)
+        _lit_quad(gl, scale=2.5)
+
+    description = describe(_frame(draw, view=view))
     built = build_scene(scene, description, "quad.c", use_nodes=False)
     (obj,) = built.objects
     assert obj.name == "quad.c:12" and obj.users_collection[0] == built.collection
@@ -340,6 +348,7 @@ def test_without_the_depth_test_later_triangles_cover_earlier_ones(scene, tmp_pa
 
 def test_with_the_depth_test_the_nearer_triangle_wins(scene, tmp_path):
     def draw(gl):
+        gl.glEnable(GL_DEPTH_TEST)
         gl.glBegin(GL_TRIANGLES)
         _triangle(gl, (1.0, 0.0, 0.0), z=-2.0)
         _triangle(gl, (0.0, 0.0, 1.0), z=-8.0)
@@ -406,3 +415,76 @@ def test_a_vertex_with_w_2_weighs_the_interpolation_as_gl_does(scene, tmp_path):
         assert np.abs(linear - expected).max() > 3  # the case tells the formulas apart
         checked += 1
     assert checked >= 3
+
+
+def _evaluated_corner_colours(obj, name: str) -> np.ndarray:
+    evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+    values = np.empty(len(evaluated.loops) * 4, dtype=np.float32)
+    evaluated.attributes[name].data.foreach_get("color", values)
+    return values.reshape(-1, 4)
+
+
+def _baked_corner_colours(obj, name: str) -> np.ndarray:
+    values = np.empty(len(obj.data.loops) * 4, dtype=np.float32)
+    obj.data.attributes[name].data.foreach_get("color", values)
+    return values.reshape(-1, 4)
+
+
+def test_the_node_groups_light_as_the_import_baked_it(scene):
+    """Geometry nodes relight every corner from the Blender data as the numpy core did at
+    import (the baked ``gl_lit``): a tiny linear attenuation (drivers must pass 5e-7
+    through unchanged, not through a Bézier curve), glMaterial between vertices (each
+    corner its own material), a vertex with w = 2 (lit at its undivided x, y, z) and an
+    orthographic camera starting behind GL's eye with a local viewer (GL's eye, not the camera)."""
+    red, grey = (1.0, 0.1, 0.1, 1.0), (0.5, 0.5, 0.5, 1.0)
+
+    def draw(gl):
+        gl.glEnable(GL_LIGHTING)
+        gl.glEnable(GL_LIGHT0)
+        gl.glEnable(GL_DEPTH_TEST)
+        gl.glLightfv(GL_LIGHT0, GL_POSITION, (0.5, 1.0, 1.5, 1.0))
+        gl.glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 5.0e-7)
+        gl.glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.3)
+        gl.glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1)
+        gl.glMaterialfv(GL_FRONT, GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
+        gl.glMaterialfv(GL_FRONT, GL_SHININESS, (10.0,))
+        gl.glMaterialfv(GL_FRONT, GL_DIFFUSE, grey)
+        gl.glBegin(GL_QUADS)
+        for index, (x, y) in enumerate(((-1, -1), (1, -1), (1, 1), (-1, 1))):
+            if index == 2:
+                gl.glMaterialfv(GL_FRONT, GL_DIFFUSE, red)
+            gl.glNormal3f(0.2 * x, 0.1 * y, 1.0)
+            if index == 1:
+                gl.glVertex4f(2.0 * x, 2.0 * y, -0.4, 2.0)
+            else:
+                gl.glVertex3f(x, y, -0.2)
+        gl.glEnd()
+
+    description = describe(_frame(draw, projection=matrices.ortho(-2, 2, -1.5, 1.5, -5, 5)))
+    built = build_scene(scene, description, "corners.c", use_nodes=True)
+    assert built.camera["gl_eye_offset"] > 0  # the camera stands off GL's eye
+    lit_objects = [obj for obj in built.objects if obj.modifiers]
+    assert lit_objects and any(m.legacy_gl.material_per_corner for m in built.materials)
+    assert any(gl_materials.INVERSE_W in obj.data.attributes for obj in lit_objects)
+    bpy.context.evaluated_depsgraph_get()
+    for obj in lit_objects:
+        (modifier,) = obj.modifiers
+        linear = next(item.identifier for item in modifier.node_group.interface.items_tree
+                      if getattr(item, "name", "") == "Light 0 linear")
+        assert modifier[linear] == pytest.approx(5.0e-7, rel=1e-6)
+        baked = _baked_corner_colours(obj, "gl_lit")
+        assert np.ptp(baked[:, 0]) > 0.05  # the corners differ: the test could fail
+        np.testing.assert_allclose(_evaluated_corner_colours(obj, "gl_lit"), baked, atol=2e-5)
+        np.testing.assert_allclose(_evaluated_corner_colours(obj, "gl_lit_over_w"),
+                                   _baked_corner_colours(obj, "gl_lit_over_w"), atol=2e-5)
+
+
+def test_front_face_is_a_material_property(scene):
+    def draw(gl):
+        gl.glFrontFace(GL_CW)
+        _lit_quad(gl)
+
+    built = build_scene(scene, describe(_frame(draw)), "cw.c", use_nodes=True)
+    (material,) = built.materials
+    assert material.legacy_gl.front_face == "CW" and "gl_front_face" not in material
+    assert not any(node.name.startswith(gl_materials.BAKED_PREFIX) for node in material.node_tree.nodes)

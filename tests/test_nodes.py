@@ -32,11 +32,10 @@ _MODE_NAMES = {GL_AMBIENT: "AMBIENT", GL_DIFFUSE: "DIFFUSE", GL_SPECULAR: "SPECU
 
 @pytest.fixture(scope="module", autouse=True)
 def registered():
-    from legacy_gl.operators import properties
-    try:
-        properties.register()
-    except ValueError:
-        pass  # already registered by another module of this session
+    # The whole add-on, as Blender registers it (registering only the properties would
+    # make pipeline.ensure_registered skip the operators for later test modules).
+    from legacy_gl.operators import pipeline
+    pipeline.ensure_registered()
     yield
 
 

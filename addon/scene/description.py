@@ -51,6 +51,9 @@ class Batch:
     depth_test: bool = False              # GL_DEPTH_TEST on when drawn
     draw_order: np.ndarray | None = None  # (T,) position of each triangle in the frame's drawing order
     sources: list[tuple] = field(default_factory=list)  # (file, line, column) of each glBegin
+    # (V,) the setup of the first vertex of each vertex's glBegin/glEnd block: what a per-fragment
+    # program sees as its material uniform (Phong mode); empty when not recorded.
+    block_setups: list[LightingSetup] = field(default_factory=list)
 
 
 @dataclass
@@ -130,12 +133,13 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             parts = grouped.setdefault(key, {"primitive": primitive, "setup": setup, "eye": [],
                                              "normals": [], "colors": [], "setups": [],
                                              "triangles": [], "provoking": [], "sources": [],
-                                             "order": [], "count": 0})
+                                             "order": [], "count": 0, "block_setups": []})
             offset = parts["count"]
             parts["eye"].append(eye)
             parts["normals"].append(normals)
             parts["colors"].append(primitive.colors)
             parts["setups"] += vertex_setups
+            parts["block_setups"] += [vertex_setups[0]] * count
             parts["triangles"].append(triangles[chosen] + offset)
             parts["provoking"].append(provoking[chosen] + offset)
             parts["order"].append(order[chosen])
@@ -149,6 +153,7 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             cull_face=primitive.cull_face, projection=primitive.projection,
             eye_positions=np.concatenate(parts["eye"]), eye_normals=np.concatenate(parts["normals"]),
             colors=np.concatenate(parts["colors"]), vertex_setups=parts["setups"],
+            block_setups=parts["block_setups"],
             triangles=np.concatenate(parts["triangles"]), provoking=np.concatenate(parts["provoking"]),
             sources=parts["sources"], depth_test=primitive.depth_test,
             draw_order=np.concatenate(parts["order"])))
