@@ -8,9 +8,11 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("pytest_args", nargs="*", help="passed to pytest after the tests folder")
+    # Everything after ``test`` goes to pytest unchanged and in order (the CLI passes it as
+    # ``args.extra``), so that options with values, such as ``-p no:cacheprovider``, keep their pairs.
+    parser.usage = "legacygl test [PYTEST ARGUMENTS...]"
 
 
 def run(args) -> int:
     import pytest
-    return int(pytest.main([str(ROOT / "tests"), "-q", *args.pytest_args, *args.extra]))
+    return int(pytest.main([str(ROOT / "tests"), "-q", *args.extra]))
