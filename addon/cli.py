@@ -13,6 +13,7 @@ COMMANDS = {
     "compare": ("legacy_gl.addon.reference.compare", "per-pixel error between two PNG images, in 8-bit levels"),
     "import": ("legacy_gl.addon.commands.import_scene", "interpret a scene's C file and summarise its frame"),
     "check": ("legacy_gl.addon.commands.check", "check an imported scene against Mesa running the same program"),
+    "package": ("legacy_gl.addon.commands.package", "build the extension's .zip for Blender's Install from Disk"),
     "render": ("legacy_gl.addon.commands.render", "import a scene's C file into Blender and render it headless"),
 }
 
