@@ -39,11 +39,80 @@ def on_depsgraph_update(scene: bpy.types.Scene, depsgraph: bpy.types.Depsgraph) 
         _refreshing = False
 
 
+def keyed_fcurves(action):
+    """An action's F-curves (Blender 5 keeps them in layered channelbags)."""
+    if action is None:
+        return
+    if getattr(action, "layers", None):
+        for layer in action.layers:
+            for strip in layer.strips:
+                for channelbag in strip.channelbags:
+                    yield from channelbag.fcurves
+    elif hasattr(action, "fcurves"):
+        yield from action.fcurves
+
+
+def _set_keyed_value(owner, data_path: str, index: int, value: float) -> None:
+    parent_path, _, name = data_path.rpartition(".")
+    if name.startswith("[") or "[" in name:  # a custom property or a subscript: leave to the animation system
+        return
+    parent = owner.path_resolve(parent_path) if parent_path else owner
+    prop = parent.bl_rna.properties.get(name)
+    if prop is None:
+        return
+    if getattr(prop, "is_array", False):
+        getattr(parent, name)[index] = bool(value) if prop.type == "BOOLEAN" else value
+    elif prop.type == "ENUM":
+        setattr(parent, name, prop.enum_items[int(round(value))].identifier)
+    elif prop.type == "BOOLEAN":
+        setattr(parent, name, value >= 0.5)
+    elif prop.type == "INT":
+        setattr(parent, name, int(round(value)))
+    else:
+        setattr(parent, name, value)
+
+
+def _apply_keyed_gl_values(scene: bpy.types.Scene) -> None:
+    """Writes the keyed values of the GL lights, the camera and the GL materials at the
+    scene's frame into the datablocks themselves. A render of an animation evaluates the
+    keys in its own depsgraph only, but the numpy colours are computed from these."""
+    owners = [obj for obj in bpy.data.objects if obj.legacy_gl_light.is_light or obj == scene.camera]
+    owners += [material for material in bpy.data.materials if material.legacy_gl.is_gl]
+    for owner in owners:
+        animation = owner.animation_data
+        curves = list(keyed_fcurves(animation.action if animation else None))
+        for curve in curves:
+            _set_keyed_value(owner, curve.data_path, curve.array_index, curve.evaluate(scene.frame_current))
+        if curves and isinstance(owner, bpy.types.Object) and owner.parent is None:
+            # The colours read matrix_world, which only the active depsgraph would bring up to date.
+            owner.matrix_world = owner.matrix_basis
+
+
+@persistent
+def on_frame_change(scene: bpy.types.Scene, depsgraph: bpy.types.Depsgraph = None) -> None:
+    """Before each new frame is evaluated (playback, frame_set, an animation's render): keyed
+    GL values (an imported event animation) reach the numpy corners and the keys (a term
+    that became zero needs another group) before anything renders them."""
+    global _refreshing
+    if _refreshing:
+        return
+    _refreshing = True
+    try:
+        _apply_keyed_gl_values(scene)
+        materials.refresh(scene)
+    finally:
+        _refreshing = False
+
+
 def register() -> None:
     if on_depsgraph_update not in bpy.app.handlers.depsgraph_update_post:
         bpy.app.handlers.depsgraph_update_post.append(on_depsgraph_update)
+    if on_frame_change not in bpy.app.handlers.frame_change_pre:
+        bpy.app.handlers.frame_change_pre.append(on_frame_change)
 
 
 def unregister() -> None:
+    if on_frame_change in bpy.app.handlers.frame_change_pre:
+        bpy.app.handlers.frame_change_pre.remove(on_frame_change)
     if on_depsgraph_update in bpy.app.handlers.depsgraph_update_post:
         bpy.app.handlers.depsgraph_update_post.remove(on_depsgraph_update)

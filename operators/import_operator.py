@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import bpy
-from bpy.props import EnumProperty, IntProperty, StringProperty
+from bpy.props import BoolProperty, EnumProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
 from ..addon.script.interface import ScriptError
@@ -26,11 +26,18 @@ class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
     clicks: IntProperty(name="Left clicks", default=0, min=0, max=10000,
                         description="Left mouse clicks replayed before the frame")
     shading: EnumProperty(name="Shading", items=_SHADING_ITEMS, default="AUTO")
+    animate_events: BoolProperty(name="Animate events", default=False,
+                                 description="One Blender frame per replayed event (the first frame, then one "
+                                             "after each key and click), keyframed")
 
     def execute(self, context):
         from . import pipeline
         try:
-            built = pipeline.import_into(context.scene, self.filepath, self.keys, self.clicks, self.shading)
+            if self.animate_events:
+                from .event_animation import import_animated
+                built = import_animated(context.scene, self.filepath, self.keys, self.clicks, self.shading).built
+            else:
+                built = pipeline.import_into(context.scene, self.filepath, self.keys, self.clicks, self.shading)
         except ScriptError as error:
             self.report({"ERROR"}, str(error))
             return {"CANCELLED"}

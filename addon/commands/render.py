@@ -2,8 +2,10 @@
 
 The venv's bpy module is Blender: the script is interpreted, built into an empty
 scene, rendered once (Cycles on the CPU or EEVEE) and written as an 8-bit PNG;
-``--blend`` also saves the .blend. Exit status 0 on success, 2 on a script error
-(its message names file, line and column), 1 on any other failure.
+``--blend`` also saves the .blend; ``--animate`` imports every event as a Blender frame
+(``operators.event_animation``) and renders ``--frame N`` of it (default the last).
+Exit status 0 on success, 2 on a script error (its message names file, line and
+column), 1 on any other failure.
 """
 from __future__ import annotations
 
@@ -37,6 +39,10 @@ def add_arguments(parser) -> None:
     parser.add_argument("--size", type=_size, default=None,
                         help="output size WxH (default: the script's window)")
     parser.add_argument("--blend", type=Path, default=None, help="also save the scene as this .blend")
+    parser.add_argument("--animate", action="store_true",
+                        help="import every event as a keyframed Blender frame (1 = before the first event)")
+    parser.add_argument("--frame", type=int, default=None,
+                        help="with --animate: the Blender frame to render (default the last)")
 
 
 def run(args) -> int:
@@ -44,6 +50,10 @@ def run(args) -> int:
 
     if args.clicks < 0:
         print(f"legacygl render: --clicks must be 0 or more, not {args.clicks}", file=sys.stderr)
+        return 1
+    frame = getattr(args, "frame", None)
+    if frame is not None and not getattr(args, "animate", False):
+        print("legacygl render: --frame needs --animate", file=sys.stderr)
         return 1
     if not args.scene.is_file():
         print(f"legacygl render: {args.scene}: no such file", file=sys.stderr)
@@ -55,8 +65,19 @@ def run(args) -> int:
         from ...operators import pipeline
         pipeline.empty_file()
         scene = bpy.context.scene
-        pipeline.import_into(scene, args.scene, args.keys, args.clicks, args.shading.upper(),
-                             render_size=args.size)
+        if getattr(args, "animate", False):
+            from ...operators.event_animation import import_animated
+            animation = import_animated(scene, args.scene, args.keys, args.clicks, args.shading.upper(),
+                                        render_size=args.size)
+            frame = animation.frame_count if frame is None else frame
+            if not 1 <= frame <= animation.frame_count:
+                print(f"legacygl render: --frame {frame}: the animation has frames 1 to {animation.frame_count}",
+                      file=sys.stderr)
+                return 1
+            scene.frame_set(frame)
+        else:
+            pipeline.import_into(scene, args.scene, args.keys, args.clicks, args.shading.upper(),
+                                 render_size=args.size)
         imported = time.perf_counter()
         seconds = pipeline.render_png(scene, args.engine, args.output)
         if args.blend is not None:
