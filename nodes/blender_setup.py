@@ -12,11 +12,11 @@ from dataclasses import replace
 import bpy
 import numpy as np
 
-from ..addon.gl.enums import GL_BACK, GL_FRONT, GL_FRONT_AND_BACK, MAX_LIGHTS
+from ..addon.gl.enums import MAX_LIGHTS
 from ..addon.gl.state import LightingSetup, LightModel, LightSource, Material
-from ..addon.lighting.key import COLOR_MATERIAL_MODES, contributing_lights, lighting_key, LightingKey
-
-_FACES = {"FRONT": GL_FRONT, "BACK": GL_BACK, "FRONT_AND_BACK": GL_FRONT_AND_BACK}
+from ..addon.lighting.key import (COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES, contributing_lights, lighting_key,
+                                  LightingKey)
+from ..operators.camera import EYE_OFFSET_PROPERTY
 
 
 class SetupError(ValueError):
@@ -30,7 +30,7 @@ def eye_from_world(camera: bpy.types.Object) -> np.ndarray:
     world_from_eye = np.eye(4)
     world_from_eye[:3, :3] = np.array(rotation.to_matrix())
     world_from_eye[:3, 3] = np.array(location)
-    offset = float(camera.get("gl_eye_offset", 0.0) or 0.0)
+    offset = float(camera.get(EYE_OFFSET_PROPERTY, 0.0) or 0.0)
     world_from_eye[:3, 3] -= offset * world_from_eye[:3, 2]
     return np.linalg.inv(world_from_eye)
 
@@ -85,7 +85,8 @@ def lighting_setup(material: bpy.types.Material, camera: bpy.types.Object | None
         slots[index] = light
     color_material = None
     if gl.color_material_face != "NONE":
-        color_material = (_FACES[gl.color_material_face], COLOR_MATERIAL_MODES[gl.color_material_mode])
+        color_material = (COLOR_MATERIAL_FACES[gl.color_material_face],
+                          COLOR_MATERIAL_MODES[gl.color_material_mode])
     setup = LightingSetup(lighting=gl.lighting, lights=tuple(lights), front=_material(gl.front),
                           back=_material(gl.back),
                           model=LightModel(ambient=tuple(gl.model_ambient), local_viewer=gl.local_viewer,

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 import bpy
 
+from ..operators.camera import EYE_OFFSET_PROPERTY
+
 _TRACKS = {"ambient": (0, 4), "diffuse": (1, 4), "specular": (2,), "emission": (3,)}  # enum indices
 _FACES = {"Front": (1, 3), "Back": (2, 3)}                                            # FRONT, BACK, BOTH
 
@@ -103,9 +105,6 @@ def _camera_eye(camera: bpy.types.Object) -> list[Component]:
                                     Variable("z", camera, f"matrix_world[2][{row}]"),
                                     Variable("o", camera, f'["{EYE_OFFSET_PROPERTY}"]')])
             for row in range(3)]
-
-
-EYE_OFFSET_PROPERTY = "gl_eye_offset"
 
 _MATERIAL_FLAGS = {"Lighting on": "lighting", "Two-sided": "two_side", "Local viewer": "local_viewer",
                    "Separate specular": "separate_specular", "Normalize": "normalize"}

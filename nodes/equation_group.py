@@ -25,12 +25,14 @@ from typing import Callable
 
 import bpy
 
-from ..addon.lighting.key import (ABSENT, ANY_KIND, COLOR, DIRECTIONAL, EITHER, PARAM, LightingKey,
+from ..addon.lighting.key import (ABSENT, ANY_KIND, COLOR, DIRECTIONAL, EITHER, TERMS, LightingKey,
                                   LightKey, SideKey)
+from ..operators.corner_materials import attribute_name as corner_attribute_name
+from ..operators.gl_materials import INVERSE_W, OVER_W
 from .graph import FLT_MAX, Graph
 
 SIDE_NAMES = ("Front", "Back")
-MATERIAL_VALUES = ("ambient", "diffuse", "specular", "emission", "alpha", "shininess")
+MATERIAL_VALUES = (*TERMS, "alpha", "shininess")
 PER_CORNER_SUFFIX = " | material per corner"
 
 
@@ -180,12 +182,12 @@ class EquationEmitter:
         return factor
 
     def _terms(self, side: SideKey, side_name: str) -> dict:
-        return {term: self._term(side, side_name, term) for term in ("ambient", "diffuse", "specular", "emission")}
+        return {term: self._term(side, side_name, term) for term in TERMS}
 
     def _side(self, terms: dict, lights: list[_LightTerms], negate: bool, specular_factor: Callable):
         """Unclamped (base RGB, specular RGB or None) of one face, from its material terms."""
         g = self.g
-        ambient, diffuse, specular, emission = (terms[name] for name in ("ambient", "diffuse", "specular", "emission"))
+        ambient, diffuse, specular, emission = (terms[name] for name in TERMS)
         base = emission if emission is not None else (0.0, 0.0, 0.0)
         if self.key.scene_ambient and ambient is not None:
             base = g.vadd(base, g.vmul(self.param("Scene ambient"), ambient))
@@ -287,7 +289,7 @@ class EquationEmitter:
         g = self.g
         front, rear = self.key.front, self.key.back
         merged = {}
-        for term in ("ambient", "diffuse", "specular", "emission"):
+        for term in TERMS:
             a, b = self._term(front, "Front", term), self._term(rear, "Back", term)
             if a is None and b is None:
                 merged[term] = None
@@ -316,8 +318,7 @@ SHADER_PREFIX = "GL lighting"
 VERTEX_PREFIX = "GL vertex lighting"
 LIT_ATTRIBUTE = "gl_lit"
 LIT_BACK_ATTRIBUTE = "gl_lit_back"
-INVERSE_W_ATTRIBUTE = "gl_inverse_w"  # the scene builder's (operators/gl_materials.INVERSE_W)
-OVER_W_SUFFIX = "_over_w"
+INVERSE_W_ATTRIBUTE, OVER_W_SUFFIX = INVERSE_W, OVER_W  # as the scene builder writes them
 RATIONAL_SUFFIX = " | over w"
 
 
@@ -338,10 +339,6 @@ def _existing(key_text: str, tree_type: str):
     return None
 
 
-def _corner_material_name(side: str, value: str) -> str:
-    return f"gl_{side}_{value}"  # written by the scene builder (operators/corner_materials.py)
-
-
 def _float_value(value: str) -> bool:
     return value in ("alpha", "shininess")
 
@@ -359,7 +356,7 @@ def shader_group(key: LightingKey, per_corner: bool = False) -> bpy.types.Shader
 
     def corner_material(side: str, value: str):
         node = graph.node("ShaderNodeAttribute", attribute_type="GEOMETRY",
-                          attribute_name=_corner_material_name(side, value))
+                          attribute_name=corner_attribute_name(side, value))
         return node.outputs["Fac" if _float_value(value) else "Vector"]
 
     sources = GeometrySources(position=lambda: graph.input("Position"), normal=lambda: graph.input("Normal"),
@@ -419,7 +416,7 @@ def vertex_group(key: LightingKey, per_corner: bool = False, rational: bool = Fa
         return split.outputs["Alpha"]
 
     def corner_material(side: str, value: str):
-        return named(_corner_material_name(side, value), "FLOAT" if _float_value(value) else "FLOAT_VECTOR"
+        return named(corner_attribute_name(side, value), "FLOAT" if _float_value(value) else "FLOAT_VECTOR"
                      ).outputs["Attribute"]
 
     sources = GeometrySources(position=position, normal=lambda: named("gl_normal", "FLOAT_VECTOR").outputs["Attribute"],

@@ -26,7 +26,7 @@ from . import drivers
 from .blender_setup import material_key
 from .equation_group import (INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX,
                              group_key_text, shader_group, vertex_group)
-from .graph import node_count as _node_count
+from .graph import node_count  # noqa: F401 - callers count a group's nodes through this module
 from .vertex_colors import write_corner_colors
 
 MODES = ("GOURAUD", "FLAT", "PHONG")
@@ -42,11 +42,6 @@ MODE_PROPERTY = "legacy_gl_shading"    # on the material: the mode installed
 METHOD_PROPERTY = "legacy_gl_vertex_method"
 ALL_ON_PROPERTY = "legacy_gl_all_on"
 SLOTS_PROPERTY = "legacy_gl_light_slots"
-
-
-def node_count(group: bpy.types.NodeTree) -> int:
-    """Nodes in a lighting group, not counting its input and output nodes."""
-    return _node_count(group)
 
 
 def all_on_group(per_vertex: bool = False) -> bpy.types.NodeTree:
@@ -134,10 +129,10 @@ def _rational(material) -> bool:
     return any(INVERSE_W_ATTRIBUTE in obj.data.attributes for obj in _users(material))
 
 
-def _varying(tree, attribute: str, output: str, location, rational: bool):
+def _varying(tree, attribute: str, output: str, location, rational: bool, name: str | None = None):
     """A corner attribute interpolated as GL interpolates a varying: with vertices of w != 1,
-    (value / w) interpolated over (1 / w) interpolated."""
-    name = f"{attribute} {output}"
+    (value / w) interpolated over (1 / w) interpolated. ``name``: of its nodes (after ``GL ``)."""
+    name = name or f"{attribute} {output}"
     if not rational:
         return _node(tree, "ShaderNodeAttribute", name, location, attribute_name=attribute).outputs[output]
     value = _node(tree, "ShaderNodeAttribute", name, location, attribute_name=attribute + OVER_W_SUFFIX)
@@ -177,27 +172,12 @@ def _install_phong(material, key: LightingKey, lights) -> None:
     _emit(tree, node.outputs["Color"])
 
 
-def _lit_colour(tree, attribute: str, label: str, location, rational: bool):
-    """The corner colour ``attribute`` as GL interpolates it: where vertices have w != 1,
-    (colour / w) interpolated over (1 / w) interpolated."""
-    if not rational:
-        return _node(tree, "ShaderNodeAttribute", label, location, attribute_name=attribute).outputs["Color"]
-    over_w = _node(tree, "ShaderNodeAttribute", label, location, attribute_name=attribute + OVER_W_SUFFIX)
-    weight = _node(tree, "ShaderNodeAttribute", label + " 1/w", (location[0], location[1] - 100),
-                   attribute_name=INVERSE_W_ATTRIBUTE)
-    divide = _node(tree, "ShaderNodeVectorMath", label + " over 1/w", (location[0] + 150, location[1]),
-                   operation="DIVIDE")
-    tree.links.new(over_w.outputs["Color"], divide.inputs[0])
-    tree.links.new(weight.outputs["Fac"], divide.inputs[1])
-    return divide.outputs["Vector"]
-
-
 def _install_vertex_display(material, key: LightingKey) -> None:
     tree = material.node_tree
     rational = _rational(material)
-    color = front = _lit_colour(tree, LIT_ATTRIBUTE, "lit", (-400, 0), rational)
+    color = front = _varying(tree, LIT_ATTRIBUTE, "Color", (-400, 0), rational, name="lit")
     if key.back is not None:
-        back = _lit_colour(tree, LIT_BACK_ATTRIBUTE, "lit back", (-400, -250), rational)
+        back = _varying(tree, LIT_BACK_ATTRIBUTE, "Color", (-400, -250), rational, name="lit back")
         mix = _node(tree, "ShaderNodeMix", "facing", (0, -100), data_type="RGBA", clamp_factor=False)
         tree.links.new(_facing(tree, material), mix.inputs["Factor"])
         tree.links.new(front, mix.inputs[6])
@@ -234,8 +214,8 @@ def install_vertex_modifier(obj: bpy.types.Object, material, key: LightingKey, l
     return modifier
 
 
-def _group_key(key: LightingKey, material, all_on: bool) -> str:
-    return group_key_text(all_on_key() if all_on else key, _per_corner(material))
+def _group_key(key: LightingKey, material) -> str:
+    return group_key_text(key, _per_corner(material))
 
 
 def install_shading(material: bpy.types.Material, mode: str, method: str | None = None,
@@ -269,7 +249,7 @@ def install_shading(material: bpy.types.Material, mode: str, method: str | None 
                 install_vertex_modifier(obj, material, key, lights)
             else:
                 write_corner_colors(obj, material, _camera())
-    material.legacy_gl.group_key = _group_key(key, material, all_on)
+    material.legacy_gl.group_key = _group_key(key, material)
     material[MODE_PROPERTY] = mode
     material[METHOD_PROPERTY] = method
     material[ALL_ON_PROPERTY] = all_on
@@ -286,7 +266,7 @@ def refresh(scene: bpy.types.Scene | None = None) -> None:
             continue
         mode, method, all_on = material[MODE_PROPERTY], material[METHOD_PROPERTY], bool(material[ALL_ON_PROPERTY])
         key, lights = material_key(material)
-        current = _group_key(all_on_key() if all_on else key, material, all_on)
+        current = _group_key(all_on_key() if all_on else key, material)
         slots = ",".join(light.name for light in lights)
         if current != material.legacy_gl.group_key or (not all_on and slots != material[SLOTS_PROPERTY]):
             install_shading(material, mode, method, all_on)

@@ -21,6 +21,8 @@ import numpy as np
 
 from ..addon.gl.state import Material
 from ..addon.lighting.equation import light_vertices
+from ..operators.corner_data import with_secondary
+from ..operators.corner_materials import COLOUR_TERMS, SIDES, attribute_name
 from .blender_setup import eye_from_world, lighting_setup
 from .equation_group import INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX
 
@@ -62,32 +64,28 @@ def _ensure_color_attribute(mesh: bpy.types.Mesh, name: str):
     return attribute
 
 
-_SIDES = ("front", "back")
-_COLOUR_TERMS = ("ambient", "diffuse", "specular", "emission")
-
-
 def _corner_materials(mesh: bpy.types.Mesh, mask: np.ndarray) -> np.ndarray:
     """(C, 28) each corner's front and back material (RGB terms, alpha, shininess) from the
     ``gl_front_*`` / ``gl_back_*`` attributes (operators/corner_materials.py)."""
     columns = []
-    for side in _SIDES:
-        for term in _COLOUR_TERMS:
-            values = _corner_attribute(mesh, f"gl_{side}_{term}", 3, "vector")
+    for side in SIDES:
+        for term in COLOUR_TERMS:
+            values = _corner_attribute(mesh, attribute_name(side, term), 3, "vector")
             if values is None:
-                raise MeshAttributeError(f"mesh {mesh.name!r}: no 'gl_{side}_{term}' corner attribute "
+                raise MeshAttributeError(f"mesh {mesh.name!r}: no {attribute_name(side, term)!r} corner attribute "
                                          f"for its per-corner material")
             columns.append(values[mask])
         for value in ("alpha", "shininess"):
-            values = _corner_attribute(mesh, f"gl_{side}_{value}", 1, "value")
+            values = _corner_attribute(mesh, attribute_name(side, value), 1, "value")
             if values is None:
-                raise MeshAttributeError(f"mesh {mesh.name!r}: no 'gl_{side}_{value}' corner attribute "
+                raise MeshAttributeError(f"mesh {mesh.name!r}: no {attribute_name(side, value)!r} corner attribute "
                                          f"for its per-corner material")
             columns.append(values[mask])
     return np.concatenate(columns, axis=1)
 
 
 def _material_from_row(row: np.ndarray, offset: int) -> Material:
-    terms = {term: tuple(row[offset + 3 * i: offset + 3 * i + 3]) for i, term in enumerate(_COLOUR_TERMS)}
+    terms = {term: tuple(row[offset + 3 * i: offset + 3 * i + 3]) for i, term in enumerate(COLOUR_TERMS)}
     alpha, shininess = row[offset + 12], row[offset + 13]
     return Material(ambient=terms["ambient"] + (1.0,), diffuse=terms["diffuse"] + (float(alpha),),
                     specular=terms["specular"] + (1.0,), emission=terms["emission"] + (1.0,),
@@ -155,13 +153,6 @@ def corner_colors(obj: bpy.types.Object, material: bpy.types.Material, camera: b
         eye_normals = np.where(length > 0, eye_normals / np.where(length > 0, length, 1), 0)
     lit = _light(setup, mesh, mask, eye_positions, eye_normals, colors, dtype,
                  per_corner=material.legacy_gl.material_per_corner)
-
-    def with_secondary(primary, secondary):
-        if secondary is not None:
-            primary = primary.copy()
-            primary[:, :3] += secondary
-        return primary
-
     front = with_secondary(lit.front, lit.front_secondary)
     back = None if lit.back is None else with_secondary(lit.back, lit.back_secondary)
     return front, back, mask

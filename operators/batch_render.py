@@ -21,6 +21,7 @@ import traceback
 from pathlib import Path
 from typing import Callable
 
+
 def _build_script_job(scene, job: dict) -> None:
     from .pipeline import import_into
     import_into(scene, job["script"], job.get("keys", ""), int(job.get("clicks", 0)),

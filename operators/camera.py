@@ -18,6 +18,8 @@ import numpy as np
 # lighting expects.
 _ORTHO_STANDOFF = 1.0
 _SMALLEST_CLIP_START = 1e-3
+# The camera object's custom property holding that distance (GL's eye is this far along its -Z).
+EYE_OFFSET_PROPERTY = "gl_eye_offset"
 
 
 class ProjectionError(ValueError):
@@ -151,5 +153,5 @@ def build_camera(name: str, projection: np.ndarray, view: np.ndarray,
     standoff = np.eye(4)
     standoff[2, 3] = settings.eye_offset
     obj.matrix_world = Matrix((eye_to_world @ standoff).tolist())
-    obj["gl_eye_offset"] = settings.eye_offset  # GL's eye is this far along the camera's -Z
+    obj[EYE_OFFSET_PROPERTY] = settings.eye_offset
     return obj, settings

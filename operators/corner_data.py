@@ -57,14 +57,11 @@ def snapped_window(batch: Batch, viewport, steps: int = SUBPIXEL_STEPS) -> tuple
     """(V, 3) window coordinates of the vertices, x and y snapped to GL's subpixel grid, and
     (V,) whether each is in front of the eye (only those have window coordinates)."""
     eye = np.asarray(batch.eye_positions, dtype=np.float64)
-    clip = eye @ np.asarray(batch.projection, dtype=np.float64).T
-    visible = clip[:, 3] > 0
+    projection = np.asarray(batch.projection, dtype=np.float64)
+    visible = (eye @ projection.T)[:, 3] > 0
     window = np.zeros((len(eye), 3))
-    x, y, width, height = viewport
-    ndc = clip[visible, :3] / clip[visible, 3:4]
-    window[visible, 0] = np.round(((ndc[:, 0] + 1.0) * width / 2.0 + x) * steps) / steps
-    window[visible, 1] = np.round(((ndc[:, 1] + 1.0) * height / 2.0 + y) * steps) / steps
-    window[visible, 2] = (ndc[:, 2] + 1.0) / 2.0
+    window[visible] = window_coordinates(eye[visible], projection, viewport)
+    window[visible, :2] = np.round(window[visible, :2] * steps) / steps
     return window, visible
 
 
@@ -111,6 +108,16 @@ def kept_triangles(batch: Batch, description: SceneDescription) -> np.ndarray:
     raise ValueError(f"unknown cull face mode {batch.cull_face:#x}")
 
 
+def with_secondary(primary: np.ndarray, secondary: np.ndarray | None) -> np.ndarray:
+    """The colour GL shows: the (clamped) primary plus, with GL_SEPARATE_SPECULAR_COLOR, the
+    secondary colour added after clamping (a new array; ``primary`` itself where there is none)."""
+    if secondary is None:
+        return primary
+    summed = primary.copy()
+    summed[:, :3] += secondary
+    return summed
+
+
 def lit_vertex_colors(batch: Batch) -> tuple[np.ndarray, np.ndarray | None]:
     """(V, 4) front and (V, 4) back colours (back only where some setup lights two-sided)."""
     count = batch.eye_positions.shape[0]
@@ -127,15 +134,11 @@ def lit_vertex_colors(batch: Batch) -> tuple[np.ndarray, np.ndarray | None]:
             front[rows] = np.clip(batch.colors[rows], 0.0, 1.0)
             continue
         lit = light_vertices(setup, batch.eye_positions[rows], batch.eye_normals[rows], batch.colors[rows])
-        front[rows] = lit.front
-        if lit.front_secondary is not None:
-            front[rows, :3] += lit.front_secondary
+        front[rows] = with_secondary(lit.front, lit.front_secondary)
         if lit.back is not None:
             if back is None:
                 back = front.copy()
-            back[rows] = lit.back
-            if lit.back_secondary is not None:
-                back[rows, :3] += lit.back_secondary
+            back[rows] = with_secondary(lit.back, lit.back_secondary)
     if back is not None:
         # Vertices lit one-sided (or unlit) show the same colour from both sides.
         two_sided = np.zeros(count, dtype=bool)

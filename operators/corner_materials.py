@@ -11,9 +11,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..addon.gl.state import LightingSetup
+from ..addon.lighting.key import TERMS as COLOUR_TERMS
 
 SIDES = ("front", "back")
-COLOUR_TERMS = ("ambient", "diffuse", "specular", "emission")
 
 
 def attribute_name(side: str, term: str) -> str:

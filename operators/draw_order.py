@@ -10,12 +10,10 @@ drawing order, and the camera's clip range is widened to hold both bands.
 (A non-tested primitive drawn between depth-tested ones is treated as an overlay:
 GL would let later depth-tested geometry cover it, which no single depth can say.)
 
-Reads, where the scene description provides them, ``Batch.depth_test`` and
-``Batch.draw_order`` ((T,) a number per triangle that grows with drawing order,
-across the frame), and for points and lines ``Primitive.depth_test`` and
-``SceneDescription.unlit_draw_order`` (one number per unlit primitive, same
-numbering). Missing, geometry counts as depth-tested, and the order falls back to
-the batches' order in the description.
+Reads ``Batch.depth_test`` and ``Batch.draw_order`` ((T,) a number per triangle that
+grows with drawing order, across the frame; where None, the batches' order in the
+description), and for points and lines ``Primitive.depth_test`` and
+``SceneDescription.unlit_draw_order`` (one number per unlit primitive, same numbering).
 """
 from __future__ import annotations
 
@@ -38,7 +36,7 @@ class DepthPlan:
 
 
 def _depth_tested(item) -> bool:
-    return bool(getattr(item, "depth_test", True))
+    return bool(item.depth_test)
 
 
 def _window_depth(projection: np.ndarray, distance: float) -> float:
@@ -50,16 +48,13 @@ def _orders(description: SceneDescription) -> tuple[list, list]:
     """(batch, (T,) order) and (primitive, order) pairs in one numbering."""
     batches, offset = [], 0
     for batch in description.batches:
-        order = getattr(batch, "draw_order", None)
+        order = batch.draw_order
         count = len(batch.triangles)
         if order is None:
             order = np.arange(offset, offset + count)
         batches.append((batch, np.asarray(order, dtype=np.float64)))
         offset += count
-    unlit_order = getattr(description, "unlit_draw_order", None)
-    if unlit_order is None:
-        unlit_order = range(offset, offset + len(description.unlit_primitives))
-    return batches, list(zip(description.unlit_primitives, (float(o) for o in unlit_order)))
+    return batches, list(zip(description.unlit_primitives, (float(o) for o in description.unlit_draw_order)))
 
 
 def plan_depths(description: SceneDescription) -> DepthPlan:

@@ -31,7 +31,8 @@ from ..addon.scene.description import SceneDescription, describe
 from ..addon.script.interface import ScriptError, SourcePosition
 from ..nodes.handlers import keyed_fcurves
 from . import gl_materials
-from .scene_builder import BuiltScene, _Snapshot, build_scene
+from .camera import EYE_OFFSET_PROPERTY
+from .scene_builder import BuiltScene, DatablockSnapshot, build_scene
 
 # Corner attributes holding the lighting's result: these may change from frame to frame
 # (they are recomputed from the keyframed properties); every other attribute may not.
@@ -80,7 +81,7 @@ def _transform_values(obj) -> dict:
 def _camera_values(camera) -> dict:
     values = _transform_values(camera)
     values.update({f"data.{name}": getattr(camera.data, name) for name in _CAMERA_DATA_PROPERTIES})
-    values['["gl_eye_offset"]'] = float(camera["gl_eye_offset"])
+    values[f'["{EYE_OFFSET_PROPERTY}"]'] = float(camera[EYE_OFFSET_PROPERTY])
     return values
 
 
@@ -257,7 +258,7 @@ class _ObjectVersions:
         self.versions = [[(_mesh_arrays(obj, follows), obj)] for obj, follows in zip(first.objects, self.follows)]
         self.shown = [[obj] for obj in first.objects]  # per object: the version shown on each frame
 
-    def add_frame(self, number: int, later: BuiltScene, snapshot: _Snapshot) -> None:
+    def add_frame(self, number: int, later: BuiltScene, snapshot: DatablockSnapshot) -> None:
         for position, obj in enumerate(later.objects):
             arrays = _mesh_arrays(obj, self.follows[position])
             shown = next((kept for geometry, kept in self.versions[position] if _same_geometry(geometry, arrays)),
@@ -267,19 +268,19 @@ class _ObjectVersions:
                 self.versions[position].append((arrays, shown))
             self.shown[position].append(shown)
 
-    def _keep(self, number: int, position: int, obj, later: BuiltScene, snapshot: _Snapshot):
+    def _keep(self, number: int, position: int, obj, later: BuiltScene, snapshot: DatablockSnapshot):
         """Moves ``obj`` into the first build (spared by ``snapshot``), on the first build's GL materials."""
         original = self.first.objects[position]
         obj.name = f"{original.name} frame {number}"
         obj.data.name = obj.name
         self.first.collection.objects.link(obj)
-        snapshot.before["objects"].add(obj.as_pointer())
-        snapshot.before["meshes"].add(obj.data.as_pointer())
+        snapshot.spare("objects", obj)
+        snapshot.spare("meshes", obj.data)
         for index, material in enumerate(obj.data.materials):
             if material in later.materials:  # a GL material: its keyed twin lights this copy too
                 obj.data.materials[index] = self.first.materials[later.materials.index(material)]
             elif material is not None:       # baked colours (points and lines): its own
-                snapshot.before["materials"].add(material.as_pointer())
+                snapshot.spare("materials", material)
         return obj
 
     @property
@@ -335,7 +336,7 @@ def build_animation(scene, descriptions: list[SceneDescription], script: str | P
     script = Path(script)
     if not descriptions:
         raise ScriptError("the script drew no frame", SourcePosition(str(script), 1, 1))
-    outer, settings = _Snapshot(scene), _scene_settings(scene)
+    outer, settings = DatablockSnapshot(scene), _scene_settings(scene)
     try:
         first = build_scene(scene, descriptions[0], script, shading, use_nodes=use_nodes, render_size=render_size)
         per_frame = [_frame_values(first)]
@@ -343,7 +344,7 @@ def build_animation(scene, descriptions: list[SceneDescription], script: str | P
         # The later frames are only compared and read: no node groups unless Phong needs them.
         compare_with_nodes = shading.upper() == "PHONG"
         for number, description in enumerate(descriptions[1:], start=1):
-            snapshot = _Snapshot(scene)
+            snapshot = DatablockSnapshot(scene)
             later = build_scene(scene, description, script, shading, use_nodes=compare_with_nodes,
                                 render_size=render_size)
             problem = _compare_structure(first, later)
@@ -355,7 +356,7 @@ def build_animation(scene, descriptions: list[SceneDescription], script: str | P
                 raise _structure_error(script, number, description.label, problem)
         keyed = _insert_keys(_owners(first), _split_camera_paths(per_frame))
         versions.key_visibility()
-        if versions.extra_objects and gl_materials.node_shading_available():
+        if versions.extra_objects:
             _reinstall_node_shading(first.materials)
         first.objects.extend(versions.extra_objects)
         scene.camera, scene.world = first.camera, first.world

@@ -1,19 +1,18 @@
 """One Blender material per GL lighting setup, its ``legacy_gl`` properties filled.
 
 The node tree comes from the node-group generator (``nodes.materials.install_shading``)
-when it is available; otherwise from :func:`install_baked_shading`, which shows the
+unless the import asks for baked colours; then from :func:`install_baked_shading`, which shows the
 numpy core's lit colours baked into the ``gl_lit`` / ``gl_lit_back`` corner
 attributes (GL-exact for the camera and lights as imported).
 """
 from __future__ import annotations
 
-from ..addon.gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_CW, GL_DIFFUSE,
-                              GL_EMISSION, GL_FRONT, GL_FRONT_AND_BACK, GL_SPECULAR)
+from ..addon.gl.enums import GL_CW
 from ..addon.gl.state import LightingSetup, Material
+from ..addon.lighting.key import COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES
 
-_FACE_NAMES = {GL_FRONT: "FRONT", GL_BACK: "BACK", GL_FRONT_AND_BACK: "FRONT_AND_BACK"}
-_MODE_NAMES = {GL_AMBIENT: "AMBIENT", GL_DIFFUSE: "DIFFUSE", GL_SPECULAR: "SPECULAR",
-               GL_EMISSION: "EMISSION", GL_AMBIENT_AND_DIFFUSE: "AMBIENT_AND_DIFFUSE"}
+_FACE_NAMES = {face: name for name, face in COLOR_MATERIAL_FACES.items()}
+_MODE_NAMES = {mode: name for name, mode in COLOR_MATERIAL_MODES.items()}
 SHADING_MODES = ("FLAT", "GOURAUD", "PHONG")
 INVERSE_W = "gl_inverse_w"  # corner attribute: 1 / eye w, where a vertex had w != 1
 OVER_W = "_over_w"          # suffix of a colour attribute premultiplied by it
@@ -104,14 +103,6 @@ def install_baked_shading(material, two_sided: bool, front_face: int, rational: 
     tree.links.new(mix.outputs["Result"], emission.inputs["Color"])
 
 
-def node_shading_available() -> bool:
-    try:
-        from ..nodes import materials  # noqa: F401 - engineer B1's node groups
-    except ImportError:
-        return False
-    return hasattr(materials, "install_shading")
-
-
 def build_material(name: str, setup: LightingSetup, mode: str, front_face: int,
                    light_objects: dict[int, object], two_sided: bool, rational: bool = False):
     """A material with its GL properties and the baked shading (``mode``: FLAT, GOURAUD or
@@ -131,6 +122,6 @@ def build_material(name: str, setup: LightingSetup, mode: str, front_face: int,
 
 
 def install_node_shading(material, mode: str) -> None:
-    """The generated node groups (engineer B1's ``nodes.materials``) for ``material``."""
+    """The generated node groups (``nodes.materials``) for ``material``."""
     from ..nodes.materials import install_shading
     install_shading(material, mode)

@@ -12,33 +12,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..addon.gl.enums import GL_FLAT, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS
+from ..addon.gl.enums import GL_FLAT, GL_POINTS
 from ..addon.gl.state import Primitive
 from ..addon.lighting.equation import eye_normals, eye_positions, shade_primitive
 from ..addon.scene.description import SceneDescription
+from ..addon.scene.triangulate import line_segments
+from ..addon.scene.window import window_coordinates
 from .camera import renderable_projection
-from .corner_data import CornerData, unproject
-
-
-def segments(mode: int, count: int) -> np.ndarray:
-    """(S, 2) vertex index pairs GL draws for a line primitive."""
-    if mode == GL_LINES:
-        return np.arange(count - count % 2).reshape(-1, 2)
-    if mode in (GL_LINE_STRIP, GL_LINE_LOOP) and count >= 2:
-        pairs = np.stack([np.arange(count - 1), np.arange(1, count)], axis=1)
-        if mode == GL_LINE_LOOP:
-            pairs = np.vstack([pairs, [[count - 1, 0]]])
-        return pairs
-    return np.zeros((0, 2), dtype=int)
-
-
-def _to_window(eye: np.ndarray, projection: np.ndarray, viewport) -> np.ndarray:
-    """(N, 4) eye → (N, 3) window coordinates (depth in [0, 1])."""
-    clip = eye @ projection.T
-    x, y, width, height = viewport
-    ndc = clip[:, :3] / clip[:, 3:4]
-    return np.stack([(ndc[:, 0] + 1) * width / 2 + x, (ndc[:, 1] + 1) * height / 2 + y,
-                     (ndc[:, 2] + 1) / 2], axis=1)
+from .corner_data import CornerData, unproject, with_secondary
 
 
 def _quad_triangles(corners: np.ndarray) -> np.ndarray:
@@ -56,9 +37,7 @@ def line_and_point_corners(primitive: Primitive, description: SceneDescription, 
         return None
     world, ends = quads
     lit = shade_primitive(primitive)
-    colours = lit.front.copy()
-    if lit.front_secondary is not None:
-        colours[:, :3] += lit.front_secondary
+    colours = with_secondary(lit.front, lit.front_secondary)
     return world, colours[ends]
 
 
@@ -81,9 +60,7 @@ def per_fragment_line_corners(primitive: Primitive, description: SceneDescriptio
     to_world = description.eye_to_world
     lit_positions = (np.c_[eye[:, :3], np.ones(len(eye))] @ to_world.T)[:, :3]  # x, y, z undivided by w
     lit = shade_primitive(primitive)
-    colours = lit.front.copy()
-    if lit.front_secondary is not None:
-        colours[:, :3] += lit.front_secondary
+    colours = with_secondary(lit.front, lit.front_secondary)
     return CornerData(positions=world, lit_positions=lit_positions[ends], normals=(normals @ to_world[:3, :3].T)[ends],
                       colors=np.asarray(primitive.colors, dtype=np.float64)[ends], lit=colours[ends], lit_back=None,
                       triangle_count=len(world) // 3)
@@ -99,14 +76,14 @@ def _quads(primitive: Primitive, description: SceneDescription, depth: float | N
     eye = eye_positions(primitive.modelview, primitive.positions)
     if (eye @ projection.T)[:, 3].min(initial=1.0) <= 0:
         return None  # crosses the eye plane: GL would clip it; not modelled
-    window = _to_window(eye, projection, description.viewport)
+    window = window_coordinates(eye, projection, description.viewport)
     if primitive.mode == GL_POINTS:
         offsets = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])
         quads = np.repeat(window[:, None, :], 4, axis=1)
         quads[:, :, :2] += offsets
         ends = np.repeat(np.arange(count)[:, None], 4, axis=1)
     else:
-        pairs = segments(primitive.mode, count)
+        pairs = line_segments(primitive.mode, count)
         if len(pairs) == 0:
             return None
         start, end = window[pairs[:, 0]], window[pairs[:, 1]]

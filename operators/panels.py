@@ -12,10 +12,14 @@ def _face(layout, face, title: str) -> None:
     box.prop(face, "shininess")
 
 
-class MATERIAL_PT_legacy_gl(bpy.types.Panel):
-    bl_label = "Legacy GL"
+class _PropertiesEditorPanel:
+    """Where both panels live: a tab of the Properties editor (``bl_context``)."""
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
+
+
+class MATERIAL_PT_legacy_gl(_PropertiesEditorPanel, bpy.types.Panel):
+    bl_label = "Legacy GL"
     bl_context = "material"
 
     @classmethod
@@ -49,10 +53,8 @@ class MATERIAL_PT_legacy_gl(bpy.types.Panel):
             layout.label(text=f"Node group key: {gl.group_key}")
 
 
-class OBJECT_PT_legacy_gl_light(bpy.types.Panel):
+class OBJECT_PT_legacy_gl_light(_PropertiesEditorPanel, bpy.types.Panel):
     bl_label = "Legacy GL light"
-    bl_space_type = "PROPERTIES"
-    bl_region_type = "WINDOW"
     bl_context = "object"
 
     @classmethod

@@ -64,9 +64,3 @@ def configure_engine(scene, engine: str) -> None:
         render.filter_size = CENTRE_FILTER_WIDTH
         render.motion_blur_shutter = 0.0
         render.use_motion_blur = False
-
-
-def configure(scene, engine: str, width: int, height: int, pixel_aspect=(1.0, 1.0)) -> None:
-    configure_colour_management(scene)
-    configure_output(scene, width, height, pixel_aspect)
-    configure_engine(scene, engine)

@@ -20,7 +20,7 @@ from .corner_data import CornerData, corner_data
 from .draw_order import DepthPlan, plan_depths
 from .line_geometry import line_and_point_corners, per_fragment_line_corners
 
-SHADING_OPTIONS = ("AUTO", "FLAT", "GOURAUD", "PHONG")
+SHADING_OPTIONS = ("AUTO", *gl_materials.SHADING_MODES)  # AUTO follows glShadeModel
 
 
 @dataclass
@@ -40,7 +40,7 @@ _DATA_COLLECTIONS = ("objects", "meshes", "materials", "cameras", "worlds", "col
                      "node_groups", "images", "texts", "lights", "actions")
 
 
-class _Snapshot:
+class DatablockSnapshot:
     """The datablocks that existed before the build, so that anything new can be removed."""
 
     def __init__(self, scene):
@@ -49,6 +49,10 @@ class _Snapshot:
         self.before = {name: {id_block.as_pointer() for id_block in getattr(bpy.data, name)}
                        for name in _DATA_COLLECTIONS}
         self.camera, self.world = scene.camera, scene.world
+
+    def spare(self, collection: str, id_block) -> None:
+        """Counts ``id_block`` (of ``bpy.data.<collection>``) as existing before: restore keeps it."""
+        self.before[collection].add(id_block.as_pointer())
 
     def restore(self) -> None:
         import bpy
@@ -221,7 +225,7 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
     """Adds ``description`` to ``scene`` under a new collection named after the script.
 
     ``shading``: AUTO, FLAT, GOURAUD or PHONG. ``use_nodes``: the generated node groups
-    (default: when available), otherwise the baked numpy colours. ``render_size``: pixels of the
+    (None or True, the default), or with False the baked numpy colours. ``render_size``: pixels of the
     output (default the script's window), showing the same view, scaled."""
     import bpy
 
@@ -229,11 +233,11 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
     if shading not in SHADING_OPTIONS:
         raise ValueError(f"unknown shading {shading!r}: choose one of {', '.join(SHADING_OPTIONS)}")
     if use_nodes is None:
-        use_nodes = gl_materials.node_shading_available()
+        use_nodes = True
     if shading == "PHONG" and not use_nodes:
         raise RuntimeError("Phong shading needs the generated node groups (legacy_gl.nodes.materials)")
     script_name = Path(script).name
-    snapshot = _Snapshot(scene)
+    snapshot = DatablockSnapshot(scene)
     try:
         collection = bpy.data.collections.new(script_name)
         eye_to_world = description.eye_to_world

@@ -21,20 +21,12 @@ import sys
 import numpy as np
 
 
-def feedback_eye_positions(window: np.ndarray, projection: np.ndarray, viewport) -> np.ndarray:
-    """(N, 3) window coordinates → (N, 3) eye coordinates (inverse of GL's transform)."""
-    x, y, width, height = viewport
-    ndc = np.stack([2.0 * (window[:, 0] - x) / width - 1.0, 2.0 * (window[:, 1] - y) / height - 1.0,
-                    2.0 * window[:, 2] - 1.0, np.ones(len(window))], axis=1)
-    eye = ndc @ np.linalg.inv(projection).T
-    return eye[:, :3] / eye[:, 3:4]
-
-
 def _build_feedback_job(scene, job: dict) -> None:
     import bpy
 
     from legacy_gl.operators import camera as camera_module
     from legacy_gl.operators import gl_materials, render_settings
+    from legacy_gl.operators.corner_data import unproject
     from legacy_gl.operators.scene_builder import _world_with_colour
 
     with open(job["feedback"], "rb") as handle:
@@ -54,7 +46,7 @@ def _build_feedback_job(scene, job: dict) -> None:
                                                       (width, height))
     else:
         viewport = tuple(data["viewport"])
-        positions = feedback_eye_positions(corners[:, :3], data["projection"], viewport)
+        positions = unproject(corners[:, :3], data["projection"], viewport)
         camera, settings = camera_module.build_camera("camera", data["projection"], np.eye(4), viewport,
                                                       (width, height))
     count = len(triangles)

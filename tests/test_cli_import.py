@@ -1,19 +1,10 @@
 """The Blender-free commands around the importer: ``import`` and ``check``."""
 from __future__ import annotations
 
-import subprocess
-from pathlib import Path
-
+from command_line import ROOT, legacygl
 from legacy_gl.addon.reference import harness
 from legacy_gl.addon.scene.description import describe
 from legacy_gl.addon.script.importer import import_script
-
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def legacygl(*arguments: str) -> subprocess.CompletedProcess:
-    return subprocess.run([str(ROOT / "legacygl"), *arguments], cwd=ROOT, capture_output=True,
-                          text=True, timeout=180)
 
 
 def test_import_summarises_each_frame_of_an_event_sequence():

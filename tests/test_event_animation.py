@@ -10,21 +10,19 @@ objects differ in structure is refused naming the frame, and the operator and
 """
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import bpy
 import numpy as np
 import pytest
 
+from command_line import ROOT, render_command
 from legacy_gl.addon.reference import compare, harness, images
 from legacy_gl.addon.script.interface import ScriptError
 from legacy_gl.nodes import handlers
 from legacy_gl.nodes import materials as node_materials
 from legacy_gl.operators import event_animation, pipeline, render_settings
 
-ROOT = Path(__file__).resolve().parents[1]
 MOVELIGHT = ROOT / "examples" / "movelight.c"
 CLICKS = 5
 WITHIN_1_BAR, MEAN_BAR = 0.999, 0.1
@@ -265,12 +263,8 @@ def test_the_operator_animates_only_when_asked(scene):
 
 def test_render_command_renders_the_chosen_frame(references, tmp_path):
     output = tmp_path / "frame2.png"
-    result = subprocess.run([sys.executable, "-m", "legacy_gl.addon.cli", "render", str(MOVELIGHT), "--clicks",
-                             str(CLICKS), "--animate", "--frame", "2", "-o", str(output)],
-                            capture_output=True, text=True, timeout=300, cwd=ROOT)
+    result = render_command(MOVELIGHT, "--clicks", CLICKS, "--animate", "--frame", 2, "-o", output)
     assert result.returncode == 0, result.stderr
     _assert_matches(images.read_png(output), references[1], "legacygl render --animate --frame 2")
-    refused = subprocess.run([sys.executable, "-m", "legacy_gl.addon.cli", "render", str(MOVELIGHT), "--animate",
-                              "--frame", "3", "-o", str(output)], capture_output=True, text=True, timeout=300,
-                             cwd=ROOT)
+    refused = render_command(MOVELIGHT, "--animate", "--frame", 3, "-o", output)
     assert refused.returncode == 1 and "frames 1 to 1" in refused.stderr

@@ -6,9 +6,9 @@ import os
 import subprocess
 import sys
 import zipfile
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from command_line import ROOT, legacygl
+
 
 # Runs inside a fresh bpy process whose user resources are a temporary folder.
 INSTALL_AND_IMPORT = r"""
@@ -35,8 +35,7 @@ print("RESULT " + json.dumps(result))
 
 def test_the_package_holds_the_extension_and_nothing_else(tmp_path):
     package = tmp_path / "legacy_gl.zip"
-    subprocess.run([str(ROOT / "legacygl"), "package", "-o", str(package)], check=True,
-                   capture_output=True, timeout=120)
+    legacygl("package", "-o", str(package), timeout=120).check_returncode()
     names = zipfile.ZipFile(package).namelist()
     assert "blender_manifest.toml" in names and "__init__.py" in names
     assert "operators/import_operator.py" in names and "addon/script/headers/GL/gl.h" in names
@@ -45,8 +44,7 @@ def test_the_package_holds_the_extension_and_nothing_else(tmp_path):
 
 def test_blender_installs_the_package_and_imports_from_its_operator(tmp_path):
     package = tmp_path / "legacy_gl.zip"
-    subprocess.run([str(ROOT / "legacygl"), "package", "-o", str(package)], check=True,
-                   capture_output=True, timeout=120)
+    legacygl("package", "-o", str(package), timeout=120).check_returncode()
     environment = dict(os.environ, BLENDER_USER_RESOURCES=str(tmp_path / "blender"))
     bad = ROOT / "tests" / "scripts" / "hostile" / "assertion.c"
     completed = subprocess.run([sys.executable, "-c", INSTALL_AND_IMPORT, str(package),

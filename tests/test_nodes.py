@@ -30,6 +30,15 @@ _MODE_NAMES = {GL_AMBIENT: "AMBIENT", GL_DIFFUSE: "DIFFUSE", GL_SPECULAR: "SPECU
                GL_AMBIENT_AND_DIFFUSE: "AMBIENT_AND_DIFFUSE"}
 
 
+def register_update_handlers():
+    """Registers the update handlers for one test; the returned call puts back the state before,
+    so that a later test (or the add-on's own registration) still finds them where it left them."""
+    from legacy_gl.nodes import handlers
+    was_registered = handlers.on_depsgraph_update in bpy.app.handlers.depsgraph_update_post
+    handlers.register()
+    return (lambda: None) if was_registered else handlers.unregister
+
+
 @pytest.fixture(scope="module", autouse=True)
 def registered():
     # The whole add-on, as Blender registers it (registering only the properties would
@@ -314,7 +323,7 @@ def test_vertex_colors_match_the_core_on_random_setups(scene, method, all_on):
 @pytest.mark.parametrize("method", ["NUMPY", "GEOMETRY_NODES"])
 def test_moving_a_light_or_the_camera_or_editing_updates_the_colours(scene, method):
     from legacy_gl.nodes import handlers
-    handlers.register()
+    restore_handlers = register_update_handlers()
     try:
         rng = np.random.default_rng(5)
         setup = replace(base_setup(), lights=(replace(base_setup().lights[0], position=(0, 0, 1, 1.0)),)
@@ -354,7 +363,7 @@ def test_moving_a_light_or_the_camera_or_editing_updates_the_colours(scene, meth
         assert np.abs(read(random.object, LIT_ATTRIBUTE) - random.expected()[0]).max() < TOLERANCE
         assert {g.name for g in bpy.data.node_groups} == group_names  # nothing was regenerated
     finally:
-        handlers.unregister()
+        restore_handlers()
 
 
 def test_a_changed_key_gets_its_group(scene):
@@ -369,7 +378,7 @@ def test_a_changed_key_gets_its_group(scene):
         f"[{lighting_key(replace(base_setup(), front=replace(base_setup().front, emission=(0, 0, 0, 1))))}]")
     # Switching the light off, through the handler as an edit in Blender would.
     from legacy_gl.nodes import handlers
-    handlers.register()
+    restore_handlers = register_update_handlers()
     try:
         random.objects[0].legacy_gl_light.enabled = False
         random.objects[0].update_tag()
@@ -378,7 +387,7 @@ def test_a_changed_key_gets_its_group(scene):
                                                                                lights=(LightSource(),) * 8,
                                                                                front=replace(base_setup().front, emission=(0, 0, 0, 1)))))
     finally:
-        handlers.unregister()
+        restore_handlers()
 
 
 # -- per pixel: a tiny Cycles render against the equation at every pixel centre ---------------

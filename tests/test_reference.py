@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import functools
 import importlib.util
-import subprocess
 import textwrap
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from command_line import legacygl
 from legacy_gl.addon.reference import compare, images
 from legacy_gl.addon.reference.harness import (SceneError, parse_feedback, reference_feedback,
                                      render_reference)
@@ -247,11 +247,6 @@ def test_images_of_different_sizes_are_refused():
 
 
 # ---- the command line -------------------------------------------------------
-
-def legacygl(*arguments: str) -> subprocess.CompletedProcess:
-    return subprocess.run([str(ROOT / "legacygl"), *arguments], cwd=ROOT,
-                          capture_output=True, text=True, timeout=120)
-
 
 def test_cli_reference_and_compare(tmp_path):
     frame, diff = tmp_path / "light.png", tmp_path / "diff.png"

@@ -1,21 +1,12 @@
 """``./legacygl render``: headless import and render, its options and its exit statuses."""
 from __future__ import annotations
 
-import subprocess
-import sys
-from pathlib import Path
-
 import pytest
 
+from command_line import ROOT, render_command
 from legacy_gl.addon.reference import compare, harness, images
 
-ROOT = Path(__file__).resolve().parents[1]
 LIGHT = ROOT / "examples" / "light.c"
-
-
-def _render(*arguments) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "legacy_gl.addon.cli", "render", *map(str, arguments)],
-                          capture_output=True, text=True, timeout=300, cwd=ROOT)
 
 
 def _assert_matches(image, reference) -> None:
@@ -26,7 +17,7 @@ def _assert_matches(image, reference) -> None:
 
 def test_render_writes_mesa_s_picture_and_the_blend(tmp_path):
     output, blend = tmp_path / "light.png", tmp_path / "light.blend"
-    result = _render(LIGHT, "-o", output, "--blend", blend)
+    result = render_command(LIGHT, "-o", output, "--blend", blend)
     assert result.returncode == 0, result.stderr
     assert "render" in result.stdout and str(output) in result.stdout
     _assert_matches(images.read_png(output), harness.render_reference(LIGHT))
@@ -46,8 +37,8 @@ def test_shading_flat_renders_what_gl_flat_draws(tmp_path):
     flat_copy.write_text(LIGHT.read_text().replace("glShadeModel (GL_SMOOTH)", "glShadeModel (GL_FLAT)"))
     reference = harness.render_reference(flat_copy)
     forced, automatic = tmp_path / "forced.png", tmp_path / "auto.png"
-    assert _render(LIGHT, "-o", forced, "--shading", "flat").returncode == 0
-    assert _render(flat_copy, "-o", automatic).returncode == 0
+    assert render_command(LIGHT, "-o", forced, "--shading", "flat").returncode == 0
+    assert render_command(flat_copy, "-o", automatic).returncode == 0
     _assert_matches(images.read_png(forced), reference)
     _assert_matches(images.read_png(automatic), reference)
     smooth = harness.render_reference(LIGHT)
@@ -56,7 +47,7 @@ def test_shading_flat_renders_what_gl_flat_draws(tmp_path):
 
 def test_eevee_and_size(tmp_path):
     output = tmp_path / "small.png"
-    result = _render(LIGHT, "-o", output, "--engine", "eevee", "--size", "120x90")
+    result = render_command(LIGHT, "-o", output, "--engine", "eevee", "--size", "120x90")
     assert result.returncode == 0, result.stderr
     image = images.read_png(output)
     assert image.shape[:2] == (90, 120)
@@ -70,7 +61,7 @@ def test_a_script_error_exits_2_with_the_interpreter_s_message(tmp_path):
                       '    glutCreateWindow("x");\n    glutDisplayFunc(display);\n    glutMainLoop();\n'
                       '    return 0;\n}\n')
     output = tmp_path / "never.png"
-    result = _render(broken, "-o", output)
+    result = render_command(broken, "-o", output)
     assert result.returncode == 2, result.stderr
     assert "broken.c:3:" in result.stderr and "glFrobnicate" in result.stderr
     assert not output.exists()
@@ -81,10 +72,10 @@ def test_a_script_error_exits_2_with_the_interpreter_s_message(tmp_path):
     ([LIGHT, "-o", "x.png", "--clicks", "-1"], "--clicks"),
 ])
 def test_bad_arguments_exit_1_with_a_reason(tmp_path, arguments, message):
-    result = _render(*arguments)
+    result = render_command(*arguments)
     assert result.returncode == 1 and message in result.stderr
 
 
 def test_a_malformed_size_is_refused():
-    result = _render(LIGHT, "-o", "x.png", "--size", "big")
+    result = render_command(LIGHT, "-o", "x.png", "--size", "big")
     assert result.returncode == 2 and "size" in result.stderr  # argparse's usage error

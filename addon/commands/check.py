@@ -10,11 +10,12 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from .event_arguments import add_event_arguments
+
 
 def add_arguments(parser) -> None:
     parser.add_argument("scene", type=Path, help="the GLUT C program to check")
-    parser.add_argument("--keys", default="", help="keys to replay first, e.g. ts or <F1>")
-    parser.add_argument("--clicks", type=int, default=0, help="left clicks to replay (default 0)")
+    add_event_arguments(parser)
     parser.add_argument("--tolerance", type=float, default=1e-5,
                         help="largest position (NDC) and colour difference allowed (default 1e-5)")
 

@@ -13,12 +13,12 @@ from pathlib import Path
 import numpy as np
 
 from ..gl.enums import GL_FLAT
+from .event_arguments import add_event_arguments
 
 
 def add_arguments(parser) -> None:
     parser.add_argument("scene", type=Path, help="the GLUT C program to interpret")
-    parser.add_argument("--keys", default="", help="keys to replay first, e.g. ts or <F1>")
-    parser.add_argument("--clicks", type=int, default=0, help="left clicks to replay (default 0)")
+    add_event_arguments(parser)
     parser.add_argument("--frames", action="store_true", help="one frame per event, not only the last")
     parser.add_argument("--steps", type=int, default=None, help="step budget (default 50 million)")
 

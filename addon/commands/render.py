@@ -14,6 +14,8 @@ import sys
 import time
 from pathlib import Path
 
+from .event_arguments import add_event_arguments
+
 SHADINGS = ("auto", "flat", "gouraud", "phong")
 ENGINES = ("cycles", "eevee")
 
@@ -31,8 +33,7 @@ _size.__name__ = "size (WxH)"  # argparse names the type in its error message
 def add_arguments(parser) -> None:
     parser.add_argument("scene", type=Path, help="the GLUT C program to import")
     parser.add_argument("-o", "--output", type=Path, required=True, help="the PNG to write")
-    parser.add_argument("--keys", default="", help="keys to replay first, e.g. ts or <F1>")
-    parser.add_argument("--clicks", type=int, default=0, help="left clicks to replay (default 0)")
+    add_event_arguments(parser)
     parser.add_argument("--shading", choices=SHADINGS, default="auto",
                         help="auto follows the script's glShadeModel (default)")
     parser.add_argument("--engine", choices=ENGINES, default="cycles", help="default: cycles")

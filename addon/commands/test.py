@@ -1,7 +1,6 @@
 """``./legacygl test``: the whole suite under pytest."""
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -97,20 +97,23 @@ def perspective(fovy_degrees, aspect, near, far) -> np.ndarray | None:
 
 
 def look_at(eye, center, up) -> np.ndarray:
-    """gluLookAt: the viewing transform putting ``eye`` at the origin looking at ``center``."""
-    eye = np.asarray(eye, dtype=np.float64)
-    forward = np.asarray(center, dtype=np.float64) - eye
-    forward_length = np.linalg.norm(forward)
-    if forward_length:
-        forward = forward / forward_length
-    side = np.cross(forward, np.asarray(up, dtype=np.float64))
-    side_length = np.linalg.norm(side)
-    if side_length:
-        side = side / side_length
-    true_up = np.cross(side, forward)
-    matrix = np.eye(4)
-    matrix[0, :3], matrix[1, :3], matrix[2, :3] = side, true_up, -forward
-    return matrix @ translation(*(-eye))
+    """gluLookAt: the viewing transform putting ``eye`` at the origin looking at ``center``.
+
+    Infinite or huge inputs give ±inf and NaN entries, as GLU's float maths does."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        eye = np.asarray(eye, dtype=np.float64)
+        forward = np.asarray(center, dtype=np.float64) - eye
+        forward_length = np.linalg.norm(forward)
+        if forward_length:
+            forward = forward / forward_length
+        side = np.cross(forward, np.asarray(up, dtype=np.float64))
+        side_length = np.linalg.norm(side)
+        if side_length:
+            side = side / side_length
+        true_up = np.cross(side, forward)
+        matrix = np.eye(4)
+        matrix[0, :3], matrix[1, :3], matrix[2, :3] = side, true_up, -forward
+        return matrix @ translation(*(-eye))
 
 
 def normal_matrix(modelview: np.ndarray) -> np.ndarray:

@@ -23,13 +23,21 @@ Vec3 = tuple[float, float, float]
 _INT_TO_UNIT = 1.0 / 2147483647.0  # GL maps integer colour components linearly onto [-1, 1]
 
 
+def _overflow_is_a_result() -> np.errstate:
+    """Beyond float32's range Mesa's float maths gives ±inf (and inf × 0 gives NaN): a result,
+    not a fault, so numpy must not warn about it."""
+    return np.errstate(over="ignore", invalid="ignore")
+
+
 def f32(value) -> float:
-    """A value as GL stores it (float32), handed back as a Python float."""
-    return float(np.float32(value))
+    """A value as GL stores it (float32; ±inf beyond its range), handed back as a Python float."""
+    with _overflow_is_a_result():
+        return float(np.float32(value))
 
 
 def f32_tuple(values, count: int) -> tuple:
-    return tuple(float(v) for v in np.asarray(values[:count], dtype=np.float64).astype(np.float32))
+    with _overflow_is_a_result():
+        return tuple(float(v) for v in np.asarray(values[:count], dtype=np.float64).astype(np.float32))
 
 
 @dataclass(frozen=True)
@@ -264,10 +272,12 @@ class GLState:
             values = [v * _INT_TO_UNIT for v in params[:4]] if integer else params
             source = replace(source, **{_LIGHT_VECTOR_PARAMS[pname]: f32_tuple(values, 4)})
         elif pname == GL_POSITION:
-            eye = modelview @ np.asarray(f32_tuple(params, 4), dtype=np.float64)
+            with _overflow_is_a_result():
+                eye = modelview @ np.asarray(f32_tuple(params, 4), dtype=np.float64)
             source = replace(source, position=f32_tuple(eye, 4))
         elif pname == GL_SPOT_DIRECTION:
-            eye = modelview[:3, :3] @ np.asarray(f32_tuple(params, 3), dtype=np.float64)
+            with _overflow_is_a_result():
+                eye = modelview[:3, :3] @ np.asarray(f32_tuple(params, 3), dtype=np.float64)
             source = replace(source, spot_direction=f32_tuple(eye, 3))
         elif pname in _LIGHT_SCALAR_PARAMS:
             value = f32(params[0])
@@ -460,7 +470,9 @@ class GLState:
         if matrix is None:
             self._error(GL_INVALID_VALUE, function, problem or "degenerate volume")
             return
-        self._set_top(self.stacks[self.matrix_mode][-1] @ matrix)
+        with _overflow_is_a_result():
+            product = self.stacks[self.matrix_mode][-1] @ matrix
+        self._set_top(product)
 
     def glLoadIdentity(self) -> None:
         if self._outside_begin_end("glLoadIdentity"):

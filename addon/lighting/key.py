@@ -19,7 +19,8 @@ from __future__ import annotations
 import hashlib
 from dataclasses import dataclass, replace
 
-from ..gl.enums import GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_DIFFUSE, GL_EMISSION, GL_SPECULAR
+from ..gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_DIFFUSE, GL_EMISSION, GL_FRONT,
+                        GL_FRONT_AND_BACK, GL_SPECULAR, MAX_LIGHTS)
 from ..gl.state import FACES, TRACKED_PROPERTIES, LightingSetup, Material
 
 # Where a material term comes from.
@@ -186,7 +187,7 @@ def lighting_key(setup: LightingSetup) -> LightingKey:
                    normalize=normal_used and setup.normalize)
 
 
-def all_on_key(light_count: int = 8) -> LightingKey:
+def all_on_key(light_count: int = MAX_LIGHTS) -> LightingKey:
     """Every light kind and every feature, chosen by group inputs: one group for any setup."""
     light = LightKey(kind=ANY_KIND, spot=None, attenuated=True, ambient=True, diffuse=True, specular=True)
     side = SideKey(ambient=EITHER, diffuse=EITHER, specular=EITHER, emission=EITHER, alpha=EITHER,
@@ -196,6 +197,8 @@ def all_on_key(light_count: int = 8) -> LightingKey:
                        all_on=True)
 
 
-# The tracked-term vocabulary of GL, for callers translating Blender's enum names.
+# glColorMaterial's faces and tracked terms by the names of Blender's enums
+# (Material.legacy_gl.color_material_face / _mode), for translating them both ways.
+COLOR_MATERIAL_FACES = {"FRONT": GL_FRONT, "BACK": GL_BACK, "FRONT_AND_BACK": GL_FRONT_AND_BACK}
 COLOR_MATERIAL_MODES = {"AMBIENT": GL_AMBIENT, "DIFFUSE": GL_DIFFUSE, "SPECULAR": GL_SPECULAR,
                         "EMISSION": GL_EMISSION, "AMBIENT_AND_DIFFUSE": GL_AMBIENT_AND_DIFFUSE}

@@ -35,10 +35,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..gl.enums import GL_CCW, GL_FRONT, GL_FRONT_AND_BACK, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS
+from ..gl.enums import GL_CCW, GL_FRONT, GL_FRONT_AND_BACK, GL_POINTS
 from ..lighting.equation import eye_positions, light_vertices, shade_primitive
 from ..scene.description import Batch, Frame, describe
-from ..scene.triangulate import triangulate
+from ..scene.triangulate import line_segments, triangulate
 from ..scene.window import window_coordinates
 from .feedback_text import Primitive as FeedbackItem
 
@@ -119,18 +119,7 @@ def _visible_face(corners: np.ndarray, front_face: int, cull_face: int | None) -
     return face
 
 
-def _line_segments(mode: int, count: int) -> list[tuple[int, int]]:
-    if mode == GL_LINES:
-        return [(i, i + 1) for i in range(0, count - 1, 2)]
-    if mode == GL_LINE_STRIP:
-        return [(i, i + 1) for i in range(count - 1)]
-    if mode == GL_LINE_LOOP:
-        segments = [(i, i + 1) for i in range(count - 1)]
-        return segments + [(count - 1, 0)] if count >= 2 else segments
-    return []
-
-
-def predict_feedback(frame: Frame, dtype=np.float64) -> list[PredictedItem]:
+def predict_feedback(frame: Frame) -> list[PredictedItem]:
     """What Mesa's feedback of this frame's display() must hold, in drawing order."""
     items: list[PredictedItem] = []
     for primitive in frame.primitives:
@@ -140,7 +129,7 @@ def predict_feedback(frame: Frame, dtype=np.float64) -> list[PredictedItem]:
         eye = eye_positions(primitive.modelview, primitive.positions)
         window = window_coordinates(eye, primitive.projection, frame.viewport)
         outside = _outside_view_volume(eye, primitive.projection)
-        lit = shade_primitive(primitive, dtype)
+        lit = shade_primitive(primitive)
         front = np.asarray(lit.front, dtype=np.float64)
         back = front if lit.back is None else np.asarray(lit.back, dtype=np.float64)
         source = primitive.position
@@ -153,8 +142,8 @@ def predict_feedback(frame: Frame, dtype=np.float64) -> list[PredictedItem]:
         if primitive.mode == GL_POINTS:
             items += [item("POINT", [i], front) for i in range(count)]
             continue
-        segments = _line_segments(primitive.mode, count)
-        if segments:
+        segments = line_segments(primitive.mode, count)
+        if len(segments):
             items += [item("LINE", segment, front) for segment in segments]
             continue
         triangles, _ = triangulate(primitive.mode, count)
@@ -232,11 +221,7 @@ def check_description(frame: Frame, mesa: list[FeedbackItem]) -> FeedbackCheck:
     predicted = predict_description_triangles(frame)
     reported = [item for item in mesa if item.kind == "POLYGON"]
     scale = np.tile(_ndc_scale(frame.viewport), 3)
-    check = FeedbackCheck(predicted_counts=_counts(item.kind for item in predicted),
-                          mesa_counts=_counts(item.kind for item in reported),
-                          compared=0, max_position_error=0.0, max_color_error=0.0,
-                          worst_position_source=None, worst_color_source=None,
-                          clipped_sources=[item.source for item in predicted if item.clipped])
+    check = _unpaired_check(predicted, reported)
     if any(len(item.vertices) != 3 for item in reported):
         check.first_mismatch = "Mesa reports a polygon of more than 3 vertices (clipped geometry)"
         return check
@@ -257,6 +242,15 @@ def check_description(frame: Frame, mesa: list[FeedbackItem]) -> FeedbackCheck:
             check.max_color_error, check.worst_color_source = color_error, expected.source
         check.compared += 1
     return check
+
+
+def _unpaired_check(predicted: list[PredictedItem], reported: list[FeedbackItem]) -> FeedbackCheck:
+    """The check before any pairing: counts of each side and the predicted clipped items."""
+    return FeedbackCheck(predicted_counts=_counts(item.kind for item in predicted),
+                         mesa_counts=_counts(item.kind for item in reported),
+                         compared=0, max_position_error=0.0, max_color_error=0.0,
+                         worst_position_source=None, worst_color_source=None,
+                         clipped_sources=[item.source for item in predicted if item.clipped])
 
 
 def _counts(kinds) -> dict[str, int]:
@@ -280,11 +274,7 @@ def compare_feedback(predicted: list[PredictedItem], mesa: list[FeedbackItem],
     ends the pairing (everything after it would be misaligned) and is reported."""
     reported = [item for item in mesa if item.kind in ("POLYGON", "POINT", *LINE_KINDS)]
     scale = _ndc_scale(viewport)
-    check = FeedbackCheck(predicted_counts=_counts(item.kind for item in predicted),
-                          mesa_counts=_counts(item.kind for item in reported),
-                          compared=0, max_position_error=0.0, max_color_error=0.0,
-                          worst_position_source=None, worst_color_source=None,
-                          clipped_sources=[item.source for item in predicted if item.clipped])
+    check = _unpaired_check(predicted, reported)
     for index, (expected, actual) in enumerate(zip(predicted, reported)):
         actual_kind = "LINE" if actual.kind in LINE_KINDS else actual.kind
         if actual_kind != expected.kind or len(actual.vertices) != len(expected.window):

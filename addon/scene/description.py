@@ -100,7 +100,6 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
     what Blender must show) or ``triangulate.triangulate``, as feedback reports it."""
     view = frame.view if frame.view is not None and _is_rigid(frame.view) else np.eye(4)
     grouped: dict[tuple, dict] = {}
-    setups_by_id: dict[int, LightingSetup] = {}
     unlit: list[Primitive] = []
     unlit_order: list[int] = []
     projection = np.eye(4)
@@ -128,7 +127,6 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             chosen = primitive.setup_index[provoking] == setup_index
             if not chosen.any():
                 continue
-            setups_by_id[id(setup)] = setup
             key = _batch_key(primitive, setup)
             parts = grouped.setdefault(key, {"primitive": primitive, "setup": setup, "eye": [],
                                              "normals": [], "colors": [], "setups": [],

@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..gl.enums import (GL_POLYGON, GL_QUAD_STRIP, GL_QUADS, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP,
-                        GL_TRIANGLES)
+from ..gl.enums import (GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POLYGON, GL_QUAD_STRIP, GL_QUADS,
+                        GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES)
 
 FILLED_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON)
 
@@ -65,3 +65,15 @@ def rasterised_triangles(mode: int, count: int) -> tuple[np.ndarray, np.ndarray]
         first = np.arange(0, 4 * (len(triangles) // 2), 4)
         triangles = np.stack([first, first + 1, first + 2, first, first + 2, first + 3], axis=1).reshape(-1, 3)
     return triangles, provoking
+
+
+def line_segments(mode: int, count: int) -> np.ndarray:
+    """(S, 2) vertex index pairs of the segments GL draws for a line primitive (none for others)."""
+    if mode == GL_LINES:
+        return np.arange(count - count % 2).reshape(-1, 2)
+    if mode in (GL_LINE_STRIP, GL_LINE_LOOP) and count >= 2:
+        pairs = np.stack([np.arange(count - 1), np.arange(1, count)], axis=1)
+        if mode == GL_LINE_LOOP:
+            pairs = np.vstack([pairs, [[count - 1, 0]]])
+        return pairs
+    return np.zeros((0, 2), dtype=np.int64)

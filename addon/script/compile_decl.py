@@ -10,7 +10,7 @@ from pycparser import c_ast
 from .compile_expr import Val, fold_convert
 from .compile_literals import parse_string, py_literal
 from .ctypes_model import (ArrayType, CType, FloatType, FunctionType, INT, IntType, PointerType, StructType,
-                           VoidType, type_from_specifiers)
+                           VoidType, decay, type_from_specifiers)
 
 MAX_ARRAY_SLOTS = 1 << 40
 
@@ -73,21 +73,13 @@ class DeclarationCompiler:
                 ptype = self.resolve_type(param.type)
                 if isinstance(ptype, VoidType) and len(node.args.params) == 1 and getattr(param, "name", None) is None:
                     break
-                params.append(self.adjust_param(ptype))
+                params.append(decay(ptype))  # C adjusts array and function parameters to pointers
             return FunctionType(result, tuple(params), variadic, prototyped)
         if isinstance(node, c_ast.Typename):
             return self.resolve_type(node.type)
         if isinstance(node, (c_ast.Struct, c_ast.Union, c_ast.Enum, c_ast.IdentifierType)):
             return self.resolve_base(node, node)
         raise self.error(f"unsupported declarator ({type(node).__name__})", node)
-
-    @staticmethod
-    def adjust_param(t: CType) -> CType:
-        if isinstance(t, ArrayType):
-            return PointerType(t.element)
-        if isinstance(t, FunctionType):
-            return PointerType(t)
-        return t
 
     def resolve_typename(self, node) -> CType:
         return self.resolve_type(node.type if isinstance(node, c_ast.Typename) else node)

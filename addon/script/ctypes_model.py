@@ -33,10 +33,6 @@ class CType:
         return isinstance(self, (IntType, FloatType))
 
     @property
-    def is_pointer(self) -> bool:
-        return isinstance(self, PointerType)
-
-    @property
     def is_scalar(self) -> bool:
         return isinstance(self, (IntType, FloatType, PointerType))
 
@@ -274,10 +270,6 @@ _SPECIFIERS = {
 def type_from_specifiers(words: list[str]) -> CType | None:
     """The basic type named by a list of specifier words, or None if it is not one."""
     return _SPECIFIERS.get(tuple(sorted(words)))
-
-
-def integer_rank(t: IntType) -> int:
-    return {1: 1, 2: 2, 4: 3, 8: 4}[t.size] if t is not BOOL else 0
 
 
 def promote(t: CType) -> CType:

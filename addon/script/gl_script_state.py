@@ -7,24 +7,9 @@ GL_COLOR_MATERIAL's tracked colour only when something reads the material.
 """
 from __future__ import annotations
 
-from typing import Callable
-
-import numpy as np
-
 from ..gl.enums import GL_COLOR_MATERIAL
 from ..gl.state import ERROR_NAMES, GLState
 from .interface import LogEntry, ScriptContext, SourcePosition
-
-
-def _float_overflow_allowed(method: Callable) -> Callable:
-    """``method`` with numpy's overflow and inf × 0 warnings off: a script's huge transform
-    overflows to ±inf (and then NaN) in Mesa's float maths too, a result and no fault."""
-    def call(self, *args, **kwargs):
-        with np.errstate(over="ignore", invalid="ignore"):
-            return method(self, *args, **kwargs)
-    call.__name__ = call.__qualname__ = method.__name__
-    call.__doc__ = method.__doc__
-    return call
 
 
 class ScriptGLState(GLState):
@@ -106,11 +91,4 @@ class ScriptGLState(GLState):
         primitive.normals.append(self.current_normal)
         primitive.colors.append(self.current_color)
         primitive.setup_index.append(len(setups) - 1)
-
-
-# the calls that build or apply the current matrices
-for _name in ("glLightfv", "glScalef", "glTranslatef", "glRotatef", "glLoadMatrixf", "glMultMatrixf",
-              "glOrtho", "glFrustum", "gluPerspective", "gluLookAt", "gluOrtho2D"):
-    setattr(ScriptGLState, _name, _float_overflow_allowed(getattr(GLState, _name)))
-del _name
 

@@ -6,7 +6,7 @@ import math
 import struct
 from typing import Callable
 
-import numpy as np
+from .memory import f32 as to_float32
 
 _pack3 = struct.Struct("3f")
 _pack4 = struct.Struct("4f")
@@ -28,12 +28,7 @@ def round4(x, y, z, w) -> tuple:
 
 
 def _round_overflowing(values: tuple) -> tuple:
-    with np.errstate(over="ignore"):   # ±inf is C's result beyond float's range
-        return tuple(float(v) for v in np.array(values, dtype=np.float64).astype(np.float32))
-
-
-def to_float32(value: float) -> float:
-    return round3(value, 0.0, 0.0)[0]
+    return tuple(to_float32(value) for value in values)
 
 
 # GL's integer → float component mappings, as Mesa computes them (float32 arithmetic).

@@ -19,6 +19,7 @@ from typing import Callable
 
 import numpy as np
 
+from ..gl.matrices import from_gl_array
 from .declarations import declared_functions
 from .gl_entry_points import TEXTURES
 from .gl_library import GLLibrary
@@ -44,13 +45,9 @@ _REJECTED = [
 ]
 
 
-def _column_major(values) -> np.ndarray:
-    return np.asarray(values, dtype=np.float64).reshape(4, 4).T
-
-
 def project_point(point, model, proj, viewport) -> tuple | None:
     """gluProject in double precision: object → window coordinates; None where w is 0."""
-    clip = _column_major(proj) @ (_column_major(model) @ np.array([*point, 1.0]))
+    clip = from_gl_array(proj) @ (from_gl_array(model) @ np.array([*point, 1.0]))
     if clip[3] == 0.0:
         return None
     ndc = clip[:3] / clip[3]
@@ -63,7 +60,7 @@ def unproject_point(window, model, proj, viewport) -> tuple | None:
     x, y, width, height = viewport
     if width == 0 or height == 0:
         return None
-    combined = _column_major(proj) @ _column_major(model)
+    combined = from_gl_array(proj) @ from_gl_array(model)
     if not np.isfinite(combined).all() or abs(np.linalg.det(combined)) == 0.0:
         return None
     ndc = np.array([(window[0] - x) / width * 2.0 - 1.0, (window[1] - y) / height * 2.0 - 1.0,
@@ -164,10 +161,10 @@ class GLULibrary:
             return None if text is None else c_string(text)
 
         def get_string(name):
-            return c_string({100800: "1.3", 100801: ""}.get(name, "")) if name in (100800, 100801) else None
+            text = {100800: "1.3", 100801: ""}.get(name)   # GLU_VERSION, GLU_EXTENSIONS
+            return None if text is None else c_string(text)
 
-        def load(function, pointer, count, integers=False):
-            return gl.load(function, pointer, count, integers)
+        load = gl.load
 
         def store(function, pointer, value):
             gl.store(function, pointer, [value])

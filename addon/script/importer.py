@@ -44,17 +44,16 @@ class ImportResult:
 
 
 def _libraries(context: ScriptContext, gl: GLLibrary, glut: GLUTLibrary) -> dict:
+    """The GL, GLU and GLUT functions, and libc's exit noting where it was called (the program
+    takes the rest of libc from ``LIBC`` itself)."""
     from .libc import LIBC
-    libraries = dict(LIBC)
-    libraries.update(gl.functions)
-    libraries.update(GLULibrary(gl).functions)
-    libraries.update(glut.functions)
-    libc_exit = libraries.get("exit")
-    if libc_exit is not None:
-        def exit_noting_where(*args):
-            glut.exit_position = context.position  # callbacks restore the position as they unwind
-            return libc_exit(*args)
-        libraries["exit"] = exit_noting_where
+    libraries = {**gl.functions, **GLULibrary(gl).functions, **glut.functions}
+    libc_exit = LIBC["exit"]
+
+    def exit_noting_where(*args):
+        glut.exit_position = context.position  # callbacks restore the position as they unwind
+        return libc_exit(*args)
+    libraries["exit"] = exit_noting_where
     return libraries
 
 

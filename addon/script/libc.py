@@ -25,7 +25,7 @@ import threading
 from dataclasses import dataclass, field
 
 from .interface import ScriptContext, ScriptError, ScriptExit
-from .memory import FuncRef, MemoryBudget, Ptr, f32
+from .memory import FuncRef, MemoryBudget, Ptr, f32, int_div
 
 MALLOC_LIMIT = 16 * 2**20
 SLOT_BYTES = 8      # a malloc'd byte is one slot; each costs the interpreter 8 bytes
@@ -94,7 +94,7 @@ class GlibcRandom:
         word = seed - (1 << 32) if seed >= 1 << 31 else seed       # glibc keeps the state as int32
         state = [word]
         for _ in range(1, 31):
-            hi = _trunc_div(word, 127773)
+            hi = int_div(word, 127773, None)   # C division (truncating toward zero)
             lo = word - hi * 127773
             word = 16807 * lo - 2836 * hi
             if word < 0:
@@ -112,11 +112,6 @@ class GlibcRandom:
         self.front = (self.front + 1) % 31
         self.rear = (self.rear + 1) % 31
         return value >> 1
-
-
-def _trunc_div(a: int, b: int) -> int:
-    q = abs(a) // abs(b)
-    return q if (a < 0) == (b < 0) else -q
 
 
 # ----- math -----
@@ -320,9 +315,7 @@ def format_c(fmt: str, args) -> str:
 
 
 def _string_of(value) -> str:
-    if isinstance(value, Ptr):
-        return value.load_string()
-    if hasattr(value, "load_string"):
+    if hasattr(value, "load_string"):   # a script pointer (``Ptr``) or a library's string
         return value.load_string()
     raise ScriptError(f"%s needs a char pointer, got {value!r}")
 

@@ -180,16 +180,6 @@ def ptr_store_slice(p, k: int, values: list, position: SourcePosition) -> list:
     raise ScriptError(f"out-of-bounds write through a pointer: element {i} of an array of {len(p.mem)}", position)
 
 
-def ptr_index(p, k: int, position: SourcePosition) -> int:
-    """The checked slot index of ``p + k`` in ``p.mem`` (for read-modify-write)."""
-    if type(p) is not Ptr:
-        check_pointer(p, position)
-    i = p.off + k
-    if 0 <= i < len(p.mem):
-        return i
-    raise ScriptError(f"out-of-bounds access through a pointer: element {i} of an array of {len(p.mem)}", position)
-
-
 def ptr_add(p, k: int, position: SourcePosition):
     """``p + k`` (k in slots): may point one past the end, not beyond."""
     if type(p) is not Ptr:

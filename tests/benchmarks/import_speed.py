@@ -3,9 +3,8 @@ glNormal3f/glVertex3f with float arithmetic, one triangle strip per row), run by
 
     .venv/bin/python tests/benchmarks/import_speed.py [--stub] [--size N]
 
-With ``addon/script/importer.py`` present (and no --stub) it times the full
-``import_script``; otherwise it times compile + run against a library of no-op GL calls
-and reports steps and library calls per second."""
+Without --stub it times the full ``import_script``; with --stub it times compile + run
+against a library of no-op GL calls and reports steps and library calls per second."""
 from __future__ import annotations
 
 import argparse
@@ -109,7 +108,7 @@ def library_names_from_headers() -> set[str]:
 
 def main() -> None:
     parser = argparse.ArgumentParser()
-    parser.add_argument("--stub", action="store_true", help="time against no-op GL calls even if the importer exists")
+    parser.add_argument("--stub", action="store_true", help="time against no-op GL calls, not the full import")
     parser.add_argument("--size", type=int, default=1000, help="vertices per side (default 1000: 1M vertices)")
     parser.add_argument("--primitive", default="GL_TRIANGLE_STRIP",
                         help="one strip per row (default GL_TRIANGLE_STRIP; GL_POINTS records without lighting)")
@@ -121,8 +120,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "million.c"
         path.write_text(SCRIPT % {"n": options.size, "primitive": options.primitive})
-        importer = Path(__file__).resolve().parents[2] / "addon" / "script" / "importer.py"
-        if importer.exists() and not options.stub:
+        if not options.stub:
             from legacy_gl.addon.script.importer import import_script
             start = time.perf_counter()
             import_script(path)

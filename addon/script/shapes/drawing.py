@@ -10,24 +10,15 @@ from __future__ import annotations
 
 import functools
 import math
-import struct
 from collections import OrderedDict
 
 import numpy as np
 
+from ..memory import f32 as fl  # a C ``float`` conversion, as a Python float
+
 BEGIN, END, NORMAL, VERTEX = range(4)
 
 f32 = np.float32
-_FLOAT = struct.Struct("f")
-
-
-def fl(value) -> float:
-    """A value rounded to float32 (a C ``float``), as a Python float; beyond float's
-    range it is ±inf, as the C conversion gives on IEEE machines."""
-    try:
-        return _FLOAT.unpack(_FLOAT.pack(value))[0]
-    except OverflowError:
-        return math.copysign(math.inf, value)
 
 
 class Drawing:
