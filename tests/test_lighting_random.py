@@ -14,18 +14,21 @@ def test_random_states_match_mesa(mesa):
     assert report.states == RANDOM_STATES and report.vertices == 2 * RANDOM_STATES
     # Only vertices within 1e-6 of a step of the equation are left out, and they are rare.
     assert report.compared >= 0.999 * report.vertices
-    # Where float32 rounding (Mesa's arithmetic) is not amplified, 1e-5 holds outright;
-    # every vertex over it is one where high exponents amplify that rounding.
-    assert report.max_float64_well_conditioned <= TOLERANCE, report.summary()
-    assert report.over_tolerance == report.over_tolerance_ill_conditioned, report.summary()
-    assert report.over_tolerance <= 1e-3 * report.compared, report.summary()
-    assert report.max_float64 <= 10 * TOLERANCE
+    # 1e-5 holds outright at all but a few vertices; at each of those, Mesa's own answer
+    # moves by more than the excess when the state is restated equivalently, while the
+    # exact answer stays put: there 1e-5 is finer than Mesa itself is determined.
+    assert report.over_tolerance <= 1e-4 * report.compared, report.summary()
+    assert len(report.restatements) == report.over_tolerance
+    assert report.beyond_mesa_spread == 0, report.summary()
+    assert all(entry.exact_spread <= 1e-6 for entry in report.restatements), report.summary()
+    assert report.max_float64 <= 2 * TOLERANCE, report.summary()
     # The float32 core rounds differently from Mesa but stays near it.
-    assert report.max_float32 <= 1e-3
+    assert report.max_float32 <= 1e-4, report.summary()
 
 
 def test_agreement_report_detects_a_wrong_core(mesa, monkeypatch):
-    """The comparison can fail: a core whose diffuse/ambient sum is 0.1% off disagrees with Mesa."""
+    """The comparison can fail: a core whose diffuse/ambient sum is 0.1% off disagrees with
+    Mesa, and by more than Mesa's own spread under equivalent restatements."""
     from legacy_gl.addon.lighting import equation
     original = equation._light_side
 
@@ -36,3 +39,39 @@ def test_agreement_report_detects_a_wrong_core(mesa, monkeypatch):
     monkeypatch.setattr(equation, "_light_side", slightly_off)
     report = compare_random_states(mesa, np.random.default_rng(7), 200)
     assert report.over_tolerance > 0
+    assert report.beyond_mesa_spread > 0
+
+
+def _sticky_case():
+    """A uniformly scaled, rotated modelview and a long normal near the highlight at
+    shininess 128, where a one-ulp change of the normal matrix shows in the colour."""
+    from legacy_gl.addon.gl.enums import (GL_FRONT_AND_BACK, GL_LIGHT0, GL_LIGHTING, GL_MODELVIEW,
+                                          GL_POSITION, GL_SHININESS, GL_SPECULAR)
+    from legacy_gl.addon.reference.agreement import Probe, f32, points_calls, run_state
+    calls = [("glEnable", GL_LIGHTING), ("glEnable", GL_LIGHT0), ("glMatrixMode", GL_MODELVIEW),
+             ("glLightfv", GL_LIGHT0, GL_POSITION, (1.0, 2.0, 3.0, 0.0)),
+             ("glMaterialf", GL_FRONT_AND_BACK, GL_SHININESS, 128.0),
+             ("glMaterialfv", GL_FRONT_AND_BACK, GL_SPECULAR, (1.0, 1.0, 1.0, 1.0)),
+             ("glLoadIdentity",), ("glRotatef", 37.0, 0.3, 0.5, 0.8), ("glScalef", 0.78, 0.78, 0.78)]
+    rng = np.random.default_rng(148)
+    normal = rng.normal(size=3)
+    probe = Probe(positions=np.asarray(f32(rng.uniform(-1, 1, 3))).reshape(1, 3),
+                  normals=np.asarray(f32(normal / np.linalg.norm(normal) * 1.05)).reshape(1, 3),
+                  colors=np.ones((1, 4)))
+    return calls + points_calls(run_state(calls), probe)
+
+
+def test_reset_makes_each_case_independent_of_earlier_matrix_calls():
+    """Mesa remembers that a matrix once had a non-uniform scale across glLoadIdentity and then
+    inverts uniformly scaled matrices another way; RESET clears that, so a case in a batch is
+    lit bit for bit as in a new context, and the batch measures the case alone."""
+    from legacy_gl.addon.reference.feedback import MesaReplay
+    case = _sticky_case()
+    earlier = [("glScalef", 2.0, 1.0, 1.0)]
+
+    def lit(calls):
+        with MesaReplay() as replay:
+            return replay.run(calls).points()[-1, 3:]
+    alone = lit(case)
+    assert not np.array_equal(lit(earlier + [("glLoadIdentity",)] + case), alone)  # Mesa's memory
+    assert np.array_equal(lit(earlier + [("RESET",)] + case), alone)

@@ -333,59 +333,113 @@ def mesa_specular_overflow(setup: LightingSetup, eye: np.ndarray, normals: np.nd
 
 TOLERANCE = 1e-5
 
+# Equivalent restatements of a state: every light position (x, y, z, w) and spot
+# direction multiplied by one factor names the same point or direction, so the GL
+# result is the same; only the float32 rounding inside Mesa differs.
+RESTATEMENT_FACTORS = (3.0, 0.7, 1.3, 5.0, 0.37, 2.2, 0.9)
+
+
+def restated(calls: list[tuple], factor: float) -> list[tuple]:
+    """``calls`` with every glLightfv position and spot direction scaled by ``factor`` (> 0)."""
+    out = []
+    for call in calls:
+        if call[0] == "glLightfv" and call[2] in (GL_POSITION, GL_SPOT_DIRECTION):
+            call = call[:3] + (f32(np.asarray(call[3], dtype=np.float64) * factor),)
+        out.append(call)
+    return out
+
+
+@dataclass
+class Restatement:
+    """One vertex over the tolerance, lit again under equivalent restatements of its state."""
+    difference: float    # |core float64 - Mesa| on the state as drawn
+    mesa_spread: float   # how far Mesa's own answers for the restatements move
+    exact_spread: float  # how far the float64 core's answers move (input rounding only)
+
+    @property
+    def within_mesa_spread(self) -> bool:
+        """The excess over the tolerance is no larger than Mesa's disagreement with itself."""
+        return self.difference - TOLERANCE <= self.mesa_spread
+
 
 @dataclass
 class AgreementReport:
-    """Core vs Mesa over random states. A vertex is *ill-conditioned* where the core's own
-    float32 and float64 results differ by more than a quarter of the tolerance: there
-    float32 rounding alone (Mesa's arithmetic) moves the colour by about that much."""
+    """Core vs Mesa over random states.
+
+    Where a vertex is over the tolerance, the report asks whether Mesa's answer is
+    itself determined that finely: it lights the same state restated equivalently
+    (:data:`RESTATEMENT_FACTORS`) and measures how far Mesa's colour moves while the
+    exact colour stays put. High shininess or spot exponents amplify float32 rounding
+    so that Mesa's answer moves by more than 1e-5 there; no evaluation can then be
+    within 1e-5 of every one of Mesa's answers."""
     states: int = 0
     vertices: int = 0
     compared: int = 0                 # vertices compared (the rest sit on a discontinuity)
-    ill_conditioned: int = 0
     specular_overflow: int = 0        # vertices under Mesa's float32 specular overflow (modelled)
     over_tolerance: int = 0           # compared vertices with a float64 difference > TOLERANCE
-    over_tolerance_ill_conditioned: int = 0
-    over_rounding_allowance: int = 0  # over TOLERANCE + 4·|core float32 - core float64|
     max_float64: float = 0.0          # largest |core - Mesa| per channel, float64 core
-    max_float64_well_conditioned: float = 0.0
     max_float32: float = 0.0
-    seconds_core_float64: float = 0.0
-    seconds_core_float32: float = 0.0
+    seconds_core: float = 0.0         # both cores, float64 and float32
     seconds_mesa: float = 0.0
+    restatements: list = field(default_factory=list)  # one Restatement per vertex over TOLERANCE
     worst: list = field(default_factory=list)  # (difference, calls, probe), largest first
 
+    @property
+    def beyond_mesa_spread(self) -> int:
+        return sum(not entry.within_mesa_spread for entry in self.restatements)
+
     def summary(self) -> str:
-        return (f"lighting core vs Mesa feedback: {self.states} random states, {self.vertices} vertices "
-                f"({self.compared} compared, {self.vertices - self.compared} on a discontinuity, "
-                f"{self.specular_overflow} under Mesa's float32 specular overflow)\n"
-                f"  largest difference, float64 core: {self.max_float64:.3g} "
-                f"({self.max_float64_well_conditioned:.3g} where well-conditioned); float32 core: "
-                f"{self.max_float32:.3g}\n"
-                f"  over {TOLERANCE:g}: {self.over_tolerance} vertices "
-                f"({self.over_tolerance_ill_conditioned} of them ill-conditioned; "
-                f"{self.ill_conditioned} ill-conditioned in all); over 1e-5 plus the float32 "
-                f"rounding allowance: {self.over_rounding_allowance}\n"
-                f"  time: core float64 {self.seconds_core_float64:.2f} s, float32 "
-                f"{self.seconds_core_float32:.2f} s, Mesa (replay, incl. shader builds) {self.seconds_mesa:.2f} s")
+        lines = [f"lighting core vs Mesa feedback: {self.states} random states, {self.vertices} vertices "
+                 f"({self.compared} compared, {self.vertices - self.compared} on a discontinuity, "
+                 f"{self.specular_overflow} under Mesa's float32 specular overflow)",
+                 f"  largest difference, float64 core: {self.max_float64:.3g}; float32 core: {self.max_float32:.3g}",
+                 f"  over {TOLERANCE:g}: {self.over_tolerance} vertices"]
+        if self.restatements:
+            lines[-1] += (f"; restating their states equivalently moves Mesa's answer by up to "
+                          f"{max(e.mesa_spread for e in self.restatements):.3g} and the exact answer by up to "
+                          f"{max(e.exact_spread for e in self.restatements):.3g}; excess beyond Mesa's own "
+                          f"spread: {self.beyond_mesa_spread} vertices")
+            lines += ["    " + f"difference {e.difference:.3g}, Mesa's spread {e.mesa_spread:.3g}, exact spread "
+                      f"{e.exact_spread:.3g}" for e in sorted(self.restatements, key=lambda e: -e.difference)[:5]]
+        lines.append(f"  time: cores (float64 and float32) {self.seconds_core:.2f} s, "
+                     f"Mesa (replay, incl. shader builds) {self.seconds_mesa:.2f} s")
+        return "\n".join(lines)
 
     def add(self, ours64: np.ndarray, ours32: np.ndarray, theirs: np.ndarray, keep: np.ndarray) -> None:
         if not keep.any():
             return
         difference64 = np.abs(ours64 - theirs).max(axis=1)[keep]
         difference32 = np.abs(ours32 - theirs).max(axis=1)[keep]
-        ill = (np.abs(ours64 - ours32).max(axis=1) > TOLERANCE / 4)[keep]
-        self.ill_conditioned += int(ill.sum())
         self.over_tolerance += int((difference64 > TOLERANCE).sum())
-        self.over_tolerance_ill_conditioned += int(((difference64 > TOLERANCE) & ill).sum())
-        # Allowance for float32 rounding: the gap between the core's own float32 and float64.
-        allowance = TOLERANCE + 4 * np.abs(ours64 - ours32).max(axis=1)[keep]
-        self.over_rounding_allowance += int((difference64 > allowance).sum())
         self.max_float64 = max(self.max_float64, float(difference64.max()))
-        if (~ill).any():
-            self.max_float64_well_conditioned = max(self.max_float64_well_conditioned,
-                                                    float(difference64[~ill].max()))
         self.max_float32 = max(self.max_float32, float(difference32.max()))
+
+
+def expected_colors(state: GLState, probe: Probe) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The float64 and float32 cores' front colours as Mesa's feedback shows them (Mesa's
+    float32 specular overflow modelled), which vertices sit off a discontinuity, and
+    which are under that overflow."""
+    eye, normals = probe_eye_space(state, probe)
+    setup = state.lighting_setup()
+    overflow = mesa_specular_overflow(setup, eye, normals)
+    expected64 = core_colors(state, probe).front.copy()
+    expected32 = core_colors(state, probe, np.float32).front.astype(np.float64)
+    expected64[overflow, :3] = expected32[overflow, :3] = 1.0
+    return expected64, expected32, ~near_discontinuity(setup, eye, normals), overflow
+
+
+def restate_vertex(mesa, calls: list[tuple], probe: Probe, row: int) -> Restatement:
+    """Lights ``probe``'s vertex ``row`` under ``calls`` and its equivalent restatements."""
+    answers = []
+    for factor in (1.0,) + RESTATEMENT_FACTORS:
+        variant = calls if factor == 1.0 else restated(calls, factor)
+        state = run_state(variant)
+        theirs = mesa.run([("RESET",)] + variant + points_calls(state, probe)).points()[row, 3:]
+        answers.append((expected_colors(state, probe)[0][row], theirs))
+    exact0, mesa0 = answers[0]
+    return Restatement(difference=float(np.abs(exact0 - mesa0).max()),
+                       mesa_spread=max(float(np.abs(theirs - mesa0).max()) for _, theirs in answers),
+                       exact_spread=max(float(np.abs(exact - exact0).max()) for exact, _ in answers))
 
 
 def compare_random_states(mesa, rng, states: int, states_per_structure: int = 100,
@@ -414,22 +468,16 @@ def compare_random_states(mesa, rng, states: int, states_per_structure: int = 10
             theirs = mesa_points[row:row + count]
             row += count
             started = time.perf_counter()
-            lit64 = core_colors(state, probe)
-            report.seconds_core_float64 += time.perf_counter() - started
-            started = time.perf_counter()
-            lit32 = core_colors(state, probe, np.float32)
-            report.seconds_core_float32 += time.perf_counter() - started
-            eye, normals = probe_eye_space(state, probe)
-            keep = ~near_discontinuity(state.lighting_setup(), eye, normals)
+            expected64, expected32, keep, overflow = expected_colors(state, probe)
+            report.seconds_core += time.perf_counter() - started
             report.vertices += count
             report.compared += int(keep.sum())
-            overflow = mesa_specular_overflow(state.lighting_setup(), eye, normals)
             report.specular_overflow += int(overflow.sum())
-            expected64, expected32 = lit64.front.copy(), lit32.front.astype(np.float64)
-            expected64[overflow, :3] = expected32[overflow, :3] = 1.0
             report.add(expected64, expected32, theirs, keep)
-            difference = float(np.abs(expected64 - theirs).max())
-            if difference > TOLERANCE:
-                report.worst = sorted(report.worst + [(difference, state_calls, probe)],
+            differences = np.abs(expected64 - theirs).max(axis=1)
+            for vertex in np.nonzero(keep & (differences > TOLERANCE))[0]:
+                report.restatements.append(restate_vertex(mesa, state_calls, probe, int(vertex)))
+            if differences.max() > TOLERANCE:
+                report.worst = sorted(report.worst + [(float(differences.max()), state_calls, probe)],
                                       key=lambda entry: -entry[0])[:5]
     return report

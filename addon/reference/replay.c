@@ -38,23 +38,31 @@ static void dump_feedback(void) {
     printf("FEEDBACK_END\n");
 }
 
+/* Mesa keeps a matrix's kind (translation, rotation, uniform or general scale) in
+ * flags that glLoadIdentity does not clear, and picks the inverse it derives for
+ * normals by them: after a glScalef with unequal factors, later uniformly scaled
+ * matrices are inverted by the general formula and round differently. Loading the
+ * identity as a plain matrix and validating it (the raster position does) leaves
+ * the flags as a new context has them, so each case is lit as if drawn first. */
 static void reset_matrices(void) {
     static const GLenum modes[] = {GL_TEXTURE, GL_PROJECTION, GL_MODELVIEW};
     static const GLenum depths[] = {GL_TEXTURE_STACK_DEPTH, GL_PROJECTION_STACK_DEPTH,
                                     GL_MODELVIEW_STACK_DEPTH};
+    static const GLfloat identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     for (int m = 0; m < 3; m++) {
         GLint depth;
         glMatrixMode(modes[m]);
         glGetIntegerv(depths[m], &depth);
         while (depth-- > 1) glPopMatrix();
-        glLoadIdentity();
+        glLoadMatrixf(identity);
     }
+    glRasterPos3f(0.0f, 0.0f, 0.0f);
 }
 
 static void reset_state(void) {
-    glPopAttrib();
-    glPushAttrib(GL_ALL_ATTRIB_BITS);
     reset_matrices();
+    glPopAttrib();  /* also restores the raster position and matrix mode just used */
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
     while (glGetError() != GL_NO_ERROR) {}
 }
 
