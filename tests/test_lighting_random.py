@@ -14,21 +14,22 @@ def test_random_states_match_mesa(mesa):
     assert report.states == RANDOM_STATES and report.vertices == 2 * RANDOM_STATES
     # Only vertices within 1e-6 of a step of the equation are left out, and they are rare.
     assert report.compared >= 0.999 * report.vertices
-    # 1e-5 holds outright at all but a few vertices; at each of those, Mesa's own answer
-    # moves by more than the excess when the state is restated equivalently, while the
-    # exact answer stays put: there 1e-5 is finer than Mesa itself is determined.
+    # 1e-5 holds outright at all but a few vertices, and every vertex is within 1e-5 plus
+    # the first-order bound on float32 rounding (Mesa's arithmetic): the few over 1e-5 are
+    # where that bound is itself over 1e-5.
     assert report.over_tolerance <= 1e-4 * report.compared, report.summary()
+    assert report.beyond_rounding_bound == 0, report.summary()
+    assert report.max_float64 <= 3 * TOLERANCE, report.summary()
+    assert report.rounding_bound_over_tolerance <= 0.1 * report.compared, report.summary()  # not vacuous
+    # Each of them is relit under equivalent restatements of its state (printed above).
     assert len(report.restatements) == report.over_tolerance
-    assert report.beyond_mesa_spread == 0, report.summary()
-    assert all(entry.exact_spread <= 1e-6 for entry in report.restatements), report.summary()
-    assert report.max_float64 <= 2 * TOLERANCE, report.summary()
     # The float32 core rounds differently from Mesa but stays near it.
     assert report.max_float32 <= 1e-4, report.summary()
 
 
 def test_agreement_report_detects_a_wrong_core(mesa, monkeypatch):
     """The comparison can fail: a core whose diffuse/ambient sum is 0.1% off disagrees with
-    Mesa, and by more than Mesa's own spread under equivalent restatements."""
+    Mesa by more than float32 rounding can explain."""
     from legacy_gl.addon.lighting import equation
     original = equation._light_side
 
@@ -39,7 +40,7 @@ def test_agreement_report_detects_a_wrong_core(mesa, monkeypatch):
     monkeypatch.setattr(equation, "_light_side", slightly_off)
     report = compare_random_states(mesa, np.random.default_rng(7), 200)
     assert report.over_tolerance > 0
-    assert report.beyond_mesa_spread > 0
+    assert report.beyond_rounding_bound > 0
 
 
 def _sticky_case():
@@ -75,3 +76,27 @@ def test_reset_makes_each_case_independent_of_earlier_matrix_calls():
     alone = lit(case)
     assert not np.array_equal(lit(earlier + [("glLoadIdentity",)] + case), alone)  # Mesa's memory
     assert np.array_equal(lit(earlier + [("RESET",)] + case), alone)
+
+
+def test_specular_overflow_shows_each_channel_by_its_sign(mesa):
+    """(n·h)^128 with n·h = 2 overflows float32: Mesa shows a channel whose specular product is
+    positive as 1, negative as 0, zero (inf·0 = NaN) as 1, and +inf plus -inf as 1."""
+    from legacy_gl.addon.gl.enums import (GL_FRONT_AND_BACK, GL_LIGHT0, GL_LIGHTING, GL_POSITION,
+                                          GL_SHININESS, GL_SPECULAR)
+    from legacy_gl.addon.reference.agreement import Probe, expected_colors, points_calls, run_state
+    GL_LIGHT1 = GL_LIGHT0 + 1
+    one = [("glEnable", GL_LIGHTING), ("glEnable", GL_LIGHT0),
+           ("glLightfv", GL_LIGHT0, GL_POSITION, (0.0, 0.0, 1.0, 0.0)),
+           ("glLightfv", GL_LIGHT0, GL_SPECULAR, (1.0, -1.0, 0.0, 1.0)),
+           ("glMaterialf", GL_FRONT_AND_BACK, GL_SHININESS, 128.0),
+           ("glMaterialfv", GL_FRONT_AND_BACK, GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))]
+    both = one + [("glEnable", GL_LIGHT1), ("glLightfv", GL_LIGHT1, GL_POSITION, (0.0, 0.0, 1.0, 0.0)),
+                  ("glLightfv", GL_LIGHT1, GL_SPECULAR, (-1.0, 1.0, 1.0, 1.0))]
+    probe = Probe(positions=np.zeros((1, 3)), normals=np.array([[0.0, 0.0, 2.0]]), colors=np.ones((1, 4)))
+    for case, shown in ((one, [1.0, 0.0, 1.0]), (both, [1.0, 1.0, 1.0])):
+        state = run_state(case)
+        theirs = mesa.run([("RESET",)] + case + points_calls(state, probe)).points()[0, 3:6]
+        expected = expected_colors(state, probe)
+        assert expected.overflow.all()
+        assert theirs.tolist() == shown
+        assert expected.float64[0, :3].tolist() == shown

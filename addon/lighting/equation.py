@@ -53,7 +53,7 @@ def eye_normals(setup: LightingSetup, modelview: np.ndarray, normals: np.ndarray
     return transformed
 
 
-def _material_arrays(setup: LightingSetup, side: str, colors: np.ndarray | None, count: int,
+def material_arrays(setup: LightingSetup, side: str, colors: np.ndarray | None, count: int,
                      dtype) -> dict[str, np.ndarray]:
     """The material of one side as (N, 4) arrays, with colour-material tracking applied."""
     material: Material = setup.front if side == "front" else setup.back
@@ -121,7 +121,7 @@ def _light_side(setup: LightingSetup, side: str, geometries: list[tuple[LightSou
                 normal: np.ndarray, colors: np.ndarray | None, dtype) -> tuple[np.ndarray, np.ndarray]:
     """Unclamped (ambient + emission + diffuse) RGBA and specular RGB for one face."""
     count = normal.shape[0]
-    material = _material_arrays(setup, side, colors, count, dtype)
+    material = material_arrays(setup, side, colors, count, dtype)
     shininess = dtype((setup.front if side == "front" else setup.back).shininess)
     scene_ambient = np.asarray(setup.model.ambient[:3], dtype=dtype)
     base = material["emission"][:, :3] + scene_ambient * material["ambient"][:, :3]

@@ -15,7 +15,7 @@ import numpy as np
 from ..gl.enums import *  # noqa: F403
 from ..gl.state import GLState, LightingSetup
 from ..lighting import eye_normals, eye_positions, light_vertices
-from ..lighting.equation import light_geometry
+from ..lighting.equation import material_arrays, light_geometry
 
 WINDOW_CENTRE = (32.0, 32.0)  # the replay window is 64×64
 
@@ -310,23 +310,80 @@ def near_discontinuity(setup: LightingSetup, eye: np.ndarray, normals: np.ndarra
     return near
 
 
-def mesa_specular_overflow(setup: LightingSetup, eye: np.ndarray, normals: np.ndarray) -> np.ndarray:
-    """Vertices where Mesa's float32 specular power overflows: a normal longer than 1
-    (no GL_NORMALIZE) gives n·h > 1, and (n·h)^shininess passes float32's 2^128.
+def mesa_specular_overflow(setup: LightingSetup, eye: np.ndarray, normals: np.ndarray,
+                           colors: np.ndarray) -> np.ndarray:
+    """The RGB Mesa shows where its float32 specular power overflows, NaN elsewhere.
 
-    Mesa then multiplies infinity by the light's strength or colour, a 0 among them
-    gives NaN, and its clamp reads NaN and infinity as 1: with a single colour the
-    vertex's RGB is white. The core keeps the exact (finite) value; this models Mesa."""
-    hit = np.zeros(eye.shape[0], dtype=bool)
+    A normal longer than 1 (no GL_NORMALIZE) gives n·h > 1, and (n·h)^shininess can pass
+    float32's 2^128. Mesa multiplies that infinity by the light's attenuation and by the
+    light-times-material specular of each channel: a positive product gives +inf, a
+    negative one -inf, a 0 NaN, and opposite infinities from two lights add to NaN. Its
+    clamp then shows +inf and NaN as 1 and -inf as 0. The core keeps the exact (finite)
+    value; this models Mesa."""
+    count = eye.shape[0]
+    positive = np.zeros((count, 3), dtype=bool)
+    negative = np.zeros((count, 3), dtype=bool)
+    not_a_number = np.zeros((count, 3), dtype=bool)
     if setup.model.separate_specular:
-        return hit  # the overflow lands in the secondary colour, which feedback does not show
+        return np.full((count, 3), np.nan)  # the overflow lands in the secondary colour, unseen by feedback
     shininess = setup.front.shininess
+    material = material_arrays(setup, "front", colors, count, np.float64)["specular"][:, :3]
     for _, light in setup.enabled_lights:
         geometry = light_geometry(light, setup, eye, np.float64)
         n_dot_l = np.sum(normals * geometry.to_light, axis=1)
         n_dot_h = np.sum(normals * geometry.half, axis=1)
-        hit |= (n_dot_l > 0) & (n_dot_h > 1) & (shininess * np.log2(np.maximum(n_dot_h, 1)) >= 128)
-    return hit
+        hit = (n_dot_l > 0) & (n_dot_h > 1) & (shininess * np.log2(np.maximum(n_dot_h, 1)) >= 128)
+        sign = np.sign(geometry.strength) * np.sign(np.asarray(light.specular[:3]) * material)
+        positive |= hit[:, None] & (sign > 0)
+        negative |= hit[:, None] & (sign < 0)
+        not_a_number |= hit[:, None] & (sign == 0)
+    shown = np.full((count, 3), np.nan)
+    shown[positive] = 1.0
+    shown[negative] = 0.0
+    shown[not_a_number | (positive & negative)] = 1.0
+    return shown
+
+
+def float32_rounding_bound(setup: LightingSetup, eye: np.ndarray, normals: np.ndarray,
+                           colors: np.ndarray, roundings: int = 8) -> np.ndarray:
+    """A first-order bound on how far any float32 evaluation of the front colour may land
+    from the exact one (per vertex, the largest over RGB), for inputs exactly as given.
+
+    Each light's dot products come out of about ``roundings`` float32 operations, so
+    each is off by up to that many units of roundoff (times the normal's length). The
+    powers amplify it: (n·h)^s moves by s·δ/(n·h) relatively and a spot's c^e by e·δ/c,
+    and a pow computed as exp2(y·log2 x), as llvmpipe does, adds |ln x^y| units."""
+    unit = roundings * 2.0 ** -24
+    count = eye.shape[0]
+    length = np.linalg.norm(normals, axis=1, keepdims=True)
+    material = material_arrays(setup, "front", colors, count, np.float64)
+    shininess = setup.front.shininess
+    scene = np.abs(material["emission"][:, :3]) + np.abs(np.asarray(setup.model.ambient[:3]) * material["ambient"][:, :3])
+    bound = unit * scene
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for _, light in setup.enabled_lights:
+            geometry = light_geometry(light, setup, eye, np.float64)
+            strength = np.abs(geometry.strength)
+            relative = np.full((count, 1), unit)            # attenuation and products
+            if light.is_spot:
+                cosine = -(geometry.to_light @ (np.asarray(light.spot_direction) /
+                                                np.linalg.norm(light.spot_direction)))[:, None]
+                spot = np.where(strength > 0, strength, 1.0)
+                relative = relative + unit * (light.spot_exponent / np.maximum(np.abs(cosine), 1e-3)
+                                              + np.abs(np.log(np.maximum(spot, 1e-300))))
+            n_dot_l = np.sum(normals * geometry.to_light, axis=1, keepdims=True)
+            n_dot_h = np.sum(normals * geometry.half, axis=1, keepdims=True)
+            ambient = np.abs(np.asarray(light.ambient[:3]) * material["ambient"][:, :3])
+            diffuse = np.abs(np.asarray(light.diffuse[:3]) * material["diffuse"][:, :3])
+            specular = np.abs(np.asarray(light.specular[:3]) * material["specular"][:, :3])
+            bound = bound + strength * ((ambient + np.maximum(n_dot_l, 0) * diffuse) * relative
+                                        + (n_dot_l > -unit * length) * diffuse * unit * length)
+            factor = np.where(n_dot_l > 0, np.power(np.maximum(n_dot_h, 0), shininess), 0)
+            factor = np.minimum(np.nan_to_num(factor, nan=0.0, posinf=1e30), 1e30)
+            power = unit * (shininess * length / np.maximum(n_dot_h, 1e-3)
+                            + np.abs(np.log(np.where(factor > 0, factor, 1.0))))
+            bound = bound + strength * factor * specular * (relative + power)
+    return bound.max(axis=1)
 
 
 # -- the agreement report --------------------------------------------------------------------
@@ -356,27 +413,24 @@ class Restatement:
     mesa_spread: float   # how far Mesa's own answers for the restatements move
     exact_spread: float  # how far the float64 core's answers move (input rounding only)
 
-    @property
-    def within_mesa_spread(self) -> bool:
-        """The excess over the tolerance is no larger than Mesa's disagreement with itself."""
-        return self.difference - TOLERANCE <= self.mesa_spread
-
 
 @dataclass
 class AgreementReport:
     """Core vs Mesa over random states.
 
-    Where a vertex is over the tolerance, the report asks whether Mesa's answer is
-    itself determined that finely: it lights the same state restated equivalently
-    (:data:`RESTATEMENT_FACTORS`) and measures how far Mesa's colour moves while the
-    exact colour stays put. High shininess or spot exponents amplify float32 rounding
-    so that Mesa's answer moves by more than 1e-5 there; no evaluation can then be
-    within 1e-5 of every one of Mesa's answers."""
+    Mesa computes in float32. Where high shininess or spot exponents (or cancelling
+    over-bright terms) amplify its rounding, :func:`float32_rounding_bound` exceeds the
+    tolerance, and 1e-5 is finer than any float32 evaluation can promise. Each vertex
+    over the tolerance is also lit again under equivalent restatements of its state
+    (:data:`RESTATEMENT_FACTORS`): how far Mesa's colour then moves, while the exact
+    colour stays put, shows how finely Mesa's own answer is determined there."""
     states: int = 0
     vertices: int = 0
     compared: int = 0                 # vertices compared (the rest sit on a discontinuity)
     specular_overflow: int = 0        # vertices under Mesa's float32 specular overflow (modelled)
     over_tolerance: int = 0           # compared vertices with a float64 difference > TOLERANCE
+    beyond_rounding_bound: int = 0    # ... and over TOLERANCE + float32_rounding_bound
+    rounding_bound_over_tolerance: int = 0  # vertices where float32 cannot promise TOLERANCE
     max_float64: float = 0.0          # largest |core - Mesa| per channel, float64 core
     max_float32: float = 0.0
     seconds_core: float = 0.0         # both cores, float64 and float32
@@ -384,48 +438,63 @@ class AgreementReport:
     restatements: list = field(default_factory=list)  # one Restatement per vertex over TOLERANCE
     worst: list = field(default_factory=list)  # (difference, calls, probe), largest first
 
-    @property
-    def beyond_mesa_spread(self) -> int:
-        return sum(not entry.within_mesa_spread for entry in self.restatements)
-
     def summary(self) -> str:
         lines = [f"lighting core vs Mesa feedback: {self.states} random states, {self.vertices} vertices "
                  f"({self.compared} compared, {self.vertices - self.compared} on a discontinuity, "
                  f"{self.specular_overflow} under Mesa's float32 specular overflow)",
                  f"  largest difference, float64 core: {self.max_float64:.3g}; float32 core: {self.max_float32:.3g}",
                  f"  over {TOLERANCE:g}: {self.over_tolerance} vertices"]
+        lines[-1] += (f", {self.beyond_rounding_bound} of them beyond 1e-5 plus the float32 rounding bound "
+                      f"(which exceeds 1e-5 at {self.rounding_bound_over_tolerance} vertices)")
         if self.restatements:
             lines[-1] += (f"; restating their states equivalently moves Mesa's answer by up to "
                           f"{max(e.mesa_spread for e in self.restatements):.3g} and the exact answer by up to "
-                          f"{max(e.exact_spread for e in self.restatements):.3g}; excess beyond Mesa's own "
-                          f"spread: {self.beyond_mesa_spread} vertices")
+                          f"{max(e.exact_spread for e in self.restatements):.3g}")
             lines += ["    " + f"difference {e.difference:.3g}, Mesa's spread {e.mesa_spread:.3g}, exact spread "
                       f"{e.exact_spread:.3g}" for e in sorted(self.restatements, key=lambda e: -e.difference)[:5]]
         lines.append(f"  time: cores (float64 and float32) {self.seconds_core:.2f} s, "
                      f"Mesa (replay, incl. shader builds) {self.seconds_mesa:.2f} s")
         return "\n".join(lines)
 
-    def add(self, ours64: np.ndarray, ours32: np.ndarray, theirs: np.ndarray, keep: np.ndarray) -> None:
+    def add(self, ours64: np.ndarray, ours32: np.ndarray, theirs: np.ndarray, keep: np.ndarray,
+            rounding_bound: np.ndarray) -> None:
         if not keep.any():
             return
         difference64 = np.abs(ours64 - theirs).max(axis=1)[keep]
         difference32 = np.abs(ours32 - theirs).max(axis=1)[keep]
+        bound = rounding_bound[keep]
         self.over_tolerance += int((difference64 > TOLERANCE).sum())
+        self.beyond_rounding_bound += int((difference64 > TOLERANCE + bound).sum())
+        self.rounding_bound_over_tolerance += int((bound > TOLERANCE).sum())
         self.max_float64 = max(self.max_float64, float(difference64.max()))
         self.max_float32 = max(self.max_float32, float(difference32.max()))
 
 
-def expected_colors(state: GLState, probe: Probe) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+@dataclass
+class Expected:
+    """What the cores predict Mesa's feedback shows for a probe's front colours."""
+    float64: np.ndarray
+    float32: np.ndarray
+    keep: np.ndarray            # off every discontinuity of the equation
+    overflow: np.ndarray        # under Mesa's float32 specular overflow (modelled)
+    rounding_bound: np.ndarray  # float32_rounding_bound, infinite under the overflow
+
+
+def expected_colors(state: GLState, probe: Probe) -> Expected:
     """The float64 and float32 cores' front colours as Mesa's feedback shows them (Mesa's
-    float32 specular overflow modelled), which vertices sit off a discontinuity, and
-    which are under that overflow."""
+    float32 specular overflow modelled), with what the comparison needs beside them."""
     eye, normals = probe_eye_space(state, probe)
     setup = state.lighting_setup()
-    overflow = mesa_specular_overflow(setup, eye, normals)
+    colors = np.asarray(f32(probe.colors)).reshape(-1, 4)
+    shown = mesa_specular_overflow(setup, eye, normals, colors)
+    overflow = ~np.isnan(shown).all(axis=1)
     expected64 = core_colors(state, probe).front.copy()
     expected32 = core_colors(state, probe, np.float32).front.astype(np.float64)
-    expected64[overflow, :3] = expected32[overflow, :3] = 1.0
-    return expected64, expected32, ~near_discontinuity(setup, eye, normals), overflow
+    for expected in (expected64, expected32):
+        expected[:, :3] = np.where(np.isnan(shown), expected[:, :3], shown)
+    bound = float32_rounding_bound(setup, eye, normals, colors)
+    bound[overflow] = np.inf
+    return Expected(expected64, expected32, ~near_discontinuity(setup, eye, normals), overflow, bound)
 
 
 def restate_vertex(mesa, calls: list[tuple], probe: Probe, row: int) -> Restatement:
@@ -435,7 +504,7 @@ def restate_vertex(mesa, calls: list[tuple], probe: Probe, row: int) -> Restatem
         variant = calls if factor == 1.0 else restated(calls, factor)
         state = run_state(variant)
         theirs = mesa.run([("RESET",)] + variant + points_calls(state, probe)).points()[row, 3:]
-        answers.append((expected_colors(state, probe)[0][row], theirs))
+        answers.append((expected_colors(state, probe).float64[row], theirs))
     exact0, mesa0 = answers[0]
     return Restatement(difference=float(np.abs(exact0 - mesa0).max()),
                        mesa_spread=max(float(np.abs(theirs - mesa0).max()) for _, theirs in answers),
@@ -468,14 +537,14 @@ def compare_random_states(mesa, rng, states: int, states_per_structure: int = 10
             theirs = mesa_points[row:row + count]
             row += count
             started = time.perf_counter()
-            expected64, expected32, keep, overflow = expected_colors(state, probe)
+            expected = expected_colors(state, probe)
             report.seconds_core += time.perf_counter() - started
             report.vertices += count
-            report.compared += int(keep.sum())
-            report.specular_overflow += int(overflow.sum())
-            report.add(expected64, expected32, theirs, keep)
-            differences = np.abs(expected64 - theirs).max(axis=1)
-            for vertex in np.nonzero(keep & (differences > TOLERANCE))[0]:
+            report.compared += int(expected.keep.sum())
+            report.specular_overflow += int(expected.overflow.sum())
+            report.add(expected.float64, expected.float32, theirs, expected.keep, expected.rounding_bound)
+            differences = np.abs(expected.float64 - theirs).max(axis=1)
+            for vertex in np.nonzero(expected.keep & (differences > TOLERANCE))[0]:
                 report.restatements.append(restate_vertex(mesa, state_calls, probe, int(vertex)))
             if differences.max() > TOLERANCE:
                 report.worst = sorted(report.worst + [(float(differences.max()), state_calls, probe)],
