@@ -43,3 +43,18 @@ def test_check_agrees_with_mesa_on_tent_with_keys():
 def test_check_fails_when_the_tolerance_is_below_float_rounding():
     result = legacygl("check", "examples/light.c", "--tolerance", "1e-12")
     assert result.returncode == 1, result.stdout + result.stderr
+
+
+def test_check_without_a_display_server_is_a_clear_error(monkeypatch, capsys):
+    """No Xvfb: exit status 2 and a one-line reason, not a traceback."""
+    import argparse
+
+    from legacy_gl.addon.commands import check
+    from legacy_gl.addon.reference import xdisplay
+    monkeypatch.setattr(xdisplay, "_display", None)
+    monkeypatch.setattr(xdisplay, "_server", None)
+    monkeypatch.setattr(xdisplay.shutil, "which", lambda name: None)
+    args = argparse.Namespace(scene=ROOT / "examples" / "tent.c", keys="", clicks=0, tolerance=1e-5)
+    assert check.run(args) == 2
+    message = capsys.readouterr().err
+    assert message.startswith("legacygl check: the reference could not run the program: Xvfb is not installed")

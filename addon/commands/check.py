@@ -23,13 +23,14 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     from ..reference.harness import SceneError
     from ..reference.import_check import check_script
+    from ..reference.xdisplay import DisplayError
     from ..script.interface import ScriptError
     try:
         check = check_script(args.scene, keys=args.keys, clicks=args.clicks)
     except ScriptError as error:
         print(f"legacygl check: {error}", file=sys.stderr)
         return 2
-    except SceneError as error:
+    except (SceneError, DisplayError) as error:
         print(f"legacygl check: the reference could not run the program: {error}", file=sys.stderr)
         return 2
     print(check.summary())
