@@ -3,7 +3,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from legacy_gl.addon.reference.agreement import TOLERANCE, compare_random_states
+from legacy_gl.addon.gl.enums import (GL_FRONT_AND_BACK, GL_LIGHT0, GL_LIGHTING, GL_MODELVIEW, GL_POSITION,
+                                      GL_SHININESS, GL_SPECULAR)
+from legacy_gl.addon.reference.agreement import (TOLERANCE, Probe, compare_random_states, expected_colors, f32,
+                                                 points_calls, run_state)
+from legacy_gl.addon.reference.feedback import MesaReplay
 
 RANDOM_STATES = 20_000
 
@@ -46,9 +50,6 @@ def test_agreement_report_detects_a_wrong_core(mesa, monkeypatch):
 def _sticky_case():
     """A uniformly scaled, rotated modelview and a long normal near the highlight at
     shininess 128, where a one-ulp change of the normal matrix shows in the colour."""
-    from legacy_gl.addon.gl.enums import (GL_FRONT_AND_BACK, GL_LIGHT0, GL_LIGHTING, GL_MODELVIEW,
-                                          GL_POSITION, GL_SHININESS, GL_SPECULAR)
-    from legacy_gl.addon.reference.agreement import Probe, f32, points_calls, run_state
     calls = [("glEnable", GL_LIGHTING), ("glEnable", GL_LIGHT0), ("glMatrixMode", GL_MODELVIEW),
              ("glLightfv", GL_LIGHT0, GL_POSITION, (1.0, 2.0, 3.0, 0.0)),
              ("glMaterialf", GL_FRONT_AND_BACK, GL_SHININESS, 128.0),
@@ -66,7 +67,6 @@ def test_reset_makes_each_case_independent_of_earlier_matrix_calls():
     """Mesa remembers that a matrix once had a non-uniform scale across glLoadIdentity and then
     inverts uniformly scaled matrices another way; RESET clears that, so a case in a batch is
     lit bit for bit as in a new context, and the batch measures the case alone."""
-    from legacy_gl.addon.reference.feedback import MesaReplay
     case = _sticky_case()
     earlier = [("glScalef", 2.0, 1.0, 1.0)]
 
@@ -81,9 +81,6 @@ def test_reset_makes_each_case_independent_of_earlier_matrix_calls():
 def test_specular_overflow_shows_each_channel_by_its_sign(mesa):
     """(n·h)^128 with n·h = 2 overflows float32: Mesa shows a channel whose specular product is
     positive as 1, negative as 0, zero (inf·0 = NaN) as 1, and +inf plus -inf as 1."""
-    from legacy_gl.addon.gl.enums import (GL_FRONT_AND_BACK, GL_LIGHT0, GL_LIGHTING, GL_POSITION,
-                                          GL_SHININESS, GL_SPECULAR)
-    from legacy_gl.addon.reference.agreement import Probe, expected_colors, points_calls, run_state
     GL_LIGHT1 = GL_LIGHT0 + 1
     one = [("glEnable", GL_LIGHTING), ("glEnable", GL_LIGHT0),
            ("glLightfv", GL_LIGHT0, GL_POSITION, (0.0, 0.0, 1.0, 0.0)),

@@ -13,9 +13,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..gl.enums import *  # noqa: F403
-from ..gl.state import GLState, LightingSetup
+from ..gl.state import GLState, LightingSetup, LightSource
 from ..lighting import eye_normals, eye_positions, light_vertices
-from ..lighting.equation import material_arrays, light_geometry
+from ..lighting.equation import LightGeometry, light_geometry, material_arrays
 
 WINDOW_CENTRE = (32.0, 32.0)  # the replay window is 64×64
 
@@ -295,23 +295,42 @@ def random_case(rng, structure: Structure, count: int = 2) -> tuple[list[tuple],
 
 # -- conditioning ----------------------------------------------------------------------------
 
-def near_discontinuity(setup: LightingSetup, eye: np.ndarray, normals: np.ndarray,
-                       margin: float = 1e-6) -> np.ndarray:
-    """Vertices within ``margin`` of a step of the equation (n·VP = 0 gating the specular,
-    a spot cone's edge): there float32 rounding alone may land Mesa on the other side."""
-    near = np.zeros(eye.shape[0], dtype=bool)
-    lengths = np.maximum(np.linalg.norm(normals, axis=1), 1e-30)
+@dataclass
+class LightTerms:
+    """One enabled light's float64 geometry at each vertex, shared by the checks below."""
+    light: LightSource
+    geometry: LightGeometry
+    n_dot_l: np.ndarray              # (N,)
+    n_dot_h: np.ndarray              # (N,)
+    spot_cosine: np.ndarray | None   # (N,) -VP·(unit spot direction), for spotlights
+
+
+def light_terms(setup: LightingSetup, eye: np.ndarray, normals: np.ndarray) -> list[LightTerms]:
+    terms = []
     for _, light in setup.enabled_lights:
-        to_light = light_geometry(light, setup, eye, np.float64).to_light
-        near |= np.abs(np.sum(normals * to_light, axis=1)) / lengths < margin
+        geometry = light_geometry(light, setup, eye, np.float64)
+        spot_cosine = None
         if light.is_spot:
             direction = np.asarray(light.spot_direction) / np.linalg.norm(light.spot_direction)
-            near |= np.abs(-(to_light @ direction) - light.spot_cos_cutoff) < margin
+            spot_cosine = -(geometry.to_light @ direction)
+        terms.append(LightTerms(light, geometry, np.sum(normals * geometry.to_light, axis=1),
+                                np.sum(normals * geometry.half, axis=1), spot_cosine))
+    return terms
+
+
+def near_discontinuity(terms: list[LightTerms], normals: np.ndarray, margin: float = 1e-6) -> np.ndarray:
+    """Vertices within ``margin`` of a step of the equation (n·VP = 0 gating the specular,
+    a spot cone's edge): there float32 rounding alone may land Mesa on the other side."""
+    near = np.zeros(normals.shape[0], dtype=bool)
+    lengths = np.maximum(np.linalg.norm(normals, axis=1), 1e-30)
+    for term in terms:
+        near |= np.abs(term.n_dot_l) / lengths < margin
+        if term.spot_cosine is not None:
+            near |= np.abs(term.spot_cosine - term.light.spot_cos_cutoff) < margin
     return near
 
 
-def mesa_specular_overflow(setup: LightingSetup, eye: np.ndarray, normals: np.ndarray,
-                           colors: np.ndarray) -> np.ndarray:
+def mesa_specular_overflow(setup: LightingSetup, terms: list[LightTerms], colors: np.ndarray) -> np.ndarray:
     """The RGB Mesa shows where its float32 specular power overflows, NaN elsewhere.
 
     A normal longer than 1 (no GL_NORMALIZE) gives n·h > 1, and (n·h)^shininess can pass
@@ -320,31 +339,29 @@ def mesa_specular_overflow(setup: LightingSetup, eye: np.ndarray, normals: np.nd
     negative one -inf, a 0 NaN, and opposite infinities from two lights add to NaN. Its
     clamp then shows +inf and NaN as 1 and -inf as 0. The core keeps the exact (finite)
     value; this models Mesa."""
-    count = eye.shape[0]
+    count = colors.shape[0]
+    shown = np.full((count, 3), np.nan)
+    if setup.model.separate_specular:
+        return shown  # the overflow lands in the secondary colour, unseen by feedback
     positive = np.zeros((count, 3), dtype=bool)
     negative = np.zeros((count, 3), dtype=bool)
     not_a_number = np.zeros((count, 3), dtype=bool)
-    if setup.model.separate_specular:
-        return np.full((count, 3), np.nan)  # the overflow lands in the secondary colour, unseen by feedback
     shininess = setup.front.shininess
     material = material_arrays(setup, "front", colors, count, np.float64)["specular"][:, :3]
-    for _, light in setup.enabled_lights:
-        geometry = light_geometry(light, setup, eye, np.float64)
-        n_dot_l = np.sum(normals * geometry.to_light, axis=1)
-        n_dot_h = np.sum(normals * geometry.half, axis=1)
-        hit = (n_dot_l > 0) & (n_dot_h > 1) & (shininess * np.log2(np.maximum(n_dot_h, 1)) >= 128)
-        sign = np.sign(geometry.strength) * np.sign(np.asarray(light.specular[:3]) * material)
-        positive |= hit[:, None] & (sign > 0)
-        negative |= hit[:, None] & (sign < 0)
-        not_a_number |= hit[:, None] & (sign == 0)
-    shown = np.full((count, 3), np.nan)
+    for term in terms:
+        hit = ((term.n_dot_l > 0) & (term.n_dot_h > 1)
+               & (shininess * np.log2(np.maximum(term.n_dot_h, 1)) >= 128))[:, None]
+        sign = np.sign(term.geometry.strength) * np.sign(np.asarray(term.light.specular[:3]) * material)
+        positive |= hit & (sign > 0)
+        negative |= hit & (sign < 0)
+        not_a_number |= hit & (sign == 0)
     shown[positive] = 1.0
     shown[negative] = 0.0
     shown[not_a_number | (positive & negative)] = 1.0
     return shown
 
 
-def float32_rounding_bound(setup: LightingSetup, eye: np.ndarray, normals: np.ndarray,
+def float32_rounding_bound(setup: LightingSetup, terms: list[LightTerms], normals: np.ndarray,
                            colors: np.ndarray, roundings: int = 8) -> np.ndarray:
     """A first-order bound on how far any float32 evaluation of the front colour may land
     from the exact one (per vertex, the largest over RGB), for inputs exactly as given.
@@ -354,25 +371,22 @@ def float32_rounding_bound(setup: LightingSetup, eye: np.ndarray, normals: np.nd
     powers amplify it: (n·h)^s moves by s·δ/(n·h) relatively and a spot's c^e by e·δ/c,
     and a pow computed as exp2(y·log2 x), as llvmpipe does, adds |ln x^y| units."""
     unit = roundings * 2.0 ** -24
-    count = eye.shape[0]
+    count = normals.shape[0]
     length = np.linalg.norm(normals, axis=1, keepdims=True)
     material = material_arrays(setup, "front", colors, count, np.float64)
     shininess = setup.front.shininess
     scene = np.abs(material["emission"][:, :3]) + np.abs(np.asarray(setup.model.ambient[:3]) * material["ambient"][:, :3])
     bound = unit * scene
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for _, light in setup.enabled_lights:
-            geometry = light_geometry(light, setup, eye, np.float64)
-            strength = np.abs(geometry.strength)
+        for term in terms:
+            light = term.light
+            strength = np.abs(term.geometry.strength)
             relative = np.full((count, 1), unit)            # attenuation and products
-            if light.is_spot:
-                cosine = -(geometry.to_light @ (np.asarray(light.spot_direction) /
-                                                np.linalg.norm(light.spot_direction)))[:, None]
+            if term.spot_cosine is not None:
                 spot = np.where(strength > 0, strength, 1.0)
-                relative = relative + unit * (light.spot_exponent / np.maximum(np.abs(cosine), 1e-3)
+                relative = relative + unit * (light.spot_exponent / np.maximum(np.abs(term.spot_cosine[:, None]), 1e-3)
                                               + np.abs(np.log(np.maximum(spot, 1e-300))))
-            n_dot_l = np.sum(normals * geometry.to_light, axis=1, keepdims=True)
-            n_dot_h = np.sum(normals * geometry.half, axis=1, keepdims=True)
+            n_dot_l, n_dot_h = term.n_dot_l[:, None], term.n_dot_h[:, None]
             ambient = np.abs(np.asarray(light.ambient[:3]) * material["ambient"][:, :3])
             diffuse = np.abs(np.asarray(light.diffuse[:3]) * material["diffuse"][:, :3])
             specular = np.abs(np.asarray(light.specular[:3]) * material["specular"][:, :3])
@@ -486,29 +500,32 @@ def expected_colors(state: GLState, probe: Probe) -> Expected:
     eye, normals = probe_eye_space(state, probe)
     setup = state.lighting_setup()
     colors = np.asarray(f32(probe.colors)).reshape(-1, 4)
-    shown = mesa_specular_overflow(setup, eye, normals, colors)
+    terms = light_terms(setup, eye, normals)
+    shown = mesa_specular_overflow(setup, terms, colors)
     overflow = ~np.isnan(shown).all(axis=1)
-    expected64 = core_colors(state, probe).front.copy()
-    expected32 = core_colors(state, probe, np.float32).front.astype(np.float64)
+    expected64 = light_vertices(setup, eye, normals, colors).front.copy()
+    expected32 = light_vertices(setup, eye, normals, colors, np.float32).front.astype(np.float64)
     for expected in (expected64, expected32):
         expected[:, :3] = np.where(np.isnan(shown), expected[:, :3], shown)
-    bound = float32_rounding_bound(setup, eye, normals, colors)
+    bound = float32_rounding_bound(setup, terms, normals, colors)
     bound[overflow] = np.inf
-    return Expected(expected64, expected32, ~near_discontinuity(setup, eye, normals), overflow, bound)
+    return Expected(expected64, expected32, ~near_discontinuity(terms, normals), overflow, bound)
 
 
-def restate_vertex(mesa, calls: list[tuple], probe: Probe, row: int) -> Restatement:
-    """Lights ``probe``'s vertex ``row`` under ``calls`` and its equivalent restatements."""
-    answers = []
-    for factor in (1.0,) + RESTATEMENT_FACTORS:
-        variant = calls if factor == 1.0 else restated(calls, factor)
+def restate_vertex(mesa, calls: list[tuple], probe: Probe, row: int, exact: np.ndarray,
+                   theirs: np.ndarray) -> Restatement:
+    """Lights ``probe``'s vertex ``row`` under the equivalent restatements of ``calls``;
+    ``exact`` and ``theirs`` are the core's and Mesa's colours for ``calls`` as drawn
+    (a case is lit alike in a batch and alone, see RESET in replay.c)."""
+    mesa_spread = exact_spread = 0.0
+    for factor in RESTATEMENT_FACTORS:
+        variant = restated(calls, factor)
         state = run_state(variant)
-        theirs = mesa.run([("RESET",)] + variant + points_calls(state, probe)).points()[row, 3:]
-        answers.append((expected_colors(state, probe).float64[row], theirs))
-    exact0, mesa0 = answers[0]
-    return Restatement(difference=float(np.abs(exact0 - mesa0).max()),
-                       mesa_spread=max(float(np.abs(theirs - mesa0).max()) for _, theirs in answers),
-                       exact_spread=max(float(np.abs(exact - exact0).max()) for exact, _ in answers))
+        restated_theirs = mesa.run([("RESET",)] + variant + points_calls(state, probe)).points()[row, 3:]
+        restated_exact = expected_colors(state, probe).float64[row]
+        mesa_spread = max(mesa_spread, float(np.abs(restated_theirs - theirs).max()))
+        exact_spread = max(exact_spread, float(np.abs(restated_exact - exact).max()))
+    return Restatement(float(np.abs(exact - theirs).max()), mesa_spread, exact_spread)
 
 
 def compare_random_states(mesa, rng, states: int, states_per_structure: int = 100,
@@ -545,7 +562,8 @@ def compare_random_states(mesa, rng, states: int, states_per_structure: int = 10
             report.add(expected.float64, expected.float32, theirs, expected.keep, expected.rounding_bound)
             differences = np.abs(expected.float64 - theirs).max(axis=1)
             for vertex in np.nonzero(expected.keep & (differences > TOLERANCE))[0]:
-                report.restatements.append(restate_vertex(mesa, state_calls, probe, int(vertex)))
+                report.restatements.append(restate_vertex(mesa, state_calls, probe, int(vertex),
+                                                          expected.float64[vertex], theirs[vertex]))
             if differences.max() > TOLERANCE:
                 report.worst = sorted(report.worst + [(float(differences.max()), state_calls, probe)],
                                       key=lambda entry: -entry[0])[:5]
