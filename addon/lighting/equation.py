@@ -54,7 +54,7 @@ def eye_normals(setup: LightingSetup, modelview: np.ndarray, normals: np.ndarray
 
 
 def material_arrays(setup: LightingSetup, side: str, colors: np.ndarray | None, count: int,
-                     dtype) -> dict[str, np.ndarray]:
+                    dtype) -> dict[str, np.ndarray]:
     """The material of one side as (N, 4) arrays, with colour-material tracking applied."""
     material: Material = setup.front if side == "front" else setup.back
     arrays = {name: np.broadcast_to(np.asarray(getattr(material, name), dtype=dtype), (count, 4))
