@@ -12,11 +12,10 @@ from dataclasses import replace
 import bpy
 import numpy as np
 
+from ..addon.blender_contract import COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES, EYE_OFFSET_PROPERTY
 from ..addon.gl.enums import MAX_LIGHTS
 from ..addon.gl.state import LightingSetup, LightModel, LightSource, Material
-from ..addon.lighting.key import (COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES, contributing_lights, lighting_key,
-                                  LightingKey)
-from ..operators.camera import EYE_OFFSET_PROPERTY
+from ..addon.lighting.key import contributing_lights, lighting_key, LightingKey
 
 
 class SetupError(ValueError):

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from ..addon.gl.enums import GL_CW
 from ..addon.gl.state import LightingSetup, Material
-from ..addon.lighting.key import COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES
+from ..addon.blender_contract import COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES
 
 _FACE_NAMES = {face: name for name, face in COLOR_MATERIAL_FACES.items()}
 _MODE_NAMES = {mode: name for name, mode in COLOR_MATERIAL_MODES.items()}

@@ -19,8 +19,7 @@ from __future__ import annotations
 import hashlib
 from dataclasses import dataclass, replace
 
-from ..gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_DIFFUSE, GL_EMISSION, GL_FRONT,
-                        GL_FRONT_AND_BACK, GL_SPECULAR, MAX_LIGHTS)
+from ..gl.enums import MAX_LIGHTS
 from ..gl.state import FACES, TRACKED_PROPERTIES, LightingSetup, Material
 
 # Where a material term comes from.
@@ -196,9 +195,3 @@ def all_on_key(light_count: int = MAX_LIGHTS) -> LightingKey:
                        scene_ambient=True, local_viewer=None, separate_specular=None, normalize=None,
                        all_on=True)
 
-
-# glColorMaterial's faces and tracked terms by the names of Blender's enums
-# (Material.legacy_gl.color_material_face / _mode), for translating them both ways.
-COLOR_MATERIAL_FACES = {"FRONT": GL_FRONT, "BACK": GL_BACK, "FRONT_AND_BACK": GL_FRONT_AND_BACK}
-COLOR_MATERIAL_MODES = {"AMBIENT": GL_AMBIENT, "DIFFUSE": GL_DIFFUSE, "SPECULAR": GL_SPECULAR,
-                        "EMISSION": GL_EMISSION, "AMBIENT_AND_DIFFUSE": GL_AMBIENT_AND_DIFFUSE}

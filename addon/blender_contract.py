@@ -1,0 +1,57 @@
+"""What the Blender side agrees on, named once: corner attributes, custom properties, enums.
+
+The scene builder writes these names, the node groups and the numpy method read them,
+and the property definitions offer these enum items. No bpy here, so the planning under
+``addon/scene/`` and the tests use the same names without Blender.
+"""
+from __future__ import annotations
+
+from .gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_DIFFUSE, GL_EMISSION, GL_FRONT,
+                       GL_FRONT_AND_BACK, GL_SPECULAR)
+
+# -- corner attributes (mesh face-corner domain) ------------------------------------------------
+NORMAL_ATTRIBUTE = "gl_normal"        # GL's normal as given (Blender would normalise a custom normal)
+POSITION_ATTRIBUTE = "gl_position"    # where GL lights the corner (the provoking vertex's, when flat)
+COLOR_ATTRIBUTE = "gl_color"          # the current colour, RGBA
+LIT_ATTRIBUTE = "gl_lit"              # the lit front colour, RGBA
+LIT_BACK_ATTRIBUTE = "gl_lit_back"    # the lit back colour, with two-sided lighting
+INVERSE_W_ATTRIBUTE = "gl_inverse_w"  # 1 / eye w, where a vertex had w != 1
+OVER_W_SUFFIX = "_over_w"             # a colour attribute premultiplied by gl_inverse_w
+LIT_ATTRIBUTES = (LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
+                  LIT_ATTRIBUTE + OVER_W_SUFFIX, LIT_BACK_ATTRIBUTE + OVER_W_SUFFIX)
+
+MATERIAL_SIDES = ("front", "back")
+
+
+def corner_material_attribute(side: str, value: str) -> str:
+    """The corner attribute of one per-corner material value: ``side`` "front"/"back",
+    ``value`` an RGB term ("ambient"...), "alpha" (the diffuse alpha) or "shininess"."""
+    return f"gl_{side}_{value}"
+
+
+# -- custom properties -----------------------------------------------------------------------------
+# On the camera object: how far GL's eye lies along its -Z (an orthographic near plane at or
+# behind the eye, which a Blender camera cannot start at, stands the camera back).
+EYE_OFFSET_PROPERTY = "gl_eye_offset"
+
+# -- enums: (identifier, name, description), in the order Blender stores their indices --------------
+COLOR_MATERIAL_FACE_ITEMS = (("NONE", "Off", "GL_COLOR_MATERIAL disabled"), ("FRONT", "Front", ""),
+                             ("BACK", "Back", ""), ("FRONT_AND_BACK", "Front and back", ""))
+COLOR_MATERIAL_MODE_ITEMS = (("AMBIENT", "Ambient", ""), ("DIFFUSE", "Diffuse", ""),
+                             ("SPECULAR", "Specular", ""), ("EMISSION", "Emission", ""),
+                             ("AMBIENT_AND_DIFFUSE", "Ambient and diffuse", ""))
+# GL's enum for each identifier (NONE: colour material off).
+COLOR_MATERIAL_FACES = {"FRONT": GL_FRONT, "BACK": GL_BACK, "FRONT_AND_BACK": GL_FRONT_AND_BACK}
+COLOR_MATERIAL_MODES = {"AMBIENT": GL_AMBIENT, "DIFFUSE": GL_DIFFUSE, "SPECULAR": GL_SPECULAR,
+                        "EMISSION": GL_EMISSION, "AMBIENT_AND_DIFFUSE": GL_AMBIENT_AND_DIFFUSE}
+
+SHADING_ITEMS = (("AUTO", "Auto", "Follow the script's glShadeModel"),
+                 ("FLAT", "Flat", "One colour per face, from GL's provoking vertex"),
+                 ("GOURAUD", "Gouraud", "Lit per vertex, interpolated: GL-exact"),
+                 ("PHONG", "Phong", "Lit per pixel"))
+SHADING_MODES = tuple(identifier for identifier, _, _ in SHADING_ITEMS if identifier != "AUTO")
+
+
+def enum_index(items, identifier: str) -> int:
+    """The index Blender stores for ``identifier`` (what a driver variable reads from an enum)."""
+    return [item[0] for item in items].index(identifier)
