@@ -9,11 +9,10 @@ from __future__ import annotations
 
 from ..addon.gl.enums import GL_CW
 from ..addon.gl.state import LightingSetup, Material
-from ..addon.blender_contract import COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES
+from ..addon.blender_contract import COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES, SHADING_MODES
 
 _FACE_NAMES = {face: name for name, face in COLOR_MATERIAL_FACES.items()}
 _MODE_NAMES = {mode: name for name, mode in COLOR_MATERIAL_MODES.items()}
-SHADING_MODES = ("FLAT", "GOURAUD", "PHONG")
 INVERSE_W = "gl_inverse_w"  # corner attribute: 1 / eye w, where a vertex had w != 1
 OVER_W = "_over_w"          # suffix of a colour attribute premultiplied by it
 

@@ -5,12 +5,9 @@ import bpy
 from bpy.props import BoolProperty, EnumProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
+from ..addon.blender_contract import SHADING_ITEMS
 from ..addon.script.interface import ScriptError
 
-_SHADING_ITEMS = [("AUTO", "Auto", "Follow the script's glShadeModel"),
-                  ("FLAT", "Flat", "One colour per face, from GL's provoking vertex"),
-                  ("GOURAUD", "Gouraud", "Lit per vertex, interpolated: GL-exact"),
-                  ("PHONG", "Phong", "Lit per pixel")]
 
 
 class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
@@ -25,7 +22,7 @@ class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
                          description="Keys replayed before the frame, e.g. ts or <F1>")
     clicks: IntProperty(name="Left clicks", default=0, min=0, max=10000,
                         description="Left mouse clicks replayed before the frame")
-    shading: EnumProperty(name="Shading", items=_SHADING_ITEMS, default="AUTO")
+    shading: EnumProperty(name="Shading", items=SHADING_ITEMS, default="AUTO")
     animate_events: BoolProperty(name="Animate events", default=False,
                                  description="One Blender frame per replayed event (the first frame, then one "
                                              "after each key and click), keyframed")

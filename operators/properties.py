@@ -14,6 +14,9 @@ import bpy
 from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty,
                        FloatVectorProperty, IntProperty, PointerProperty, StringProperty)
 
+from ..addon.blender_contract import COLOR_MATERIAL_FACE_ITEMS, COLOR_MATERIAL_MODE_ITEMS, SHADING_ITEMS
+
+
 def _tag_owner(self, context) -> None:
     """Edits made from Python must reach the drivers and the update handler too."""
     self.id_data.update_tag()
@@ -58,11 +61,6 @@ class LegacyGLLightReference(bpy.types.PropertyGroup):
     light: PointerProperty(name="Light", type=bpy.types.Object)
 
 
-_FACES = [("NONE", "Off", "GL_COLOR_MATERIAL disabled"), ("FRONT", "Front", ""),
-          ("BACK", "Back", ""), ("FRONT_AND_BACK", "Front and back", "")]
-_TRACKED = [("AMBIENT", "Ambient", ""), ("DIFFUSE", "Diffuse", ""), ("SPECULAR", "Specular", ""),
-            ("EMISSION", "Emission", ""), ("AMBIENT_AND_DIFFUSE", "Ambient and diffuse", "")]
-
 
 class LegacyGLMaterial(bpy.types.PropertyGroup):
     is_gl: BoolProperty(update=_tag_owner, name="GL material", default=False)
@@ -74,8 +72,10 @@ class LegacyGLMaterial(bpy.types.PropertyGroup):
     local_viewer: BoolProperty(update=_tag_owner, name="Local viewer", default=False)
     two_side: BoolProperty(update=_tag_owner, name="Two-sided", default=False)
     separate_specular: BoolProperty(update=_tag_owner, name="Separate specular", default=False)
-    color_material_face: EnumProperty(update=_tag_owner, name="Colour material", items=_FACES, default="NONE")
-    color_material_mode: EnumProperty(update=_tag_owner, name="Tracks", items=_TRACKED, default="AMBIENT_AND_DIFFUSE")
+    color_material_face: EnumProperty(update=_tag_owner, name="Colour material", items=COLOR_MATERIAL_FACE_ITEMS,
+                                      default="NONE")
+    color_material_mode: EnumProperty(update=_tag_owner, name="Tracks", items=COLOR_MATERIAL_MODE_ITEMS,
+                                      default="AMBIENT_AND_DIFFUSE")
     normalize: BoolProperty(update=_tag_owner, name="GL_NORMALIZE", default=False)
     rescale_normal: BoolProperty(update=_tag_owner, name="GL_RESCALE_NORMAL", default=False)
     shade_model: EnumProperty(update=_tag_owner, name="Shade model", items=[("SMOOTH", "Smooth", ""), ("FLAT", "Flat", "")],
@@ -90,16 +90,11 @@ class LegacyGLMaterial(bpy.types.PropertyGroup):
     group_key: StringProperty(name="Node group key", description="the lighting key of the group it uses")
 
 
-_SHADING = [("AUTO", "Auto", "follow the script's glShadeModel"),
-            ("FLAT", "Flat", "one colour per face, from GL's provoking vertex"),
-            ("GOURAUD", "Gouraud", "per vertex, GL-exact"),
-            ("PHONG", "Phong", "per pixel")]
-
 
 class LegacyGLScene(bpy.types.PropertyGroup):
     source: StringProperty(name="Script", subtype="FILE_PATH")
     frame_label: StringProperty(name="Frame")
-    shading: EnumProperty(name="Shading", items=_SHADING, default="AUTO")
+    shading: EnumProperty(name="Shading", items=SHADING_ITEMS, default="AUTO")
 
 
 CLASSES = (LegacyGLLight, LegacyGLMaterialFace, LegacyGLLightReference, LegacyGLMaterial, LegacyGLScene)

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..addon.blender_contract import SHADING_ITEMS
 from ..addon.gl.enums import GL_FLAT
 from ..addon.scene.description import Batch, SceneDescription
 from . import camera as camera_module
@@ -20,7 +21,7 @@ from .corner_data import CornerData, corner_data
 from .draw_order import DepthPlan, plan_depths
 from .line_geometry import line_and_point_corners, per_fragment_line_corners
 
-SHADING_OPTIONS = ("AUTO", *gl_materials.SHADING_MODES)  # AUTO follows glShadeModel
+SHADING_OPTIONS = tuple(identifier for identifier, _, _ in SHADING_ITEMS)  # AUTO follows glShadeModel
 
 
 @dataclass

@@ -14,9 +14,10 @@ import sys
 import time
 from pathlib import Path
 
+from ..blender_contract import SHADING_ITEMS
 from .event_arguments import add_event_arguments
 
-SHADINGS = ("auto", "flat", "gouraud", "phong")
+SHADINGS = tuple(identifier.lower() for identifier, _, _ in SHADING_ITEMS)
 ENGINES = ("cycles", "eevee")
 
 
