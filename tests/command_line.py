@@ -16,5 +16,5 @@ def legacygl(*arguments: str, timeout: float = 180) -> subprocess.CompletedProce
 
 def render_command(*arguments) -> subprocess.CompletedProcess:
     """Runs ``legacygl render ARGUMENTS`` with the venv's Python (bpy), output captured as text."""
-    return subprocess.run([sys.executable, "-m", "legacy_gl.addon.cli", "render", *map(str, arguments)],
+    return subprocess.run([sys.executable, "-m", "legacy_gl.cli", "render", *map(str, arguments)],
                           capture_output=True, text=True, timeout=300, cwd=ROOT)

@@ -49,7 +49,7 @@ def test_check_without_a_display_server_is_a_clear_error(monkeypatch, capsys):
     """No Xvfb: exit status 2 and a one-line reason, not a traceback."""
     import argparse
 
-    from legacy_gl.addon.commands import check
+    from legacy_gl.cli.commands import check
     from legacy_gl.addon.reference import xdisplay
     monkeypatch.setattr(xdisplay, "_display", None)
     monkeypatch.setattr(xdisplay, "_server", None)

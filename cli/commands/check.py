@@ -21,10 +21,10 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from ..reference.harness import SceneError
-    from ..reference.import_check import check_script
-    from ..reference.xdisplay import DisplayError
-    from ..script.interface import ScriptError
+    from ...addon.reference.harness import SceneError
+    from ...addon.reference.import_check import check_script
+    from ...addon.reference.xdisplay import DisplayError
+    from ...addon.script.interface import ScriptError
     try:
         check = check_script(args.scene, keys=args.keys, clicks=args.clicks)
     except ScriptError as error:

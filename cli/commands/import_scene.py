@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..gl.enums import GL_FLAT
+from ...addon.gl.enums import GL_FLAT
 from .event_arguments import add_event_arguments
 
 
@@ -33,7 +33,7 @@ def _light_lines(setup) -> list[str]:
 
 
 def summarise(frame) -> str:
-    from ..scene.description import describe
+    from ...addon.scene.description import describe
     description = describe(frame)
     width, height = description.window_size
     lines = [f"  window {width}x{height}, viewport {description.viewport}, "
@@ -59,9 +59,9 @@ def summarise(frame) -> str:
 
 
 def run(args) -> int:
-    from ..script.importer import import_script
-    from ..script.interface import ScriptError
-    from ..script.program import Limits
+    from ...addon.script.importer import import_script
+    from ...addon.script.interface import ScriptError
+    from ...addon.script.program import Limits
     limits = Limits(step_budget=args.steps) if args.steps else None
     try:
         result = import_script(args.scene, keys=args.keys, clicks=args.clicks,

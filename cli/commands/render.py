@@ -14,7 +14,7 @@ import sys
 import time
 from pathlib import Path
 
-from ..blender_contract import SHADING_ITEMS
+from ...addon.blender_contract import SHADING_ITEMS
 from .event_arguments import add_event_arguments
 
 SHADINGS = tuple(identifier.lower() for identifier, _, _ in SHADING_ITEMS)
@@ -48,7 +48,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from ..script.interface import ScriptError
+    from ...addon.script.interface import ScriptError
 
     if args.clicks < 0:
         print(f"legacygl render: --clicks must be 0 or more, not {args.clicks}", file=sys.stderr)

@@ -7,14 +7,14 @@ import sys
 
 # name -> (module, help); each module has ``add_arguments(parser)`` and ``run(args) -> int``.
 COMMANDS = {
-    "demo": ("legacy_gl.addon.commands.demo", "set up and run the main job on the bundled example"),
-    "test": ("legacy_gl.addon.commands.test", "run the test suite (extra arguments go to pytest)"),
+    "demo": ("legacy_gl.cli.commands.demo", "set up and run the main job on the bundled example"),
+    "test": ("legacy_gl.cli.commands.test", "run the test suite (extra arguments go to pytest)"),
     "reference": ("legacy_gl.addon.reference.harness", "render a scene's C file with Mesa (llvmpipe)"),
     "compare": ("legacy_gl.addon.reference.compare", "per-pixel error between two PNG images, in 8-bit levels"),
-    "import": ("legacy_gl.addon.commands.import_scene", "interpret a scene's C file and summarise its frame"),
-    "check": ("legacy_gl.addon.commands.check", "check an imported scene against Mesa running the same program"),
-    "package": ("legacy_gl.addon.commands.package", "build the extension's .zip for Blender's Install from Disk"),
-    "render": ("legacy_gl.addon.commands.render", "import a scene's C file into Blender and render it headless"),
+    "import": ("legacy_gl.cli.commands.import_scene", "interpret a scene's C file and summarise its frame"),
+    "check": ("legacy_gl.cli.commands.check", "check an imported scene against Mesa running the same program"),
+    "package": ("legacy_gl.cli.commands.package", "build the extension's .zip for Blender's Install from Disk"),
+    "render": ("legacy_gl.cli.commands.render", "import a scene's C file into Blender and render it headless"),
 }
 
 
@@ -37,6 +37,3 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.close()
         return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -37,7 +37,7 @@ def _engines(text: str) -> list[str]:
 
 
 def run(args) -> int:
-    from ..reference import compare, harness, images
+    from ...addon.reference import compare, harness, images
 
     engines = _engines(args.engines)
     args.output.mkdir(parents=True, exist_ok=True)
@@ -71,8 +71,8 @@ def run(args) -> int:
             status = 1
 
     if args.states > 0:
-        from ..reference.agreement import compare_random_states
-        from ..reference.feedback import MesaReplay
+        from ...addon.reference.agreement import compare_random_states
+        from ...addon.reference.feedback import MesaReplay
         with MesaReplay() as replay:
             report = compare_random_states(replay, np.random.default_rng(2024), args.states)
         print("\nLighting core against Mesa's lit vertex colours:")
