@@ -11,7 +11,16 @@ import math
 import numpy as np
 import pytest
 
-from legacy_gl.addon.gl.enums import *  # noqa: F403
+from legacy_gl.addon.gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_CCW, GL_COLOR_INDEXES,
+                                      GL_COLOR_MATERIAL, GL_CONSTANT_ATTENUATION, GL_CW, GL_DIFFUSE, GL_EMISSION,
+                                      GL_FRONT, GL_FRONT_AND_BACK, GL_INVALID_ENUM, GL_INVALID_OPERATION,
+                                      GL_INVALID_VALUE, GL_LIGHT0, GL_LIGHTING, GL_LIGHT_MODEL_AMBIENT,
+                                      GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT_MODEL_LOCAL_VIEWER,
+                                      GL_LIGHT_MODEL_TWO_SIDE, GL_LINEAR_ATTENUATION, GL_MODELVIEW, GL_NORMALIZE,
+                                      GL_NO_ERROR, GL_POINTS, GL_POSITION, GL_PROJECTION, GL_QUADRATIC_ATTENUATION,
+                                      GL_RESCALE_NORMAL, GL_SEPARATE_SPECULAR_COLOR, GL_SHININESS, GL_SINGLE_COLOR,
+                                      GL_SMOOTH, GL_SPECULAR, GL_SPOT_CUTOFF, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
+                                      GL_STACK_UNDERFLOW, GL_TRIANGLES, MODELVIEW_STACK_DEPTH)
 from legacy_gl.addon.gl.state import GLState
 from legacy_gl.addon.lighting import eye_normals, eye_positions, light_vertices, shade_primitive
 from legacy_gl.addon.reference.agreement import (Probe, core_colors, draw_points, f32, facing_calls,

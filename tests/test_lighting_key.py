@@ -6,7 +6,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from legacy_gl.addon.gl.enums import *  # noqa: F403
+from legacy_gl.addon.gl.enums import (GL_AMBIENT_AND_DIFFUSE, GL_DIFFUSE, GL_EMISSION, GL_FRONT, GL_FRONT_AND_BACK,
+                                      GL_LIGHT0, GL_LIGHTING, GL_POSITION, GL_SHININESS, GL_SPECULAR)
 from legacy_gl.addon.gl.state import GLState, LightingSetup, LightModel, LightSource, Material
 from legacy_gl.addon.lighting.key import (ABSENT, COLOR, DIRECTIONAL, POSITIONAL, all_on_key,
                                           contributing_lights, lighting_key)
