@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from ..addon.scene.description import SceneDescription, describe
-from ..addon.script.interface import ScriptError, SourcePosition
+from ..addon.script.runtime.interface import ScriptError, SourcePosition
 from ..nodes.handlers import keyed_fcurves
 from . import gl_materials
 from .camera import EYE_OFFSET_PROPERTY

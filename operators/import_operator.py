@@ -6,7 +6,7 @@ from bpy.props import BoolProperty, EnumProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
 from ..addon.blender_contract import SHADING_ITEMS
-from ..addon.script.interface import ScriptError
+from ..addon.script.runtime.interface import ScriptError
 
 
 

@@ -22,7 +22,7 @@ from legacy_gl.addon.gl.enums import (GL_BACK, GL_COLOR_MATERIAL, GL_CULL_FACE, 
 from legacy_gl.addon.gl.state import GLState
 from legacy_gl.addon.lighting.equation import light_vertices
 from legacy_gl.addon.scene.description import Frame, describe
-from legacy_gl.addon.script.interface import ScriptError
+from legacy_gl.addon.script.runtime.interface import ScriptError
 from legacy_gl.operators import camera as camera_module
 from legacy_gl.operators import gl_materials, pipeline, scene_builder
 from legacy_gl.operators.scene_builder import build_scene

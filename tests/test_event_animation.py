@@ -18,7 +18,7 @@ import pytest
 
 from command_line import ROOT, render_command
 from legacy_gl.addon.reference import compare, harness, images
-from legacy_gl.addon.script.interface import ScriptError
+from legacy_gl.addon.script.runtime.interface import ScriptError
 from legacy_gl.nodes import handlers
 from legacy_gl.nodes import materials as node_materials
 from legacy_gl.operators import event_animation, pipeline, render_settings

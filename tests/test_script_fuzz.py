@@ -14,8 +14,8 @@ from pathlib import Path
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from legacy_gl.addon.script.importer import import_script
-from legacy_gl.addon.script.interface import ScriptError
-from legacy_gl.addon.script.program import Limits
+from legacy_gl.addon.script.runtime.interface import ScriptError
+from legacy_gl.addon.script.c.program import Limits
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[1] / "examples").glob("*.c"))
 SOURCES = {path.name: path.read_bytes() for path in EXAMPLES}

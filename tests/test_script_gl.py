@@ -18,12 +18,12 @@ import pytest
 from legacy_gl.addon.gl.enums import *  # noqa: F403
 from legacy_gl.addon.reference.harness import reference_feedback
 from legacy_gl.addon.reference.import_check import compare_feedback, predict_feedback
-from legacy_gl.addon.script.display_lists import GL_COMPILE, GL_COMPILE_AND_EXECUTE
-from legacy_gl.addon.script.declarations import declared_functions
-from legacy_gl.addon.script.gl_library import GL_2_BYTES, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GLLibrary
-from legacy_gl.addon.script.glu_library import GLULibrary
-from legacy_gl.addon.script.glut_library import GLUTLibrary, KeyEvent, parse_keys
-from legacy_gl.addon.script.interface import ScriptContext, ScriptError, ScriptExit, SourcePosition
+from legacy_gl.addon.script.libraries.display_lists import GL_COMPILE, GL_COMPILE_AND_EXECUTE
+from legacy_gl.addon.script.libraries.declarations import declared_functions
+from legacy_gl.addon.script.libraries.gl_library import GL_2_BYTES, GL_UNSIGNED_BYTE, GL_UNSIGNED_INT, GLLibrary
+from legacy_gl.addon.script.libraries.glu_library import GLULibrary
+from legacy_gl.addon.script.libraries.glut_library import GLUTLibrary, KeyEvent, parse_keys
+from legacy_gl.addon.script.runtime.interface import ScriptContext, ScriptError, ScriptExit, SourcePosition
 
 GL_MODELVIEW_MATRIX, GL_VIEWPORT, GL_CURRENT_COLOR = 0x0BA6, 0x0BA2, 0x0B00
 GL_TEXTURE_2D, GL_BLEND = 0x0DE1, 0x0BE2

@@ -21,8 +21,8 @@ from pathlib import Path
 import pytest
 
 from legacy_gl.addon.script.importer import import_script
-from legacy_gl.addon.script.interface import ScriptContext, ScriptError
-from legacy_gl.addon.script.program import Limits, compile_script
+from legacy_gl.addon.script.runtime.interface import ScriptContext, ScriptError
+from legacy_gl.addon.script.c.program import Limits, compile_script
 
 HOSTILE = Path(__file__).resolve().parent / "scripts" / "hostile"
 # small budgets keep the runaway scripts quick on a shared machine; the messages are the same

@@ -19,8 +19,8 @@ from pathlib import Path
 
 import pytest
 
-from legacy_gl.addon.script.interface import ScriptContext, ScriptError
-from legacy_gl.addon.script.program import Limits, compile_script
+from legacy_gl.addon.script.runtime.interface import ScriptContext, ScriptError
+from legacy_gl.addon.script.c.program import Limits, compile_script
 
 PROGRAMS = {
     'ints': r'''#include <stdio.h>
@@ -750,7 +750,7 @@ def test_generated_source_has_no_script_text(tmp_path):
 def test_preprocessor_fast_path_agrees_with_pcpp():
     """After the cached headers, code without directives is expanded by the fast path; on the
     examples and the scene scripts it gives pcpp's tokens exactly."""
-    from legacy_gl.addon.script import preprocess as pre
+    from legacy_gl.addon.script.c import preprocess as pre
     root = Path(__file__).resolve().parents[1]
     checked = 0
     for path in sorted(root.glob("examples/*.c")) + sorted(root.glob("tests/scenes/*.c")):

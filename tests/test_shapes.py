@@ -1,4 +1,4 @@
-"""GLUT's and GLU's shapes (addon/script/shapes) against freeglut 3.4 and Mesa's GLU.
+"""GLUT's and GLU's shapes (addon/script/libraries/shapes) against freeglut 3.4 and Mesa's GLU.
 
 One C program draws every case below in sequence, lit by one light, each case
 after a glPassThrough(index) and under its own rotation; Mesa's feedback gives the
@@ -36,9 +36,9 @@ from legacy_gl.addon.lighting.equation import eye_positions, shade_primitive
 from legacy_gl.addon.reference.harness import reference_feedback
 from legacy_gl.addon.scene.triangulate import FILLED_MODES, triangulate
 from legacy_gl.addon.scene.window import window_coordinates
-from legacy_gl.addon.script import shapes
-from legacy_gl.addon.script.shapes import (GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_LINE, GLU_NONE,
-                                           GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH, Quadric)
+from legacy_gl.addon.script.libraries import shapes
+from legacy_gl.addon.script.libraries.shapes import (GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_LINE, GLU_NONE,
+                                                     GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH, Quadric)
 
 WINDOW = (240, 240)
 POSITION_TOLERANCE = 1e-4   # pixels
@@ -636,7 +636,7 @@ int main(int argc, char **argv)
 def test_odd_shape_arguments_import_or_fail_with_a_script_error(tmp_path):
     import warnings
     from legacy_gl.addon.script.importer import import_script
-    from legacy_gl.addon.script.interface import ScriptError
+    from legacy_gl.addon.script.runtime.interface import ScriptError
     outcomes = {"imported": 0, "script errors": 0}
     for number, call in enumerate(odd_shape_calls()):
         scene = tmp_path / f"odd_{number}.c"
@@ -833,7 +833,7 @@ def test_a_cached_sphere_costs_well_under_a_millisecond():
 
 
 def test_a_huge_shape_is_a_clear_error():
-    from legacy_gl.addon.script.interface import ScriptError
+    from legacy_gl.addon.script.runtime.interface import ScriptError
     with pytest.raises(ScriptError, match=r"glutSolidSphere would draw .* more than the importer's limit"):
         shapes.solid_sphere(CallCounter(), 1.0, 5000, 5000)
     with pytest.raises(ScriptError, match=r"gluCylinder: slices must be an integer"):

@@ -24,7 +24,7 @@ def run(args) -> int:
     from ..reference.harness import SceneError
     from ..reference.import_check import check_script
     from ..reference.xdisplay import DisplayError
-    from ..script.interface import ScriptError
+    from ..script.runtime.interface import ScriptError
     try:
         check = check_script(args.scene, keys=args.keys, clicks=args.clicks)
     except ScriptError as error:

@@ -60,8 +60,8 @@ def summarise(frame) -> str:
 
 def run(args) -> int:
     from ..script.importer import import_script
-    from ..script.interface import ScriptError
-    from ..script.program import Limits
+    from ..script.runtime.interface import ScriptError
+    from ..script.c.program import Limits
     limits = Limits(step_budget=args.steps) if args.steps else None
     try:
         result = import_script(args.scene, keys=args.keys, clicks=args.clicks,

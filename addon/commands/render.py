@@ -48,7 +48,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from ..script.interface import ScriptError
+    from ..script.runtime.interface import ScriptError
 
     if args.clicks < 0:
         print(f"legacygl render: --clicks must be 0 or more, not {args.clicks}", file=sys.stderr)

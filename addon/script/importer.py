@@ -18,10 +18,10 @@ from pathlib import Path
 
 from ..gl.state import GLErrorRecord
 from ..scene.description import Frame
-from .gl_library import GLLibrary
-from .glu_library import GLULibrary
-from .glut_library import GLUTLibrary, parse_keys
-from .interface import LogEntry, ScriptContext, ScriptError, SourcePosition
+from .libraries.gl_library import GLLibrary
+from .libraries.glu_library import GLULibrary
+from .libraries.glut_library import GLUTLibrary, parse_keys
+from .runtime.interface import LogEntry, ScriptContext, ScriptError, SourcePosition
 
 
 @dataclass
@@ -46,7 +46,7 @@ class ImportResult:
 def _libraries(context: ScriptContext, gl: GLLibrary, glut: GLUTLibrary) -> dict:
     """The GL, GLU and GLUT functions, and libc's exit noting where it was called (the program
     takes the rest of libc from ``LIBC`` itself)."""
-    from .libc import LIBC
+    from .runtime.libc import LIBC
     libraries = {**gl.functions, **GLULibrary(gl).functions, **glut.functions}
     libc_exit = LIBC["exit"]
 
@@ -60,7 +60,7 @@ def _libraries(context: ScriptContext, gl: GLLibrary, glut: GLUTLibrary) -> dict
 def import_script(path, keys: str = "", clicks: int = 0, all_frames: bool = False,
                   limits=None) -> ImportResult:
     """Runs the script's one frame (after ``keys`` and ``clicks``) and returns it."""
-    from .program import Limits, compile_script
+    from .c.program import Limits, compile_script
     path = Path(path)
     where = SourcePosition(str(path), 1, 1)
     try:

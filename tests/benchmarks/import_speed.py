@@ -114,8 +114,8 @@ def main() -> None:
                         help="one strip per row (default GL_TRIANGLE_STRIP; GL_POINTS records without lighting)")
     options = parser.parse_args()
     sys.setrecursionlimit(10000)
-    from legacy_gl.addon.script.interface import ScriptContext
-    from legacy_gl.addon.script.program import Limits, compile_script
+    from legacy_gl.addon.script.runtime.interface import ScriptContext
+    from legacy_gl.addon.script.c.program import Limits, compile_script
 
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "million.c"

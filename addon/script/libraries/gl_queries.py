@@ -8,8 +8,8 @@ from typing import Callable
 
 import numpy as np
 
-from ..gl.enums import *  # noqa: F403 - GL's vocabulary
-from ..gl.enums import MAX_LIGHTS
+from ...gl.enums import *  # noqa: F403 - GL's vocabulary
+from ...gl.enums import MAX_LIGHTS
 from .display_lists import MAX_LIST_NESTING
 from .gl_entry_points import COSMETIC_CAPABILITIES, STATE_CAPABILITIES, TEXTURE_CAPABILITIES, is_clip_plane, is_light
 from .gl_values import c_string, to_float32

@@ -28,7 +28,7 @@ from .compile_expr import ExpressionCompiler, Val
 from .compile_literals import py_literal
 from .compile_stmt import StatementCompiler, contains, contains_increment
 from .ctypes_model import (CType, FloatType, FunctionType, INT, IntType, PointerType, StructType, VOID, VoidType)
-from .interface import ScriptError, SourcePosition
+from ..runtime.interface import ScriptError, SourcePosition
 from .preprocess import user_file_name
 
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")

@@ -6,8 +6,8 @@ import math
 import re
 
 from .ctypes_model import (CType, INT, UINT, LONG, ULONG, LLONG, ULLONG, FLOAT, DOUBLE, CHAR)
-from .interface import ScriptError, SourcePosition
-from .memory import f32
+from ..runtime.interface import ScriptError, SourcePosition
+from ..runtime.memory import f32
 
 _INT_RE = re.compile(r"^(0[xX][0-9a-fA-F]+|0[bB][01]+|0[0-7]*|[1-9][0-9]*)([uUlL]*)$")
 _ESCAPES = {"n": 10, "t": 9, "r": 13, "0": 0, "a": 7, "b": 8, "f": 12, "v": 11,

@@ -16,9 +16,9 @@ from __future__ import annotations
 import re
 from typing import Callable
 
-from ..gl.enums import (GL_COLOR_MATERIAL, GL_CULL_FACE, GL_DEPTH_TEST, GL_LIGHT0, GL_LIGHTING, GL_NORMALIZE,
-                        GL_RESCALE_NORMAL, MAX_LIGHTS)
-from .interface import ScriptError
+from ...gl.enums import (GL_COLOR_MATERIAL, GL_CULL_FACE, GL_DEPTH_TEST, GL_LIGHT0, GL_LIGHTING, GL_NORMALIZE,
+                         GL_RESCALE_NORMAL, MAX_LIGHTS)
+from ..runtime.interface import ScriptError
 
 # Enumerants beyond lighting (values of <GL/gl.h>).
 GL_FILL = 0x1B02

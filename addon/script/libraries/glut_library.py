@@ -32,11 +32,11 @@ import re
 from dataclasses import dataclass
 from typing import Callable
 
-from ..scene.description import Frame
+from ...scene.description import Frame
 from .declarations import declared_functions, header_constant
 from .gl_library import GLLibrary
 from .shape_gl import draw_shape, shapes_module
-from .interface import ScriptError, ScriptExit, SourcePosition
+from ..runtime.interface import ScriptError, ScriptExit, SourcePosition
 
 DEFAULT_WINDOW_SIZE = (300, 300)   # freeglut's, without glutInitWindowSize
 SCREEN_SIZE = (1600, 1200)         # the reference's Xvfb screen (reference/xdisplay.py)

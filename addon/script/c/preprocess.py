@@ -29,9 +29,9 @@ from pathlib import Path
 from pcpp import Preprocessor
 from pcpp.parser import OutputDirective, Action
 
-from .interface import ScriptError, SourcePosition
+from ..runtime.interface import ScriptError, SourcePosition
 
-HEADERS_DIR = Path(__file__).resolve().parent / "headers"
+HEADERS_DIR = Path(__file__).resolve().parents[1] / "headers"
 MAX_SOURCE_BYTES = 4 * 2**20        # a script with big vertex tables fits; a 20 MB file fails at once
 MAX_TOTAL_BYTES = 16 * 2**20
 MAX_INCLUDE_DEPTH = 40

@@ -22,8 +22,8 @@ from __future__ import annotations
 
 from typing import Callable
 
-from ..gl.enums import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from .interface import ScriptContext, ScriptError
+from ...gl.enums import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+from ..runtime.interface import ScriptContext, ScriptError
 
 GL_COMPILE = 0x1300
 GL_COMPILE_AND_EXECUTE = 0x1301

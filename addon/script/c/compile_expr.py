@@ -17,8 +17,8 @@ from pycparser import c_ast
 from .compile_literals import parse_char, parse_float, parse_int, parse_string, py_literal
 from .ctypes_model import (ArrayType, BOOL, CType, FloatType, FunctionType, INT, IntType, LONG,
                            PointerType, StructType, ULONG, VOID, VoidType, CHAR, promote, usual_arithmetic)
-from .interface import ScriptError
-from .memory import f32, float_div, float_to_int, int_div, int_mod
+from ..runtime.interface import ScriptError
+from ..runtime.memory import f32, float_div, float_to_int, int_div, int_mod
 
 _SIMPLE = re.compile(r"^(?:[A-Za-z_][A-Za-z0-9_]*|-?[0-9]+)$")
 _COMPARE = {"<", ">", "<=", ">=", "==", "!="}

@@ -42,11 +42,11 @@ from typing import Callable, Collection, Mapping
 from pycparser import c_ast, c_parser
 from pycparser.c_parser import ParseError
 
-from . import libc, memory
+from ..runtime import libc, memory
 from .compiler import Compiler, CompiledUnit
 from .ctypes_model import FloatType, IntType, StructType
-from .interface import ScriptContext, ScriptError, ScriptExit, SourcePosition
-from .memory import FuncRef, MemoryBudget, Ptr, f32
+from ..runtime.interface import ScriptContext, ScriptError, ScriptExit, SourcePosition
+from ..runtime.memory import FuncRef, MemoryBudget, Ptr, f32
 from .preprocess import PreprocessedScript, preprocess_script
 
 GENERATED_FILE = "<legacy-gl-script>"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numbers
 
-from ..interface import ScriptError
+from ...runtime.interface import ScriptError
 
 MAX_SHAPE_VERTICES = 4_000_000
 

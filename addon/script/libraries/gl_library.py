@@ -28,8 +28,8 @@ from typing import Callable
 
 import numpy as np
 
-from ..gl import matrices
-from ..gl.enums import *  # noqa: F403 - GL's vocabulary
+from ...gl import matrices
+from ...gl.enums import *  # noqa: F403 - GL's vocabulary
 from .declarations import declared_functions
 from .display_lists import DisplayLists
 from .gl_attrib_stack import AttribStack
@@ -38,7 +38,7 @@ from .gl_entry_points import COSMETIC_CAPABILITIES, GL_DITHER, GL_FILL, refused_
 from .gl_queries import GLQueries
 from .gl_script_state import ScriptGLState
 from .gl_values import finite
-from .interface import ScriptContext, ScriptError
+from ..runtime.interface import ScriptContext, ScriptError
 
 # glCallLists' name types (values of <GL/gl.h>).
 GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT = 0x1400, 0x1401, 0x1402, 0x1403

@@ -6,7 +6,7 @@ import math
 import struct
 from typing import Callable
 
-from .memory import f32 as to_float32
+from ..runtime.memory import f32 as to_float32
 
 _pack3 = struct.Struct("3f")
 _pack4 = struct.Struct("4f")
@@ -71,5 +71,5 @@ def finite(values) -> bool:
 
 def c_string(text: str):
     """A NUL-terminated string in script memory, as a library returns ``const GLubyte *``."""
-    from .memory import Ptr, string_block
+    from ..runtime.memory import Ptr, string_block
     return Ptr(string_block(text.encode("ascii")), 0, 1)

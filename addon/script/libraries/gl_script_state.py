@@ -7,9 +7,9 @@ GL_COLOR_MATERIAL's tracked colour only when something reads the material.
 """
 from __future__ import annotations
 
-from ..gl.enums import GL_COLOR_MATERIAL
-from ..gl.state import ERROR_NAMES, GLState
-from .interface import LogEntry, ScriptContext, SourcePosition
+from ...gl.enums import GL_COLOR_MATERIAL
+from ...gl.state import ERROR_NAMES, GLState
+from ..runtime.interface import LogEntry, ScriptContext, SourcePosition
 
 
 class ScriptGLState(GLState):

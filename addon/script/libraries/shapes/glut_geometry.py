@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from ...gl.enums import GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_TRIANGLE_STRIP, GL_TRIANGLES
+from ....gl.enums import GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_TRIANGLE_STRIP, GL_TRIANGLES
 from .drawing import f32
 
 Geometry = tuple[np.ndarray, np.ndarray, list[tuple[int, list[int]]]]

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...gl.enums import GL_LINE_STRIP, GL_TRIANGLES
+from ....gl.enums import GL_LINE_STRIP, GL_TRIANGLES
 from .drawing import Drawing, DrawingBuilder, cached_drawing, f32, fl
 from . import teapot_data
 

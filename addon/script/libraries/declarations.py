@@ -10,7 +10,7 @@ import re
 from functools import lru_cache
 from pathlib import Path
 
-HEADERS = Path(__file__).resolve().parent / "headers" / "GL"
+HEADERS = Path(__file__).resolve().parents[1] / "headers" / "GL"
 
 
 @lru_cache(maxsize=None)

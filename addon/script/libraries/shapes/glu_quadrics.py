@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ...gl.enums import GL_LINE_STRIP, GL_POINTS, GL_QUAD_STRIP, GL_TRIANGLE_FAN
+from ....gl.enums import GL_LINE_STRIP, GL_POINTS, GL_QUAD_STRIP, GL_TRIANGLE_FAN
 from .drawing import Drawing, DrawingBuilder, c_cos, c_sin, cached_drawing, fl
 from .limits import check_size, subdivisions
 

@@ -19,12 +19,12 @@ from typing import Callable
 
 import numpy as np
 
-from ..gl.matrices import from_gl_array
+from ...gl.matrices import from_gl_array
 from .declarations import declared_functions
 from .gl_entry_points import TEXTURES
 from .gl_library import GLLibrary
 from .gl_values import c_string
-from .interface import ScriptError
+from ..runtime.interface import ScriptError
 from .shape_gl import draw_shape, shapes_module
 
 GLU_SMOOTH, GLU_FLAT, GLU_NONE = 100000, 100001, 100002

@@ -15,9 +15,9 @@ from typing import Callable
 
 import numpy as np
 
-from ..gl.enums import GL_INVALID_OPERATION, GL_QUADS
+from ...gl.enums import GL_INVALID_OPERATION, GL_QUADS
 from .gl_values import COMPONENT_TO_FLOAT, round3, round4
-from .interface import ScriptError
+from ..runtime.interface import ScriptError
 
 
 class DrawingCalls:

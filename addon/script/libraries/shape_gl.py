@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from typing import Callable
 
-from .interface import ScriptError
+from ..runtime.interface import ScriptError
 
 
 class ShapeGL:
