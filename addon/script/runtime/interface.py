@@ -1,7 +1,8 @@
 """The contract between the C interpreter and the libraries a script calls.
 
-The interpreter (``compiler``/``interpreter``) knows C; the libraries (GL, GLU,
-GLUT, libc, libm) know what the calls do. They meet here:
+The interpreter (the ``c`` package: ``compiler`` writes the Python, ``program`` runs
+it) knows C; the libraries (GL, GLU and GLUT in ``libraries``, libc and libm in
+``runtime.libc``) know what the calls do. They meet here:
 
 * A library is a mapping ``name -> callable``. The interpreter calls it with
   Python values already converted to the prototype's parameter types (the
