@@ -29,7 +29,7 @@ def _overflow_is_a_result() -> np.errstate:
     return np.errstate(over="ignore", invalid="ignore")
 
 
-def f32(value) -> float:
+def round_to_float32(value) -> float:
     """A value as GL stores it (float32; ±inf beyond its range), handed back as a Python float."""
     with _overflow_is_a_result():
         return float(np.float32(value))
@@ -66,7 +66,7 @@ class LightSource:
     @property
     def spot_cos_cutoff(self) -> float:
         """The cone's cosine as Mesa keeps it: float32, clamped at 0."""
-        return max(f32(math.cos(self.spot_cutoff * math.pi / 180.0)), 0.0)
+        return max(round_to_float32(math.cos(self.spot_cutoff * math.pi / 180.0)), 0.0)
 
     @property
     def is_attenuated(self) -> bool:
@@ -280,7 +280,7 @@ class GLState:
                 eye = modelview[:3, :3] @ np.asarray(f32_tuple(params, 3), dtype=np.float64)
             source = replace(source, spot_direction=f32_tuple(eye, 3))
         elif pname in _LIGHT_SCALAR_PARAMS:
-            value = f32(params[0])
+            value = round_to_float32(params[0])
             problem = _invalid_light_scalar(pname, value)
             if problem:
                 self._error(GL_INVALID_VALUE, function, problem)
@@ -318,7 +318,7 @@ class GLState:
             values = f32_tuple([v * _INT_TO_UNIT for v in params[:4]] if integer else params, 4)
             updates = {name: values for name in _MATERIAL_COLOR_PARAMS[pname]}
         elif pname == GL_SHININESS:
-            value = f32(params[0])
+            value = round_to_float32(params[0])
             if not (0.0 <= value <= 128.0):
                 self._error(GL_INVALID_VALUE, function, f"shininess {value:g} outside [0, 128]")
                 return
@@ -393,7 +393,7 @@ class GLState:
         elif pname == GL_LIGHT_MODEL_TWO_SIDE:
             self.light_model = replace(self.light_model, two_side=params[0] != 0)
         elif pname == GL_LIGHT_MODEL_COLOR_CONTROL:
-            control = f32(params[0])  # compared exactly, as Mesa does: 0x81F9 + 0.5 is no enum
+            control = round_to_float32(params[0])  # compared exactly, as Mesa does: 0x81F9 + 0.5 is no enum
             if control not in (GL_SINGLE_COLOR, GL_SEPARATE_SPECULAR_COLOR):
                 self._error(GL_INVALID_ENUM, function, f"invalid colour control {params[0]!r}")
                 return
@@ -490,17 +490,19 @@ class GLState:
     glMultMatrixd = glMultMatrixf
 
     def glTranslatef(self, x, y, z) -> None:
-        self._multiply("glTranslatef", matrices.translation(f32(x), f32(y), f32(z)))
+        self._multiply("glTranslatef", matrices.translation(round_to_float32(x), round_to_float32(y),
+                                                            round_to_float32(z)))
 
     glTranslated = glTranslatef
 
     def glScalef(self, x, y, z) -> None:
-        self._multiply("glScalef", matrices.scaling(f32(x), f32(y), f32(z)))
+        self._multiply("glScalef", matrices.scaling(round_to_float32(x), round_to_float32(y), round_to_float32(z)))
 
     glScaled = glScalef
 
     def glRotatef(self, angle, x, y, z) -> None:
-        self._multiply("glRotatef", matrices.rotation(f32(angle), f32(x), f32(y), f32(z)))
+        self._multiply("glRotatef", matrices.rotation(round_to_float32(angle), round_to_float32(x),
+                                                      round_to_float32(y), round_to_float32(z)))
 
     glRotated = glRotatef
 

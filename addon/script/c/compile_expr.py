@@ -18,7 +18,7 @@ from .compile_literals import parse_char, parse_float, parse_int, parse_string, 
 from .ctypes_model import (ArrayType, BOOL, CType, FloatType, FunctionType, INT, IntType, LONG,
                            PointerType, StructType, ULONG, VOID, VoidType, CHAR, promote, usual_arithmetic)
 from ..runtime.interface import ScriptError
-from ..runtime.memory import f32, float_div, float_to_int, int_div, int_mod
+from ..runtime.memory import round_to_float32, float_div, float_to_int, int_div, int_mod
 
 _SIMPLE = re.compile(r"^(?:[A-Za-z_][A-Za-z0-9_]*|-?[0-9]+)$")
 _COMPARE = {"<", ">", "<=", ">=", "==", "!="}
@@ -73,7 +73,7 @@ def fold_convert(value, source: CType, target: CType, position):
             return float_to_int(value, target.bits, target.signed, position)
         return target.wrap(int(value))
     if isinstance(target, FloatType):
-        return f32(value) if target.size == 4 else float(value)
+        return round_to_float32(value) if target.size == 4 else float(value)
     return None
 
 
@@ -549,7 +549,7 @@ class ExpressionCompiler:
             if isinstance(common, FloatType):
                 value = {"+": lambda: x + y, "-": lambda: x - y, "*": lambda: x * y,
                          "/": lambda: float_div(x, y)}[op]()
-                value = f32(value) if common.size == 4 else float(value)
+                value = round_to_float32(value) if common.size == 4 else float(value)
             else:
                 value = {"+": lambda: x + y, "-": lambda: x - y, "*": lambda: x * y,
                          "/": lambda: int_div(x, y, None), "%": lambda: int_mod(x, y, None),

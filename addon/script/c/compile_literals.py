@@ -7,7 +7,7 @@ import re
 
 from .ctypes_model import (CType, INT, UINT, LONG, ULONG, LLONG, ULLONG, FLOAT, DOUBLE, CHAR)
 from ..runtime.interface import ScriptError, SourcePosition
-from ..runtime.memory import f32
+from ..runtime.memory import round_to_float32
 
 _INT_RE = re.compile(r"^(0[xX][0-9a-fA-F]+|0[bB][01]+|0[0-7]*|[1-9][0-9]*)([uUlL]*)$")
 _ESCAPES = {"n": 10, "t": 9, "r": 13, "0": 0, "a": 7, "b": 8, "f": 12, "v": 11,
@@ -56,7 +56,7 @@ def parse_float(text: str, position: SourcePosition) -> tuple[float, CType]:
     except ValueError:
         raise ScriptError(f"malformed floating constant '{text}'", position) from None
     if ctype is FLOAT:
-        value = f32(value)
+        value = round_to_float32(value)
     return value, ctype
 
 

@@ -46,7 +46,7 @@ from ..runtime import libc, memory
 from .compiler import Compiler, CompiledUnit
 from .ctypes_model import FloatType, IntType, StructType
 from ..runtime.interface import ScriptContext, ScriptError, ScriptExit, SourcePosition
-from ..runtime.memory import FuncRef, MemoryBudget, Ptr, f32
+from ..runtime.memory import FuncRef, MemoryBudget, Ptr, round_to_float32
 from .preprocess import PreprocessedScript, preprocess_script
 
 GENERATED_FILE = "<legacy-gl-script>"
@@ -183,7 +183,7 @@ def make_converter(t) -> Callable:
             return t.wrap(int(v))
         return to_int
     if isinstance(t, FloatType):
-        return (lambda v: f32(float(v))) if t.size == 4 else (lambda v: float(v))
+        return (lambda v: round_to_float32(float(v))) if t.size == 4 else (lambda v: float(v))
     if isinstance(t, StructType):
         return lambda v: list(v)
     return lambda v: v
@@ -280,7 +280,7 @@ class Program:
             "_Ptr": Ptr, "_padd": memory.ptr_add, "_pld": memory.ptr_load, "_pst": memory.ptr_store,
             "_pslice": memory.ptr_slice, "_pstslice": memory.ptr_store_slice,
             "_slice": lambda block, index, n: block[index:index + n], "_setslice": set_slice, "_sets": set_slot,
-            "_oob": out_of_bounds, "_f32": f32, "_f2i": memory.float_to_int, "_idiv": memory.int_div,
+            "_oob": out_of_bounds, "_f32": round_to_float32, "_f2i": memory.float_to_int, "_idiv": memory.int_div,
             "_imod": memory.int_mod, "_fdiv": memory.float_div, "_float": float, "_copy": list,
             "_peq": memory.pointer_equal, "_pcmp": memory.ptr_compare, "_pdiff": memory.ptr_diff,
             "_fcall": function_call, "_lcall": library_call, "_ri": result_int,

@@ -12,7 +12,7 @@ from ...gl.enums import *  # noqa: F403 - GL's vocabulary
 from ...gl.enums import MAX_LIGHTS
 from .display_lists import MAX_LIST_NESTING
 from .gl_entry_points import COSMETIC_CAPABILITIES, STATE_CAPABILITIES, TEXTURE_CAPABILITIES, is_clip_plane, is_light
-from .gl_values import c_string, to_float32
+from .gl_values import c_string, round_to_float32
 
 GL_STRINGS = {0x1F00: "Legacy GL Lighting", 0x1F01: "Legacy GL Lighting script importer",  # vendor, renderer
               0x1F02: "1.3 Legacy GL Lighting", 0x1F03: ""}                                # version, extensions
@@ -29,7 +29,7 @@ _MATERIAL_FIELDS = {GL_AMBIENT: "ambient", GL_DIFFUSE: "diffuse", GL_SPECULAR: "
 
 # How a queried (value, kind) pair becomes the type each glGet variant returns.
 def as_float(value, kind):
-    return to_float32(float(value))
+    return round_to_float32(float(value))
 
 
 def as_double(value, kind):

@@ -25,7 +25,7 @@ import threading
 from dataclasses import dataclass, field
 
 from .interface import ScriptContext, ScriptError, ScriptExit
-from .memory import FuncRef, MemoryBudget, Ptr, f32, int_div
+from .memory import FuncRef, MemoryBudget, Ptr, round_to_float32, int_div
 
 MALLOC_LIMIT = 16 * 2**20
 SLOT_BYTES = 8      # a malloc'd byte is one slot; each costs the interpreter 8 bytes
@@ -122,7 +122,7 @@ def _safe_math(name: str, function, *, float32: bool = False):
         except (ValueError, OverflowError, ZeroDivisionError):
             result = _ieee(name, args)
         result = float(result)
-        return f32(result) if float32 else result
+        return round_to_float32(result) if float32 else result
     call.__name__ = name
     return call
 

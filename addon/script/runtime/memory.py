@@ -20,7 +20,7 @@ _pack, _unpack = _F32.pack, _F32.unpack
 FLT_MAX = 3.4028234663852886e38
 
 
-def f32(x) -> float:
+def round_to_float32(x) -> float:
     """``x`` rounded to float32 (overflow gives infinity, as in C)."""
     try:
         return _unpack(_pack(x))[0]

@@ -14,7 +14,7 @@ from collections import OrderedDict
 
 import numpy as np
 
-from ...runtime.memory import f32 as fl  # a C ``float`` conversion, as a Python float
+from ...runtime.memory import round_to_float32 as fl  # a C ``float`` conversion, as a Python float
 
 BEGIN, END, NORMAL, VERTEX = range(4)
 
