@@ -18,7 +18,7 @@ from ...runtime.memory import round_to_float32 as fl  # a C ``float`` conversion
 
 BEGIN, END, NORMAL, VERTEX = range(4)
 
-f32 = np.float32
+float32 = np.float32  # numpy's float32 scalar: the shapes' arithmetic stays in float32, as freeglut's C does
 
 
 class Drawing:

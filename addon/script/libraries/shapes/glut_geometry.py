@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from ....gl.enums import GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_TRIANGLE_STRIP, GL_TRIANGLES
-from .drawing import f32
+from .drawing import float32
 
 Geometry = tuple[np.ndarray, np.ndarray, list[tuple[int, list[int]]]]
 EMPTY: Geometry = (np.zeros((0, 3), np.float32), np.zeros((0, 3), np.float32), [])
@@ -35,12 +35,12 @@ def circle_table(n: int, half_circle: bool) -> tuple[np.ndarray, np.ndarray]:
     runs the other way.  The angle step is float, ``angle * i`` is float, the sine is
     libm's double one rounded back to float."""
     size = abs(n)
-    step = f32(f32(1 if half_circle else 2) * f32(math.pi)) / f32(n if n != 0 else 1)
+    step = float32(float32(1 if half_circle else 2) * float32(math.pi)) / float32(n if n != 0 else 1)
     sines = np.zeros(size + 1, np.float32)
     cosines = np.zeros(size + 1, np.float32)
     sines[0], cosines[0] = 0.0, 1.0
     for i in range(1, size):
-        angle = float(f32(step * f32(i)))
+        angle = float(float32(step * float32(i)))
         sines[i] = math.sin(angle)
         cosines[i] = math.cos(angle)
     if half_circle:
@@ -55,7 +55,7 @@ def circle_table(n: int, half_circle: bool) -> tuple[np.ndarray, np.ndarray]:
 def sphere(radius: float, slices: int, stacks: int) -> tuple[np.ndarray, np.ndarray]:
     """Vertices of fghGenerateSphere: the top pole, (stacks - 1) rings of ``slices``, the
     bottom pole.  ``radius`` is already a float32 value."""
-    r = f32(radius)
+    r = float32(radius)
     sin1, cos1 = circle_table(-slices, False)
     sin2, cos2 = circle_table(stacks, True)
     rows = stacks - 1
@@ -122,20 +122,20 @@ def _rings(slices: int, rings) -> tuple[np.ndarray, np.ndarray]:
 def cone(base: float, height: float, slices: int, stacks: int) -> tuple[np.ndarray, np.ndarray]:
     """Vertices of fghGenerateCone: the base centre, the base ring (normal -z), then
     stacks + 1 side rings from the base to the apex."""
-    base, height = f32(base), f32(height)
-    z_step = height / f32(stacks)
-    r_step = base / f32(stacks)
+    base, height = float32(base), float32(height)
+    z_step = height / float32(stacks)
+    r_step = base / float32(stacks)
     # height * height is float; the square root and the division are double (in C: a
     # cone of base and height 0 divides 0 by 0, so its side normals are NaN).
     length = np.float64(math.sqrt(float(height * height + base * base)))
-    cos_n = f32(np.float64(height) / length)
-    sin_n = f32(np.float64(base) / length)
-    rings = [(base, f32(0.0), None, -1.0)]
-    z, r = f32(0.0), base
+    cos_n = float32(np.float64(height) / length)
+    sin_n = float32(np.float64(base) / length)
+    rings = [(base, float32(0.0), None, -1.0)]
+    z, r = float32(0.0), base
     for _ in range(stacks + 1):
         rings.append((r, z, cos_n, sin_n))
-        z = f32(z + z_step)
-        r = f32(r - r_step)
+        z = float32(z + z_step)
+        r = float32(r - r_step)
     ring_positions, ring_normals = _rings(slices, rings)
     positions = np.concatenate([np.zeros((1, 3), np.float32), ring_positions])
     normals = np.concatenate([np.array([[0.0, 0.0, -1.0]], np.float32), ring_normals])
@@ -183,14 +183,14 @@ def wire_cone(base: float, height: float, slices: int, stacks: int) -> Geometry:
 def cylinder(radius: float, height: float, slices: int, stacks: int) -> tuple[np.ndarray, np.ndarray]:
     """Vertices of fghGenerateCylinder: bottom centre, bottom ring (normal -z), stacks + 1
     side rings, top ring (normal +z), top centre."""
-    radius, height = f32(radius), f32(height)
-    z_step = height / f32(stacks)
-    rings = [(radius, f32(0.0), None, -1.0)]
-    z = f32(0.0)
+    radius, height = float32(radius), float32(height)
+    z_step = height / float32(stacks)
+    rings = [(radius, float32(0.0), None, -1.0)]
+    z = float32(0.0)
     for _ in range(stacks + 1):
-        rings.append((radius, z, f32(1.0), 0.0))
-        z = f32(z + z_step)
-    z = f32(z - z_step)
+        rings.append((radius, z, float32(1.0), 0.0))
+        z = float32(z + z_step)
+    z = float32(z - z_step)
     rings.append((radius, z, None, 1.0))
     ring_positions, ring_normals = _rings(slices, rings)
     positions = np.concatenate([np.zeros((1, 3), np.float32), ring_positions,
@@ -220,7 +220,7 @@ def wire_cylinder(radius: float, height: float, slices: int, stacks: int) -> Geo
 
 def torus(inner_radius: float, outer_radius: float, sides: int, rings: int) -> tuple[np.ndarray, np.ndarray]:
     """Vertices of fghGenerateTorus: ``rings`` circles of ``sides`` vertices."""
-    inner, outer = f32(inner_radius), f32(outer_radius)
+    inner, outer = float32(inner_radius), float32(outer_radius)
     sin_psi, cos_psi = circle_table(rings, False)
     sin_phi, cos_phi = circle_table(-sides, False)
     sin_psi, cos_psi = sin_psi[:rings, None], cos_psi[:rings, None]
@@ -371,7 +371,7 @@ def polyhedron_corners(name: str) -> tuple[np.ndarray, np.ndarray, int]:
 def solid_polyhedron(name: str, scale: float = 1.0) -> Geometry:
     corners, normals, per_face = polyhedron_corners(name)
     if scale != 1.0:
-        corners = corners * f32(scale)
+        corners = corners * float32(scale)
     split = _SPLIT[per_face]
     indices = [face * per_face + k for face in range(len(corners) // per_face) for k in split]
     return corners, normals, [(GL_TRIANGLES, indices)]
@@ -380,7 +380,7 @@ def solid_polyhedron(name: str, scale: float = 1.0) -> Geometry:
 def wire_polyhedron(name: str, scale: float = 1.0) -> Geometry:
     corners, normals, per_face = polyhedron_corners(name)
     if scale != 1.0:
-        corners = corners * f32(scale)
+        corners = corners * float32(scale)
     parts = [(GL_LINE_LOOP, list(range(face * per_face, (face + 1) * per_face)))
              for face in range(len(corners) // per_face)]
     return corners, normals, parts
@@ -399,15 +399,15 @@ def sierpinski_sponge(levels: int, offset: tuple[float, float, float], scale: fl
         if level == 0:
             block = np.empty_like(corners)
             for axis in range(3):
-                block[:, axis] = f32(origin[axis]) + size * corners[:, axis]
+                block[:, axis] = float32(origin[axis]) + size * corners[:, axis]
             position_blocks.append(block)
             normal_blocks.append(normals)
             return
-        size = f32(float(size) / 2.0)
+        size = float32(float(size) / 2.0)
         for vertex in tetrahedron:
             generate(level - 1, tuple(origin[axis] + float(size * vertex[axis]) for axis in range(3)), size)
 
-    generate(levels, tuple(float(v) for v in offset), f32(scale))
+    generate(levels, tuple(float(v) for v in offset), float32(scale))
     return np.concatenate(position_blocks), np.concatenate(normal_blocks)
 
 

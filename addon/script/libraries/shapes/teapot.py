@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ....gl.enums import GL_LINE_STRIP, GL_TRIANGLES
-from .drawing import Drawing, DrawingBuilder, cached_drawing, f32, fl
+from .drawing import Drawing, DrawingBuilder, cached_drawing, float32, fl
 from . import teapot_data
 
 SOLID_SUBDIVISIONS = 8
@@ -57,13 +57,13 @@ def bernstein(subdivisions: int) -> tuple[np.ndarray, np.ndarray]:
     """(n, 4) cubic Bernstein values and derivatives at s / (n - 1), in float32."""
     values = np.zeros((subdivisions, 4), np.float32)
     derivatives = np.zeros((subdivisions, 4), np.float32)
-    three, six = f32(3), f32(6)
+    three, six = float32(3), float32(6)
     for s in range(subdivisions):
-        x = f32(s) / f32(subdivisions - 1)
-        inv = f32(1) - x
+        x = float32(s) / float32(subdivisions - 1)
+        inv = float32(1) - x
         inv2, x2 = inv * inv, x * x
         values[s] = (inv * inv2, (three * x) * inv2, (three * x2) * inv, x * x2)
-        derivatives[s] = (f32(-3) * inv2, three * inv2 - (six * x) * inv,
+        derivatives[s] = (float32(-3) * inv2, three * inv2 - (six * x) * inv,
                           (six * x) * inv - three * x2, three * x2)
     return values, derivatives
 
@@ -71,10 +71,10 @@ def bernstein(subdivisions: int) -> tuple[np.ndarray, np.ndarray]:
 def control_points(piece: TeaSetPiece, patch: int, scale: np.float32) -> np.ndarray:
     """(4, 4, 3) float32 control points of one input patch, turned y-up and scaled."""
     data = np.asarray(piece.control_points, np.float32)[list(piece.patches[patch])].reshape(4, 4, 3)
-    half = f32(2)
+    half = float32(2)
     points = np.empty((4, 4, 3), np.float32)
     points[..., 0] = data[..., 0] * scale / half
-    points[..., 1] = (data[..., 2] - f32(piece.z_offset)) * scale / half
+    points[..., 1] = (data[..., 2] - float32(piece.z_offset)) * scale / half
     points[..., 2] = -data[..., 1] * scale / half
     return points
 
@@ -125,9 +125,9 @@ def grids(piece: TeaSetPiece, scale: float, normal_scale: float,
     order; normals as computed at ``normal_scale`` (freeglut's first call)."""
     positions, normals = [], []
     for patch in range(len(piece.patches)):
-        position, normal = evaluate_patch(control_points(piece, patch, f32(scale)), subdivisions)
+        position, normal = evaluate_patch(control_points(piece, patch, float32(scale)), subdivisions)
         if normal_scale != scale:
-            normal = evaluate_patch(control_points(piece, patch, f32(normal_scale)), subdivisions)[1]
+            normal = evaluate_patch(control_points(piece, patch, float32(normal_scale)), subdivisions)[1]
         if piece.fixed_normals and patch in (LID_TOP_PATCH, BOTTOM_PATCH):
             normal = normal.copy()
             normal[0] = (0.0, 1.0 if patch == LID_TOP_PATCH else -1.0, 0.0)
