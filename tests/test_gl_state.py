@@ -14,7 +14,7 @@ import pytest
 from legacy_gl.addon.gl.enums import *  # noqa: F403
 from legacy_gl.addon.gl.state import GLState
 from legacy_gl.addon.lighting import eye_normals, eye_positions, light_vertices, shade_primitive
-from legacy_gl.addon.reference.agreement import (Probe, core_colors, draw_points, f32, facing_calls,
+from legacy_gl.addon.reference.agreement import (Probe, core_colors, draw_points, facing_calls, flat_float32,
                                        mesa_facing_colors, points_calls, probe_eye_space, replay)
 
 GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT5 = (GL_LIGHT0 + k for k in (1, 2, 3, 5))
@@ -24,10 +24,10 @@ WINDOW = 64           # the replay window is 64×64: viewport (0, 0, 64, 64), de
 SCENE = "scene.c"     # the source file named in every error position
 
 PROBE = Probe(
-    positions=np.array(f32([0.05, -0.1, 0.2, 0.3, -0.2, 0.1, -0.25, 0.3, -0.15, 0.1, 0.2, 0.3])).reshape(4, 3),
-    normals=np.array(f32([0.0, 0.0, 1.0, 0.3, 0.5, 0.8, -0.6, 0.2, 0.7, 0.2, -0.4, -0.9])).reshape(4, 3),
-    colors=np.array(f32([0.2, 0.4, 0.6, 1.0, 0.9, 0.1, 0.5, 0.7,
-                         0.3, 0.8, 0.2, 0.5, 0.6, 0.6, 0.1, 0.9])).reshape(4, 4))
+    positions=np.array(flat_float32([0.05, -0.1, 0.2, 0.3, -0.2, 0.1, -0.25, 0.3, -0.15, 0.1, 0.2, 0.3])).reshape(4, 3),
+    normals=np.array(flat_float32([0.0, 0.0, 1.0, 0.3, 0.5, 0.8, -0.6, 0.2, 0.7, 0.2, -0.4, -0.9])).reshape(4, 3),
+    colors=np.array(flat_float32([0.2, 0.4, 0.6, 1.0, 0.9, 0.1, 0.5, 0.7,
+                                  0.3, 0.8, 0.2, 0.5, 0.6, 0.6, 0.1, 0.9])).reshape(4, 4))
 
 
 # -- running both sides --------------------------------------------------------------------------
@@ -305,7 +305,7 @@ def test_mesa_scalar_forms_of_vector_parameters_zero_the_rest(mesa, lit_referenc
 ONE_LIGHT = [("glEnable", GL_LIGHTING), ("glEnable", GL_LIGHT0),
              ("glMaterialfv", GL_FRONT, GL_SPECULAR, (0.5, 0.5, 0.5, 1.0)),
              ("glMaterialf", GL_FRONT, GL_SHININESS, 12.0), ("glMatrixMode", GL_MODELVIEW)]
-SHEAR = f32([1.0, 0.0, 0.0, 0.0,  0.8, 1.0, 0.0, 0.0,  -0.4, 0.3, 1.0, 0.0,  0.1, -0.2, 0.05, 1.0])
+SHEAR = flat_float32([1.0, 0.0, 0.0, 0.0,  0.8, 1.0, 0.0, 0.0,  -0.4, 0.3, 1.0, 0.0,  0.1, -0.2, 0.05, 1.0])
 
 
 def test_light_position_keeps_the_modelview_of_its_call(mesa):
@@ -370,9 +370,9 @@ MATRIX_SEQUENCES = {
         ("glRotatef", 90.0, 0.0, 0.0, 1.0), ("glScalef", 5.0, 5.0, 5.0), ("glPushMatrix",),
         ("glTranslatef", 9.0, 9.0, 9.0), ("glPopMatrix",), ("glPopMatrix",), ("glRotatef", -20.0, 1.0, 0.0, 0.0)],
     "load-mult": [
-        ("glMatrixMode", GL_PROJECTION), ("glLoadMatrixf", f32([0.9, 0.1, 0, 0, -0.1, 0.8, 0, 0,
-                                                                  0, 0, -0.3, 0, 0.05, -0.1, 0.1, 1])),
-        ("glMatrixMode", GL_MODELVIEW), ("glLoadMatrixf", SHEAR), ("glMultMatrixf", f32(
+        ("glMatrixMode", GL_PROJECTION), ("glLoadMatrixf", flat_float32([0.9, 0.1, 0, 0, -0.1, 0.8, 0, 0,
+                                                                           0, 0, -0.3, 0, 0.05, -0.1, 0.1, 1])),
+        ("glMatrixMode", GL_MODELVIEW), ("glLoadMatrixf", SHEAR), ("glMultMatrixf", flat_float32(
             [0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.2, 0.3, -0.1, 1.0])),
         ("glPushMatrix",), ("glLoadIdentity",), ("glPopMatrix",), ("glScalef", 1.0, -0.7, 1.3)],
     "projection-stack": [
@@ -489,11 +489,11 @@ def test_ambient_and_diffuse_sets_both_on_the_faces_named(mesa, face):
     for index, side in enumerate(("front", "back")):
         material = state.materials[side]
         if side in named:
-            assert material.ambient == material.diffuse == f32(color)
+            assert material.ambient == material.diffuse == flat_float32(color)
         else:
             assert (material.ambient, material.diffuse) == (default.ambient, default.diffuse)
         # Mesa's alpha is the diffuse alpha of the face lit: the new one where named.
-        np.testing.assert_allclose(theirs[index][:, 3], f32(color)[3] if side in named else 1.0)
+        np.testing.assert_allclose(theirs[index][:, 3], flat_float32(color)[3] if side in named else 1.0)
 
 
 def test_front_and_back_materials_stay_apart(mesa):
@@ -555,7 +555,7 @@ def test_color_material_as_mesa(mesa, calls, expected):
     state, ours, theirs, _ = lit_points(mesa, setup)
     assert_agree(ours, theirs)
     for name, value in expected.items():
-        assert getattr(state.materials["front"], name) == f32(value), name
+        assert getattr(state.materials["front"], name) == flat_float32(value), name
 
 
 # -- 6. glBegin/glEnd recording ------------------------------------------------------------------
@@ -564,7 +564,7 @@ def primitive_calls(mode: int, vertices: list[tuple]) -> list[tuple]:
     """glBegin(mode), then per vertex: its extra calls, glNormal, glVertex; glEnd."""
     calls = [("glBegin", mode)]
     for position, normal, extra in vertices:
-        calls += list(extra) + [("glNormal3f", *f32(normal)), ("glVertex3f", *f32(position))]
+        calls += list(extra) + [("glNormal3f", *flat_float32(normal)), ("glVertex3f", *flat_float32(position))]
     return calls + [("glEnd",)]
 
 
@@ -615,7 +615,7 @@ def test_material_inside_begin_end_changes_the_following_vertices(mesa, mode):
     first = light_vertices(before, eye_positions(primitive.modelview, primitive.positions[:1]),
                            eye_normals(before, primitive.modelview, primitive.normals[:1]))
     assert_agree(first.front, theirs[:1])
-    assert state.materials["front"].diffuse == f32((0.2, 0.2, 0.9, 0.5))
+    assert state.materials["front"].diffuse == flat_float32((0.2, 0.2, 0.9, 0.5))
 
 
 def test_lighting_off_between_primitives_gives_the_current_colour(mesa):
@@ -659,9 +659,9 @@ def test_shade_primitive_matches_mesa_for_triangles(mesa):
              ("glEnable", GL_NORMALIZE),
              ("glMatrixMode", GL_PROJECTION), ("glFrustum", -0.5, 0.5, -0.5, 0.5, 1.0, 10.0),
              ("glMatrixMode", GL_MODELVIEW), ("glTranslatef", 0.0, 0.0, -3.0), ("glRotatef", 25.0, 1.0, 0.5, 0.0)]
-    positions = np.array(f32(rng.uniform(-0.8, 0.8, (9, 3)))).reshape(9, 3)
-    normals = np.array(f32(rng.normal(size=(9, 3)) + (0.0, 0.0, 2.0))).reshape(9, 3)
-    colors = np.array(f32(rng.uniform(0.0, 1.0, (9, 4)))).reshape(9, 4)
+    positions = np.array(flat_float32(rng.uniform(-0.8, 0.8, (9, 3)))).reshape(9, 3)
+    normals = np.array(flat_float32(rng.normal(size=(9, 3)) + (0.0, 0.0, 2.0))).reshape(9, 3)
+    colors = np.array(flat_float32(rng.uniform(0.0, 1.0, (9, 4)))).reshape(9, 4)
     vertices = [(p, n, [("glColor4f", *c)]) for p, n, c in zip(positions, normals, colors)]
     calls = setup + [("FEEDBACK",)] + primitive_calls(GL_TRIANGLES, vertices) + [("END_FEEDBACK",)]
     state, _ = replay_state(calls)

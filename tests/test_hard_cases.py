@@ -31,7 +31,7 @@ from legacy_gl.addon.gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BAC
                             GL_RESCALE_NORMAL, GL_SEPARATE_SPECULAR_COLOR, GL_SHININESS,
                             GL_SINGLE_COLOR, GL_SPECULAR, GL_SPOT_CUTOFF, GL_SPOT_DIRECTION,
                             GL_SPOT_EXPONENT)
-from legacy_gl.addon.reference.agreement import (Probe, core_colors, f32, facing_calls, mesa_facing_colors,
+from legacy_gl.addon.reference.agreement import (Probe, core_colors, facing_calls, flat_float32, mesa_facing_colors,
                                        points_calls, probe_eye_space, raster_calls, run_state)
 
 TOL = 1e-5
@@ -46,19 +46,19 @@ def light(index: int, position, ambient=None, diffuse=None, specular=None, *, sp
     """Calls that set up and enable GL_LIGHT0 + index. ``spot`` is (direction, cutoff,
     exponent); ``attenuation`` is (constant, linear, quadratic)."""
     name = GL_LIGHT0 + index
-    calls = [("glEnable", name), ("glLightfv", name, GL_POSITION, f32(position))]
+    calls = [("glEnable", name), ("glLightfv", name, GL_POSITION, flat_float32(position))]
     for pname, value in ((GL_AMBIENT, ambient), (GL_DIFFUSE, diffuse), (GL_SPECULAR, specular)):
         if value is not None:
-            calls.append(("glLightfv", name, pname, f32(value)))
+            calls.append(("glLightfv", name, pname, flat_float32(value)))
     if spot is not None:
         direction, cutoff, exponent = spot
-        calls += [("glLightfv", name, GL_SPOT_DIRECTION, f32(direction)),
-                  ("glLightf", name, GL_SPOT_CUTOFF, f32([cutoff])[0]),
-                  ("glLightf", name, GL_SPOT_EXPONENT, f32([exponent])[0])]
+        calls += [("glLightfv", name, GL_SPOT_DIRECTION, flat_float32(direction)),
+                  ("glLightf", name, GL_SPOT_CUTOFF, flat_float32([cutoff])[0]),
+                  ("glLightf", name, GL_SPOT_EXPONENT, flat_float32([exponent])[0])]
     if attenuation is not None:
         for pname, value in zip((GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION,
                                  GL_QUADRATIC_ATTENUATION), attenuation):
-            calls.append(("glLightf", name, pname, f32([value])[0]))
+            calls.append(("glLightf", name, pname, flat_float32([value])[0]))
     return calls
 
 
@@ -68,9 +68,9 @@ def material(face=GL_FRONT_AND_BACK, ambient=None, diffuse=None, specular=None, 
     for pname, value in ((GL_AMBIENT, ambient), (GL_DIFFUSE, diffuse), (GL_SPECULAR, specular),
                          (GL_EMISSION, emission)):
         if value is not None:
-            calls.append(("glMaterialfv", face, pname, f32(value)))
+            calls.append(("glMaterialfv", face, pname, flat_float32(value)))
     if shininess is not None:
-        calls.append(("glMaterialf", face, GL_SHININESS, f32([shininess])[0]))
+        calls.append(("glMaterialf", face, GL_SHININESS, flat_float32([shininess])[0]))
     return calls
 
 
@@ -80,7 +80,7 @@ def model(local_viewer=False, two_side=False, separate=False, ambient=None) -> l
              ("glLightModeli", GL_LIGHT_MODEL_COLOR_CONTROL,
               GL_SEPARATE_SPECULAR_COLOR if separate else GL_SINGLE_COLOR)]
     if ambient is not None:
-        calls.append(("glLightModelfv", GL_LIGHT_MODEL_AMBIENT, f32(ambient)))
+        calls.append(("glLightModelfv", GL_LIGHT_MODEL_AMBIENT, flat_float32(ambient)))
     return calls
 
 
@@ -88,9 +88,9 @@ LIT = [("glEnable", GL_LIGHTING)]
 
 
 def probe(positions, normals, colors=(1.0, 1.0, 1.0, 1.0)) -> Probe:
-    positions = np.asarray(f32(positions)).reshape(-1, 3)
-    normals = np.asarray(f32(np.broadcast_to(normals, positions.shape))).reshape(-1, 3)
-    colors = np.asarray(f32(np.broadcast_to(colors, (len(positions), 4)))).reshape(-1, 4)
+    positions = np.asarray(flat_float32(positions)).reshape(-1, 3)
+    normals = np.asarray(flat_float32(np.broadcast_to(normals, positions.shape))).reshape(-1, 3)
+    colors = np.asarray(flat_float32(np.broadcast_to(colors, (len(positions), 4)))).reshape(-1, 4)
     return Probe(positions, normals, colors)
 
 
@@ -287,7 +287,8 @@ def test_zero_normal(mesa, mode):
                               label=f"zero normal, {mode}, two-sided {two_side}, shininess {shininess}"))
     assert_agree(mesa, cases, f"zero normal ({mode})")
     # emission + 0.2 * (scene ambient 0.2 + light 0's ambient): nothing else
-    expected = np.array([0.125, 0, 0.0625]) + np.float32(0.2) * (np.float32(0.2) + np.array(f32([0.1, 0.2, 0.3])))
+    expected = np.array([0.125, 0, 0.0625]) + np.float32(0.2) * (np.float32(0.2)
+                                                                 + np.array(flat_float32([0.1, 0.2, 0.3])))
     for case in cases:
         assert np.abs(front(case)[:, :3] - expected).max() < 1e-6
 

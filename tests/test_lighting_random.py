@@ -5,7 +5,7 @@ import numpy as np
 
 from legacy_gl.addon.gl.enums import (GL_FRONT_AND_BACK, GL_LIGHT0, GL_LIGHTING, GL_MODELVIEW, GL_POSITION,
                                       GL_SHININESS, GL_SPECULAR)
-from legacy_gl.addon.reference.agreement import (TOLERANCE, Probe, compare_random_states, expected_colors, f32,
+from legacy_gl.addon.reference.agreement import (TOLERANCE, Probe, compare_random_states, expected_colors, flat_float32,
                                                  points_calls, run_state)
 from legacy_gl.addon.reference.feedback import MesaReplay
 
@@ -57,8 +57,8 @@ def _sticky_case():
              ("glLoadIdentity",), ("glRotatef", 37.0, 0.3, 0.5, 0.8), ("glScalef", 0.78, 0.78, 0.78)]
     rng = np.random.default_rng(148)
     normal = rng.normal(size=3)
-    probe = Probe(positions=np.asarray(f32(rng.uniform(-1, 1, 3))).reshape(1, 3),
-                  normals=np.asarray(f32(normal / np.linalg.norm(normal) * 1.05)).reshape(1, 3),
+    probe = Probe(positions=np.asarray(flat_float32(rng.uniform(-1, 1, 3))).reshape(1, 3),
+                  normals=np.asarray(flat_float32(normal / np.linalg.norm(normal) * 1.05)).reshape(1, 3),
                   colors=np.ones((1, 4)))
     return calls + points_calls(run_state(calls), probe)
 

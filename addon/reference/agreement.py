@@ -20,7 +20,7 @@ from ..lighting.equation import LightGeometry, light_geometry, material_arrays
 WINDOW_CENTRE = (32.0, 32.0)  # the replay window is 64×64
 
 
-def f32(values) -> tuple:
+def flat_float32(values) -> tuple:
     return tuple(float(v) for v in np.asarray(values, dtype=np.float32).ravel())
 
 
@@ -60,7 +60,7 @@ def points_calls(state: GLState, probe: Probe) -> list[tuple]:
     extent = max(float(np.abs(eye[:, :3]).max()), 1e-30)
     scale = 0.5 / extent
     calls = [("glMatrixMode", GL_PROJECTION),
-             ("glLoadMatrixf", f32([scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, 1])),
+             ("glLoadMatrixf", flat_float32([scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, 1])),
              ("glMatrixMode", GL_MODELVIEW)]
     return calls + draw_points(probe)
 
@@ -70,7 +70,7 @@ def probe_vertex_calls(probe: Probe, command: str = "glVertex3f") -> list[tuple]
     (glVertex3f, or RASTER for a raster position)."""
     calls = []
     for position, normal, color in zip(probe.positions, probe.normals, probe.colors):
-        calls += [("glColor4f", *f32(color)), ("glNormal3f", *f32(normal)), (command, *f32(position))]
+        calls += [("glColor4f", *flat_float32(color)), ("glNormal3f", *flat_float32(normal)), (command, *flat_float32(position))]
     return calls
 
 
@@ -101,12 +101,12 @@ def facing_calls(state: GLState, probe: Probe) -> list[tuple]:
         projection = np.eye(4) * scale
         projection[3, 3] = 1.0
         projection[:3, 3] = -eye[:3] * scale
-        calls += [("glMatrixMode", GL_PROJECTION), ("glLoadMatrixf", f32(projection.T)),
-                  ("glMatrixMode", GL_MODELVIEW), ("glColor4f", *f32(color)), ("glNormal3f", *f32(normal))]
+        calls += [("glMatrixMode", GL_PROJECTION), ("glLoadMatrixf", flat_float32(projection.T)),
+                  ("glMatrixMode", GL_MODELVIEW), ("glColor4f", *flat_float32(color)), ("glNormal3f", *flat_float32(normal))]
         for winding in (GL_CCW, GL_CW):
-            calls += [("glFrontFace", winding), ("glBegin", GL_TRIANGLES), ("glVertex3f", *f32(position)),
-                      ("glVertex3f", *f32(corners[0][:3] / corners[0][3])),
-                      ("glVertex3f", *f32(corners[1][:3] / corners[1][3])), ("glEnd",)]
+            calls += [("glFrontFace", winding), ("glBegin", GL_TRIANGLES), ("glVertex3f", *flat_float32(position)),
+                      ("glVertex3f", *flat_float32(corners[0][:3] / corners[0][3])),
+                      ("glVertex3f", *flat_float32(corners[1][:3] / corners[1][3])), ("glEnd",)]
     return calls + [("END_FEEDBACK",), ("glFrontFace", GL_CCW)]
 
 
@@ -115,14 +115,14 @@ def probe_eye_space(state: GLState, probe: Probe) -> tuple[np.ndarray, np.ndarra
     positions = np.asarray(probe.positions, dtype=np.float32).astype(np.float64)
     eye = eye_positions(state.modelview, np.c_[positions, np.ones(len(positions))])
     normals = eye_normals(state.lighting_setup(), state.modelview,
-                          np.asarray(f32(probe.normals)).reshape(-1, 3))
+                          np.asarray(flat_float32(probe.normals)).reshape(-1, 3))
     return eye, normals
 
 
 def core_colors(state: GLState, probe: Probe, dtype=np.float64):
     """The core's lit colours for the probe under the state machine's current state."""
     eye, normals = probe_eye_space(state, probe)
-    colors = np.asarray(f32(probe.colors)).reshape(-1, 4)
+    colors = np.asarray(flat_float32(probe.colors)).reshape(-1, 4)
     return light_vertices(state.lighting_setup(), eye, normals, colors, dtype)
 
 
@@ -151,18 +151,18 @@ def _color(rng, low=0.0, high=1.0) -> tuple:
         rgb = rng.uniform(0.5, 3.0, 3)
     else:
         rgb = rng.uniform(low, high, 3)
-    return f32([*rgb, rng.uniform(0.0, 1.0)])
+    return flat_float32([*rgb, rng.uniform(0.0, 1.0)])
 
 
 def _transform_calls(rng, non_uniform: bool) -> list[tuple]:
     calls = [("glLoadIdentity",)]
     if rng.random() < 0.8:
-        calls.append(("glTranslatef", *f32(rng.uniform(-3, 3, 3))))
+        calls.append(("glTranslatef", *flat_float32(rng.uniform(-3, 3, 3))))
     if rng.random() < 0.8:
-        calls.append(("glRotatef", *f32([rng.uniform(-180, 180), *rng.normal(size=3)])))
+        calls.append(("glRotatef", *flat_float32([rng.uniform(-180, 180), *rng.normal(size=3)])))
     if rng.random() < 0.5:
         factors = rng.uniform(0.4, 2.5, 3) if non_uniform else np.full(3, rng.uniform(0.4, 2.5))
-        calls.append(("glScalef", *f32(factors)))
+        calls.append(("glScalef", *flat_float32(factors)))
     return calls
 
 
@@ -204,18 +204,18 @@ def _light_calls(rng, light: int, kind: tuple | None) -> list[tuple]:
             calls.append(("glLightfv", light, pname, _color(rng)))
     roll = rng.random()
     w = 0.0 if directional else 1.0 if roll < 0.7 else rng.uniform(0.2, 3.0) if roll < 0.85 else rng.uniform(-3.0, -0.2)
-    calls.append(("glLightfv", light, GL_POSITION, f32([*rng.uniform(-5, 5, 3), w])))
+    calls.append(("glLightfv", light, GL_POSITION, flat_float32([*rng.uniform(-5, 5, 3), w])))
     if spot:
         # Aimed at the probe vertices later (see _aim_spotlights), with this much scatter.
         calls.append(("glLightfv", light, GL_SPOT_DIRECTION, _AimAtProbe(rng.normal(scale=0.5, size=3))))
-        calls.append(("glLightf", light, GL_SPOT_CUTOFF, f32([rng.uniform(0, 90)])[0]))
+        calls.append(("glLightf", light, GL_SPOT_CUTOFF, flat_float32([rng.uniform(0, 90)])[0]))
         exponent = 0.0 if rng.random() < 0.2 else rng.uniform(0, 128)
-        calls.append(("glLightf", light, GL_SPOT_EXPONENT, f32([exponent])[0]))
+        calls.append(("glLightf", light, GL_SPOT_EXPONENT, flat_float32([exponent])[0]))
     if attenuated:
         constant, linear, quadratic = rng.uniform(0, 2), rng.uniform(0, 1), rng.uniform(0, 0.5)
-        calls += [("glLightf", light, GL_CONSTANT_ATTENUATION, f32([max(constant, 0.05)])[0]),
-                  ("glLightf", light, GL_LINEAR_ATTENUATION, f32([linear])[0]),
-                  ("glLightf", light, GL_QUADRATIC_ATTENUATION, f32([quadratic])[0])]
+        calls += [("glLightf", light, GL_CONSTANT_ATTENUATION, flat_float32([max(constant, 0.05)])[0]),
+                  ("glLightf", light, GL_LINEAR_ATTENUATION, flat_float32([linear])[0]),
+                  ("glLightf", light, GL_QUADRATIC_ATTENUATION, flat_float32([quadratic])[0])]
     if kind is not None:
         calls.append(("glEnable", light))
     return calls
@@ -237,7 +237,7 @@ def _aim_spotlights(calls: list[tuple], probe_centre: np.ndarray) -> list[tuple]
             position = np.asarray(state.lights[call[1] - GL_LIGHT0].position)
             toward = -position[:3] if position[3] == 0 else target[:3] - position[:3] / position[3]
             toward = toward + call[-1].scatter * np.linalg.norm(toward)
-            call = call[:-1] + (f32(np.linalg.solve(state.modelview[:3, :3], toward)),)
+            call = call[:-1] + (flat_float32(np.linalg.solve(state.modelview[:3, :3], toward)),)
         getattr(state, call[0])(*call[1:])
         aimed.append(call)
     return aimed
@@ -248,7 +248,7 @@ def _material_calls(rng) -> list[tuple]:
     spot light, Mesa's vertex program raises n·VP to the power n·VP instead of taking
     the spec's 1 (its LIT reads a replicated n·VP as the exponent); the hard-case tests
     pin that down separately."""
-    calls = [("glMaterialf", GL_FRONT_AND_BACK, GL_SHININESS, f32([rng.uniform(0.01, 128)])[0])]
+    calls = [("glMaterialf", GL_FRONT_AND_BACK, GL_SHININESS, flat_float32([rng.uniform(0.01, 128)])[0])]
     for face in (GL_FRONT, GL_BACK, GL_FRONT_AND_BACK):
         if rng.random() < 0.4:
             continue
@@ -258,7 +258,7 @@ def _material_calls(rng) -> list[tuple]:
                 calls.append(("glMaterialfv", face, pname, _color(rng, 0.0, high)))
         roll = rng.random()
         shininess = 128.0 if roll < 0.05 else rng.uniform(0.01, 128)
-        calls.append(("glMaterialf", face, GL_SHININESS, f32([shininess])[0]))
+        calls.append(("glMaterialf", face, GL_SHININESS, flat_float32([shininess])[0]))
     return calls
 
 
@@ -287,9 +287,9 @@ def random_case(rng, structure: Structure, count: int = 2) -> tuple[list[tuple],
     lengths = np.where(rng.random(count) < 0.5, 1.0, rng.uniform(0.3, 2.0, count))
     directions = rng.normal(size=(count, 3))
     directions /= np.linalg.norm(directions, axis=1, keepdims=True)
-    probe = Probe(positions=np.asarray(f32(rng.uniform(-2, 2, (count, 3)))).reshape(count, 3),
-                  normals=np.asarray(f32(directions * lengths[:, None])).reshape(count, 3),
-                  colors=np.asarray(f32(rng.uniform(0, 1, (count, 4)))).reshape(count, 4))
+    probe = Probe(positions=np.asarray(flat_float32(rng.uniform(-2, 2, (count, 3)))).reshape(count, 3),
+                  normals=np.asarray(flat_float32(directions * lengths[:, None])).reshape(count, 3),
+                  colors=np.asarray(flat_float32(rng.uniform(0, 1, (count, 4)))).reshape(count, 4))
     return _aim_spotlights(calls, probe.positions.mean(axis=0)), probe
 
 
@@ -415,7 +415,7 @@ def restated(calls: list[tuple], factor: float) -> list[tuple]:
     out = []
     for call in calls:
         if call[0] == "glLightfv" and call[2] in (GL_POSITION, GL_SPOT_DIRECTION):
-            call = call[:3] + (f32(np.asarray(call[3], dtype=np.float64) * factor),)
+            call = call[:3] + (flat_float32(np.asarray(call[3], dtype=np.float64) * factor),)
         out.append(call)
     return out
 
@@ -499,7 +499,7 @@ def expected_colors(state: GLState, probe: Probe) -> Expected:
     float32 specular overflow modelled), with what the comparison needs beside them."""
     eye, normals = probe_eye_space(state, probe)
     setup = state.lighting_setup()
-    colors = np.asarray(f32(probe.colors)).reshape(-1, 4)
+    colors = np.asarray(flat_float32(probe.colors)).reshape(-1, 4)
     terms = light_terms(setup, eye, normals)
     shown = mesa_specular_overflow(setup, terms, colors)
     overflow = ~np.isnan(shown).all(axis=1)
