@@ -24,7 +24,7 @@ def run(args) -> int:
     from ...addon.reference.harness import SceneError
     from ...addon.reference.import_check import check_script
     from ...addon.reference.xdisplay import DisplayError
-    from ...addon.script.interface import ScriptError
+    from ...addon.script.runtime.interface import ScriptError
     try:
         check = check_script(args.scene, keys=args.keys, clicks=args.clicks)
     except ScriptError as error:

@@ -60,8 +60,8 @@ def summarise(frame) -> str:
 
 def run(args) -> int:
     from ...addon.script.importer import import_script
-    from ...addon.script.interface import ScriptError
-    from ...addon.script.program import Limits
+    from ...addon.script.runtime.interface import ScriptError
+    from ...addon.script.c.program import Limits
     limits = Limits(step_budget=args.steps) if args.steps else None
     try:
         result = import_script(args.scene, keys=args.keys, clicks=args.clicks,

@@ -14,11 +14,11 @@ from collections import OrderedDict
 
 import numpy as np
 
-from ..memory import f32 as fl  # a C ``float`` conversion, as a Python float
+from ...runtime.memory import round_to_float32 as fl  # a C ``float`` conversion, as a Python float
 
 BEGIN, END, NORMAL, VERTEX = range(4)
 
-f32 = np.float32
+float32 = np.float32  # numpy's float32 scalar: the shapes' arithmetic stays in float32, as freeglut's C does
 
 
 class Drawing:
