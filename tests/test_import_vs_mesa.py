@@ -18,7 +18,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from legacy_gl.addon.gl.enums import *  # noqa: F403 - GL call lists read best with GL's names
+from legacy_gl.addon.gl.enums import (GL_BACK, GL_CULL_FACE, GL_CW, GL_DIFFUSE, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK,
+                                      GL_LIGHT0, GL_LIGHTING, GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT_MODEL_TWO_SIDE,
+                                      GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_POINTS, GL_POSITION, GL_QUADS,
+                                      GL_SEPARATE_SPECULAR_COLOR, GL_SHININESS, GL_SPECULAR, GL_TRIANGLES)
 from legacy_gl.addon.gl.state import GLState
 from legacy_gl.addon.reference.harness import reference_feedback
 from legacy_gl.addon.reference.import_check import (check_description, check_frame, compare_feedback,

@@ -3,7 +3,6 @@ and the image comparison."""
 from __future__ import annotations
 
 import functools
-import importlib.util
 import textwrap
 from pathlib import Path
 

@@ -15,7 +15,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from legacy_gl.addon.gl.enums import *  # noqa: F403
+from legacy_gl.addon.gl.enums import (GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_COLOR_MATERIAL, GL_CW, GL_DIFFUSE,
+                                      GL_EMISSION, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK, GL_INVALID_ENUM,
+                                      GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_LIGHT0, GL_LIGHTING,
+                                      GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_TWO_SIDE, GL_MODELVIEW, GL_NORMALIZE,
+                                      GL_NO_ERROR, GL_POINTS, GL_POSITION, GL_PROJECTION, GL_QUADS, GL_SHININESS,
+                                      GL_SMOOTH, GL_SPECULAR, GL_SPOT_DIRECTION, GL_TRIANGLES, GL_TRIANGLE_STRIP)
 from legacy_gl.addon.reference.harness import reference_feedback
 from legacy_gl.addon.reference.import_check import compare_feedback, predict_feedback
 from legacy_gl.addon.script.libraries.display_lists import GL_COMPILE, GL_COMPILE_AND_EXECUTE

@@ -29,7 +29,9 @@ from typing import Callable
 import numpy as np
 
 from ...gl import matrices
-from ...gl.enums import *  # noqa: F403 - GL's vocabulary
+from ...gl.enums import (GL_AMBIENT, GL_COLOR_INDEXES, GL_DIFFUSE, GL_INVALID_ENUM, GL_INVALID_VALUE,
+                         GL_LIGHT_MODEL_AMBIENT, GL_MODELVIEW, GL_POSITION, GL_SHININESS, GL_SPECULAR,
+                         GL_SPOT_DIRECTION)
 from .declarations import declared_functions
 from .display_lists import DisplayLists
 from .gl_attrib_stack import AttribStack

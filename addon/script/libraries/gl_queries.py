@@ -8,8 +8,13 @@ from typing import Callable
 
 import numpy as np
 
-from ...gl.enums import *  # noqa: F403 - GL's vocabulary
-from ...gl.enums import MAX_LIGHTS
+from ...gl.enums import (GL_AMBIENT, GL_BACK, GL_CONSTANT_ATTENUATION, GL_DIFFUSE, GL_EMISSION, GL_FRONT,
+                         GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_LIGHT0, GL_LIGHT_MODEL_AMBIENT,
+                         GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE,
+                         GL_LINEAR_ATTENUATION, GL_MODELVIEW, GL_POSITION, GL_PROJECTION, GL_QUADRATIC_ATTENUATION,
+                         GL_SEPARATE_SPECULAR_COLOR, GL_SHADE_MODEL, GL_SHININESS, GL_SINGLE_COLOR, GL_SPECULAR,
+                         GL_SPOT_CUTOFF, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_TEXTURE, MAX_LIGHTS,
+                         MODELVIEW_STACK_DEPTH, PROJECTION_STACK_DEPTH)
 from .display_lists import MAX_LIST_NESTING
 from .gl_entry_points import COSMETIC_CAPABILITIES, STATE_CAPABILITIES, TEXTURE_CAPABILITIES, is_clip_plane, is_light
 from .gl_values import c_string, round_to_float32
