@@ -16,3 +16,49 @@ def mesa():
     from legacy_gl.addon.reference.feedback import MesaReplay
     with MesaReplay() as replay:
         yield replay
+
+
+# What each test needs, for ``-m`` selection (markers in pyproject.toml). A test that asks for
+# the ``mesa`` fixture needs Mesa; the rest is listed here by module, or by test where a module
+# mixes kinds. ``slow``: several seconds or more on its own, measured on the suite's own runs.
+MODULE_MARKERS = {
+    "test_blender_parity": ("blender", "mesa", "slow"),
+    "test_blender_scene": ("blender",),
+    "test_event_animation": ("blender", "mesa", "slow"),
+    "test_extension_package": ("blender", "slow"),
+    "test_nodes": ("blender",),
+    "test_graph_backend": ("blender",),
+    "test_render_command": ("blender", "mesa", "slow"),
+    "test_cli_import": ("mesa",),
+    "test_import_vs_mesa": ("mesa",),
+    "test_phong_reference": ("mesa",),
+    "test_reference": ("mesa",),
+    "test_script_gl": ("mesa",),
+    "test_script_language": ("mesa",),  # compiled with gcc, the reference's compiler
+    "test_shapes": ("mesa",),
+    "test_triangulate": ("mesa",),
+    "test_lighting_random": ("mesa",),
+}
+SLOW_TESTS = {
+    ("test_lighting_random", "test_random_states_match_mesa"),
+    ("test_lighting_random", "test_agreement_report_detects_a_wrong_core"),
+    ("test_script_fuzz", "test_fuzz_mutated_examples"),
+    ("test_shapes", "test_odd_shape_arguments_import_or_fail_with_a_script_error"),
+    ("test_import_vs_mesa", "test_scene_description_matches_mesa_triangles"),
+    ("test_import_vs_mesa", "test_imported_frame_matches_mesa_feedback"),
+    ("test_script_gl", "test_random_well_typed_calls_never_escape_as_other_exceptions"),
+    ("test_hard_cases", "test_all_eight_lights_of_mixed_kinds"),
+    ("test_script_hostile", "test_macro_bomb_is_stopped"),
+}
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        module = item.path.stem
+        names = set(MODULE_MARKERS.get(module, ()))
+        if "mesa" in getattr(item, "fixturenames", ()):
+            names.add("mesa")
+        if (module, item.originalname) in SLOW_TESTS:
+            names.add("slow")
+        for name in sorted(names):
+            item.add_marker(name)
