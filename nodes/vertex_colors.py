@@ -21,8 +21,8 @@ import numpy as np
 
 from ..addon.gl.state import Material
 from ..addon.lighting.equation import light_vertices
-from ..operators.corner_data import with_secondary
-from ..operators.corner_materials import COLOUR_TERMS, SIDES, attribute_name
+from ..addon.scene.corner_data import with_secondary
+from ..addon.scene.corner_materials import COLOUR_TERMS, SIDES, attribute_name
 from .blender_setup import eye_from_world, lighting_setup
 from .equation_group import INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX
 
@@ -66,7 +66,7 @@ def _ensure_color_attribute(mesh: bpy.types.Mesh, name: str):
 
 def _corner_materials(mesh: bpy.types.Mesh, mask: np.ndarray) -> np.ndarray:
     """(C, 28) each corner's front and back material (RGB terms, alpha, shininess) from the
-    ``gl_front_*`` / ``gl_back_*`` attributes (operators/corner_materials.py)."""
+    ``gl_front_*`` / ``gl_back_*`` attributes (addon/scene/corner_materials.py)."""
     columns = []
     for side in SIDES:
         for term in COLOUR_TERMS:

@@ -14,12 +14,12 @@ import numpy as np
 
 from ..addon.blender_contract import SHADING_ITEMS
 from ..addon.gl.enums import GL_FLAT
+from ..addon.scene.corner_data import CornerData, corner_data
 from ..addon.scene.description import Batch, SceneDescription
+from ..addon.scene.draw_order import DepthPlan, plan_depths
+from ..addon.scene.line_geometry import line_and_point_corners, per_fragment_line_corners
 from . import camera as camera_module
 from . import gl_lights, gl_materials, render_settings
-from .corner_data import CornerData, corner_data
-from .draw_order import DepthPlan, plan_depths
-from .line_geometry import line_and_point_corners, per_fragment_line_corners
 
 SHADING_OPTIONS = tuple(identifier for identifier, _, _ in SHADING_ITEMS)  # AUTO follows glShadeModel
 

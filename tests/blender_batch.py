@@ -24,9 +24,9 @@ import numpy as np
 def _build_feedback_job(scene, job: dict) -> None:
     import bpy
 
+    from legacy_gl.addon.scene.corner_data import unproject
     from legacy_gl.operators import camera as camera_module
     from legacy_gl.operators import gl_materials, render_settings
-    from legacy_gl.operators.corner_data import unproject
     from legacy_gl.operators.scene_builder import _world_with_colour
 
     with open(job["feedback"], "rb") as handle:

@@ -21,6 +21,7 @@ from legacy_gl.addon.gl.enums import (GL_BACK, GL_COLOR_MATERIAL, GL_CULL_FACE, 
                                       GL_QUADRATIC_ATTENUATION)
 from legacy_gl.addon.gl.state import GLState
 from legacy_gl.addon.lighting.equation import light_vertices
+from legacy_gl.addon.scene import camera_plan
 from legacy_gl.addon.scene.description import Frame, describe
 from legacy_gl.addon.script.interface import ScriptError
 from legacy_gl.operators import camera as camera_module
@@ -115,8 +116,8 @@ def test_camera_covers_the_window_around_an_offset_viewport(scene):
 def test_a_projection_that_is_not_gl_is_refused():
     skewed = np.eye(4)
     skewed[3] = (0.0, 0.3, -1.0, 0.0)
-    with pytest.raises(camera_module.ProjectionError, match="neither"):
-        camera_module.frustum_from_projection(skewed)
+    with pytest.raises(camera_plan.ProjectionError, match="neither"):
+        camera_plan.frustum_from_projection(skewed)
 
 
 # -- meshes, lights, materials -----------------------------------------------------------
@@ -124,7 +125,7 @@ def test_mesh_corners_carry_gl_data(scene):
     view = matrices.look_at((0.5, 1.0, 4.0), (0.0, 0.0, -5.0), (0.0, 1.0, 0.0))
     def draw(gl):
         # With the depth test, the builder keeps GL's depths (without it, it re-places the
-        # triangles in depth to reproduce the drawing order, see operators/draw_order.py).
+        # triangles in depth to reproduce the drawing order, see addon/scene/draw_order.py).
         gl.glEnable(GL_DEPTH_TEST)
         _lit_quad(gl, scale=2.5)
 

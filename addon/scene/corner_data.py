@@ -13,12 +13,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..addon.gl.enums import GL_BACK, GL_CW, GL_FRONT, GL_FRONT_AND_BACK
-from ..addon.lighting.equation import light_vertices
-from ..addon.scene.description import Batch, SceneDescription
-from ..addon.scene.window import window_coordinates
-from .camera import renderable_projection
+from ..gl.enums import GL_BACK, GL_CW, GL_FRONT, GL_FRONT_AND_BACK
+from ..lighting.equation import light_vertices
+from .camera_plan import renderable_projection
 from .corner_materials import corner_materials, materials_vary
+from .description import Batch, SceneDescription
+from .window import window_coordinates
 
 
 # Mesa's rasteriser (llvmpipe) snaps window coordinates to 1/256 of a pixel before it

@@ -12,14 +12,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..addon.gl.enums import GL_FLAT, GL_POINTS
-from ..addon.gl.state import Primitive
-from ..addon.lighting.equation import eye_normals, eye_positions, shade_primitive
-from ..addon.scene.description import SceneDescription
-from ..addon.scene.triangulate import line_segments
-from ..addon.scene.window import window_coordinates
-from .camera import renderable_projection
+from ..gl.enums import GL_FLAT, GL_POINTS
+from ..gl.state import Primitive
+from ..lighting.equation import eye_normals, eye_positions, shade_primitive
+from .camera_plan import renderable_projection
 from .corner_data import CornerData, unproject, with_secondary
+from .description import SceneDescription
+from .triangulate import line_segments
+from .window import window_coordinates
 
 
 def _quad_triangles(corners: np.ndarray) -> np.ndarray:

@@ -21,8 +21,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..addon.scene.description import SceneDescription
-from .camera import frustum_from_projection, renderable_projection
+from .camera_plan import frustum_from_projection, renderable_projection
+from .description import SceneDescription
 
 _BAND_SHARE = 0.25  # how far beyond the near and far planes the bands reach (orthographic: of the depth span)
 
