@@ -23,7 +23,7 @@ from typing import Callable
 
 
 def _build_script_job(scene, job: dict) -> None:
-    from .pipeline import import_into
+    from .scene_builder import import_into
     import_into(scene, job["script"], job.get("keys", ""), int(job.get("clicks", 0)),
                 job.get("shading", "AUTO"), use_nodes=job.get("use_nodes"),
                 render_size=tuple(job["size"]) if job.get("size") else None)

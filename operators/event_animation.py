@@ -30,9 +30,8 @@ import numpy as np
 from ..addon.scene.description import SceneDescription, describe
 from ..addon.script.interface import ScriptError, SourcePosition
 from ..nodes.handlers import keyed_fcurves
-from . import gl_materials
 from .camera import EYE_OFFSET_PROPERTY
-from .scene_builder import BuiltScene, DatablockSnapshot, build_scene
+from .scene_builder import BuiltScene, DatablockSnapshot, build_scene, install_node_shading
 
 # Corner attributes holding the lighting's result: these may change from frame to frame
 # (they are recomputed from the keyframed properties); every other attribute may not.
@@ -307,7 +306,7 @@ def _reinstall_node_shading(materials) -> None:
     from ..nodes.materials import MODE_PROPERTY
     for material in materials:
         if MODE_PROPERTY in material:
-            gl_materials.install_node_shading(material, material[MODE_PROPERTY])
+            install_node_shading(material, material[MODE_PROPERTY])
 
 
 def _scene_settings(scene) -> list:

@@ -106,7 +106,7 @@ def build_material(name: str, setup: LightingSetup, mode: str, front_face: int,
                    light_objects: dict[int, object], two_sided: bool, rational: bool = False):
     """A material with its GL properties and the baked shading (``mode``: FLAT, GOURAUD or
     PHONG; ``two_sided``: the mesh has back colours, some vertex lit two-sided). Replace the
-    shading with :func:`install_node_shading` once the material's objects are in the scene."""
+    shading with ``scene_builder.install_node_shading`` once the material's objects are in the scene."""
     import bpy
 
     if mode not in SHADING_MODES:
@@ -119,8 +119,3 @@ def build_material(name: str, setup: LightingSetup, mode: str, front_face: int,
     install_baked_shading(material, two_sided, front_face, rational)
     return material
 
-
-def install_node_shading(material, mode: str) -> None:
-    """The generated node groups (``nodes.materials``) for ``material``."""
-    from ..nodes.materials import install_shading
-    install_shading(material, mode)

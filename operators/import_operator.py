@@ -28,13 +28,13 @@ class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
                                              "after each key and click), keyframed")
 
     def execute(self, context):
-        from . import pipeline
+        from . import scene_builder
         try:
             if self.animate_events:
                 from .event_animation import import_animated
                 built = import_animated(context.scene, self.filepath, self.keys, self.clicks, self.shading).built
             else:
-                built = pipeline.import_into(context.scene, self.filepath, self.keys, self.clicks, self.shading)
+                built = scene_builder.import_into(context.scene, self.filepath, self.keys, self.clicks, self.shading)
         except ScriptError as error:
             self.report({"ERROR"}, str(error))
             return {"CANCELLED"}

@@ -1,8 +1,10 @@
-"""Script → Blender scene → PNG: the steps the operator, the render command and the tests share.
+"""A Blender process around script → Blender scene → PNG: the render command, the batch
+renderer and the tests start from an empty file with the add-on registered (``empty_file``),
+import (``scene_builder.import_into``, ``event_animation.import_animated``) and render the
+scene's camera to a PNG (``render_png``).
 
-The script is interpreted completely before anything is created in Blender, so a
-ScriptError never leaves a half-built scene behind (and the builder cleans up
-after any error of its own)."""
+The top of ``operators/``: it registers the add-on (``registration``), so nothing the
+registration reaches (the operator, the builder, ``nodes/``) imports this module."""
 from __future__ import annotations
 
 import contextlib
@@ -11,21 +13,7 @@ import sys
 import time
 from pathlib import Path
 
-from ..addon.scene.description import SceneDescription, describe
 from . import render_settings
-from .scene_builder import BuiltScene, build_scene
-
-
-def interpret(script: str | Path, keys: str = "", clicks: int = 0) -> SceneDescription:
-    """Runs the script's frame through the interpreter (raises ScriptError)."""
-    from ..addon.script.importer import import_script
-    return describe(import_script(str(script), keys=keys, clicks=clicks).frame)
-
-
-def import_into(scene, script: str | Path, keys: str = "", clicks: int = 0, shading: str = "AUTO",
-                use_nodes: bool | None = None, render_size: tuple[int, int] | None = None) -> BuiltScene:
-    description = interpret(script, keys, clicks)
-    return build_scene(scene, description, script, shading, use_nodes=use_nodes, render_size=render_size)
 
 
 def render_png(scene, engine: str, output: str | Path) -> float:

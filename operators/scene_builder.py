@@ -1,9 +1,12 @@
-"""Builds one imported frame into a Blender scene, in a collection of its own.
+"""Builds one imported frame into a Blender scene, in a collection of its own
+(``import_into``: a script interpreted, then built).
 
-The datablocks that exist before the build are noted; if anything fails, every
-datablock created since is removed and the scene's camera and world are put back,
-so a failed import leaves the file as it was. Nothing that existed before is
-modified except the scene's camera, world, render and colour settings.
+The script is interpreted completely before anything is created in Blender, so a
+ScriptError never leaves a half-built scene behind. The datablocks that exist
+before the build are noted; if anything fails, every datablock created since is
+removed and the scene's camera and world are put back, so a failed import leaves
+the file as it was. Nothing that existed before is modified except the scene's
+camera, world, render and colour settings.
 """
 from __future__ import annotations
 
@@ -15,7 +18,7 @@ import numpy as np
 from ..addon.blender_contract import SHADING_ITEMS
 from ..addon.gl.enums import GL_FLAT
 from ..addon.scene.corner_data import CornerData, corner_data
-from ..addon.scene.description import Batch, SceneDescription
+from ..addon.scene.description import Batch, SceneDescription, describe
 from ..addon.scene.draw_order import DepthPlan, plan_depths
 from ..addon.scene.line_geometry import line_and_point_corners, per_fragment_line_corners
 from . import camera as camera_module
@@ -190,6 +193,12 @@ def _lines_and_points(description: SceneDescription, script_name: str, depths: D
     return bpy.data.objects.new(f"{script_name} points and lines", mesh)
 
 
+def install_node_shading(material, mode: str) -> None:
+    """The generated node groups (``nodes.materials``) for ``material``."""
+    from ..nodes.materials import install_shading
+    install_shading(material, mode)
+
+
 def clear_colour_levels(colour) -> tuple[float, float, float]:
     """The clear colour as it reaches GL's 8-bit window: each channel clamped, ×255 and
     rounded, given back as the centre of that level (level / 255). EEVEE keeps the
@@ -284,7 +293,7 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
         scene.world = world
         if use_nodes:
             for material in built.materials:
-                gl_materials.install_node_shading(material, modes[material.name])
+                install_node_shading(material, modes[material.name])
     except BaseException:
         snapshot.restore()
         raise
@@ -294,3 +303,15 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
     render_settings.configure_colour_management(scene)
     render_settings.configure_output(scene, *window_size, settings.pixel_aspect)
     return built
+
+
+def interpret(script: str | Path, keys: str = "", clicks: int = 0) -> SceneDescription:
+    """Runs the script's frame through the interpreter (raises ScriptError)."""
+    from ..addon.script.importer import import_script
+    return describe(import_script(str(script), keys=keys, clicks=clicks).frame)
+
+
+def import_into(scene, script: str | Path, keys: str = "", clicks: int = 0, shading: str = "AUTO",
+                use_nodes: bool | None = None, render_size: tuple[int, int] | None = None) -> BuiltScene:
+    description = interpret(script, keys, clicks)
+    return build_scene(scene, description, script, shading, use_nodes=use_nodes, render_size=render_size)

@@ -278,7 +278,7 @@ def test_a_failing_node_install_is_rolled_back_too(scene, monkeypatch):
     def broken(material, mode):
         bpy.data.node_groups.new("GL half-built", "ShaderNodeTree")
         raise ValueError("no group today")
-    monkeypatch.setattr(gl_materials, "install_node_shading", broken)
+    monkeypatch.setattr(scene_builder, "install_node_shading", broken)
     with pytest.raises(ValueError, match="no group"):
         build_scene(scene, describe(_frame(_lit_quad)), "quad.c", use_nodes=True)
     assert _datablocks() == before and scene.camera is None
@@ -287,7 +287,7 @@ def test_a_failing_node_install_is_rolled_back_too(scene, monkeypatch):
 def test_the_operator_reports_a_script_error_and_changes_nothing(scene, monkeypatch, tmp_path):
     def failing(script, keys="", clicks=0):
         raise ScriptError("unknown function 'glFoo'", None)
-    monkeypatch.setattr(pipeline, "interpret", failing)
+    monkeypatch.setattr(scene_builder, "interpret", failing)
     before = _datablocks()
     # In the background an operator's error report is raised (in the UI: the status bar).
     with pytest.raises(RuntimeError, match="unknown function 'glFoo'"):
@@ -296,7 +296,7 @@ def test_the_operator_reports_a_script_error_and_changes_nothing(scene, monkeypa
 
 
 def test_the_operator_imports(scene, monkeypatch):
-    monkeypatch.setattr(pipeline, "interpret", lambda script, keys="", clicks=0: describe(_frame(_lit_quad)))
+    monkeypatch.setattr(scene_builder, "interpret", lambda script, keys="", clicks=0: describe(_frame(_lit_quad)))
     assert bpy.ops.import_scene.legacy_gl(filepath="/nowhere/quad.c", shading="FLAT") == {"FINISHED"}
     (collection,) = scene.collection.children
     assert collection.name == "quad.c" and scene.legacy_gl.shading == "FLAT"

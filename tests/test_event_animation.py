@@ -21,7 +21,7 @@ from legacy_gl.addon.reference import compare, harness, images
 from legacy_gl.addon.script.interface import ScriptError
 from legacy_gl.nodes import handlers
 from legacy_gl.nodes import materials as node_materials
-from legacy_gl.operators import event_animation, pipeline, render_settings
+from legacy_gl.operators import event_animation, pipeline, render_settings, scene_builder
 
 MOVELIGHT = ROOT / "examples" / "movelight.c"
 CLICKS = 5
@@ -247,7 +247,7 @@ def test_a_frame_drawing_other_objects_is_refused_naming_it_and_the_file_is_unch
     assert before == {name: len(getattr(bpy.data, name)) for name in before}
     assert scene.render.resolution_x == 123 and scene.legacy_gl.source == "" and scene.camera is None
     # Without animation the same script imports (its last frame).
-    pipeline.import_into(scene, script, clicks=2)
+    scene_builder.import_into(scene, script, clicks=2)
 
 
 def test_the_operator_animates_only_when_asked(scene):

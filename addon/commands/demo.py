@@ -49,13 +49,13 @@ def run(args) -> int:
 
     import bpy
 
-    from ...operators import pipeline
+    from ...operators import pipeline, scene_builder
     status = 0
     for engine in engines:
         pipeline.empty_file()
         scene = bpy.context.scene
         started = time.perf_counter()
-        pipeline.import_into(scene, EXAMPLE)
+        scene_builder.import_into(scene, EXAMPLE)
         imported = time.perf_counter() - started
         target = args.output / f"light_{engine}.png"
         seconds = pipeline.render_png(scene, engine, target)

@@ -64,7 +64,7 @@ def run(args) -> int:
     try:
         import bpy
 
-        from ...operators import pipeline
+        from ...operators import pipeline, scene_builder
         pipeline.empty_file()
         scene = bpy.context.scene
         if getattr(args, "animate", False):
@@ -78,8 +78,8 @@ def run(args) -> int:
                 return 1
             scene.frame_set(frame)
         else:
-            pipeline.import_into(scene, args.scene, args.keys, args.clicks, args.shading.upper(),
-                                 render_size=args.size)
+            scene_builder.import_into(scene, args.scene, args.keys, args.clicks, args.shading.upper(),
+                                      render_size=args.size)
         imported = time.perf_counter()
         seconds = pipeline.render_png(scene, args.engine, args.output)
         if args.blend is not None:
