@@ -24,7 +24,7 @@ class SetupError(ValueError):
 
 def eye_from_world(camera: bpy.types.Object) -> np.ndarray:
     """World → GL eye coordinates: the camera's frame, moved back to GL's eye along the
-    camera's -Z by ``camera["gl_eye_offset"]`` where the builder stood the camera off it."""
+    camera's -Z by ``camera[EYE_OFFSET_PROPERTY]`` where the builder stood the camera off it."""
     location, rotation, _ = camera.matrix_world.decompose()
     world_from_eye = np.eye(4)
     world_from_eye[:3, :3] = np.array(rotation.to_matrix())

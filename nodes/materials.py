@@ -21,11 +21,12 @@ from __future__ import annotations
 
 import bpy
 
+from ..addon.blender_contract import (COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
+                                      NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE)
 from ..addon.lighting.key import LightingKey, all_on_key
 from . import drivers
 from .blender_setup import material_key
-from .equation_group import (INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX,
-                             group_key_text, shader_group, vertex_group)
+from .equation_group import group_key_text, shader_group, vertex_group
 from .graph import node_count  # noqa: F401 - callers count a group's nodes through this module
 from .vertex_colors import write_corner_colors
 
@@ -154,14 +155,14 @@ def _install_phong(material, key: LightingKey, lights) -> None:
     # in the world), not the surface hit, which the builder may have moved in depth to
     # reproduce drawing order without the depth test.
     users = _users(material)
-    if users and all("gl_position" in obj.data.attributes for obj in users):
-        position = lambda: _varying(tree, "gl_position", "Vector", (-500, 200), rational)
+    if users and all(POSITION_ATTRIBUTE in obj.data.attributes for obj in users):
+        position = lambda: _varying(tree, POSITION_ATTRIBUTE, "Vector", (-500, 200), rational)
     else:  # a mesh not made by the scene builder: its surface is where it is lit
         position = lambda: _node(tree, "ShaderNodeNewGeometry", "position", (-500, 200)).outputs["Position"]
     feeds = {"Position": position,
-             "Normal": lambda: _varying(tree, "gl_normal", "Vector", (-500, 0), rational),
-             "Color": lambda: _varying(tree, "gl_color", "Color", (-500, -200), rational),
-             "Color alpha": lambda: _varying(tree, "gl_color", "Alpha", (-500, -400), rational)}
+             "Normal": lambda: _varying(tree, NORMAL_ATTRIBUTE, "Vector", (-500, 0), rational),
+             "Color": lambda: _varying(tree, COLOR_ATTRIBUTE, "Color", (-500, -200), rational),
+             "Color alpha": lambda: _varying(tree, COLOR_ATTRIBUTE, "Alpha", (-500, -400), rational)}
     for socket in node.inputs:
         if socket.name in feeds:
             tree.links.new(feeds[socket.name](), socket)

@@ -19,12 +19,14 @@ from types import SimpleNamespace
 import bpy
 import numpy as np
 
+from ..addon.blender_contract import (COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
+                                      MATERIAL_SIDES, NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE,
+                                      corner_material_attribute)
 from ..addon.gl.state import Material
 from ..addon.lighting.equation import light_vertices
 from ..addon.scene.corner_data import with_secondary
-from ..addon.scene.corner_materials import COLOUR_TERMS, SIDES, attribute_name
+from ..addon.scene.corner_materials import COLOUR_TERMS
 from .blender_setup import eye_from_world, lighting_setup
-from .equation_group import INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX
 
 
 class MeshAttributeError(ValueError):
@@ -68,17 +70,19 @@ def _corner_materials(mesh: bpy.types.Mesh, mask: np.ndarray) -> np.ndarray:
     """(C, 28) each corner's front and back material (RGB terms, alpha, shininess) from the
     ``gl_front_*`` / ``gl_back_*`` attributes (addon/scene/corner_materials.py)."""
     columns = []
-    for side in SIDES:
+    for side in MATERIAL_SIDES:
         for term in COLOUR_TERMS:
-            values = _corner_attribute(mesh, attribute_name(side, term), 3, "vector")
+            name = corner_material_attribute(side, term)
+            values = _corner_attribute(mesh, name, 3, "vector")
             if values is None:
-                raise MeshAttributeError(f"mesh {mesh.name!r}: no {attribute_name(side, term)!r} corner attribute "
+                raise MeshAttributeError(f"mesh {mesh.name!r}: no {name!r} corner attribute "
                                          f"for its per-corner material")
             columns.append(values[mask])
         for value in ("alpha", "shininess"):
-            values = _corner_attribute(mesh, attribute_name(side, value), 1, "value")
+            name = corner_material_attribute(side, value)
+            values = _corner_attribute(mesh, name, 1, "value")
             if values is None:
-                raise MeshAttributeError(f"mesh {mesh.name!r}: no {attribute_name(side, value)!r} corner attribute "
+                raise MeshAttributeError(f"mesh {mesh.name!r}: no {name!r} corner attribute "
                                          f"for its per-corner material")
             columns.append(values[mask])
     return np.concatenate(columns, axis=1)
@@ -128,13 +132,13 @@ def corner_colors(obj: bpy.types.Object, material: bpy.types.Material, camera: b
     """(front RGBA, back RGBA or None, corner mask) for the corners of ``material``'s faces."""
     mesh = obj.data
     mask = corner_mask(obj, material)
-    normals = _corner_attribute(mesh, "gl_normal", 3, "vector")
+    normals = _corner_attribute(mesh, NORMAL_ATTRIBUTE, 3, "vector")
     if normals is None:
-        raise MeshAttributeError(f"mesh {mesh.name!r}: no 'gl_normal' corner attribute to light")
-    colors = _corner_attribute(mesh, "gl_color", 4, "color")
+        raise MeshAttributeError(f"mesh {mesh.name!r}: no {NORMAL_ATTRIBUTE!r} corner attribute to light")
+    colors = _corner_attribute(mesh, COLOR_ATTRIBUTE, 4, "color")
     if colors is None:
         colors = np.ones((len(mesh.loops), 4))
-    positions = _corner_attribute(mesh, "gl_position", 3, "vector")
+    positions = _corner_attribute(mesh, POSITION_ATTRIBUTE, 3, "vector")
     if positions is None:
         vertices = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
         mesh.vertices.foreach_get("co", vertices)

@@ -3,4 +3,4 @@ names from here (it will read ``addon/blender_contract.py``); the planning itsel
 ``addon/scene/corner_materials.py``. Delete once nothing imports it."""
 from __future__ import annotations
 
-from ..addon.scene.corner_materials import attribute_name  # noqa: F401
+from ..addon.blender_contract import corner_material_attribute as attribute_name  # noqa: F401

@@ -27,15 +27,12 @@ from pathlib import Path
 
 import numpy as np
 
+from ..addon.blender_contract import EYE_OFFSET_PROPERTY, LIT_ATTRIBUTES
 from ..addon.scene.description import SceneDescription, describe
 from ..addon.script.interface import ScriptError, SourcePosition
 from ..nodes.handlers import keyed_fcurves
-from .camera import EYE_OFFSET_PROPERTY
 from .scene_builder import BuiltScene, DatablockSnapshot, build_scene, install_node_shading
 
-# Corner attributes holding the lighting's result: these may change from frame to frame
-# (they are recomputed from the keyframed properties); every other attribute may not.
-_LIT_ATTRIBUTES = ("gl_lit", "gl_lit_back", "gl_lit_over_w", "gl_lit_back_over_w")
 # Properties that identify a datablock rather than describe its GL state.
 _IDENTITY_PROPERTIES = {"rna_type", "name", "is_gl", "is_light", "index", "lights", "group_key",
                         "material_per_corner"}
@@ -111,7 +108,9 @@ def _mesh_arrays(obj, lit_follows: bool) -> dict:
     mesh.vertices.foreach_get("co", positions)
     arrays = {"positions": positions}
     for attribute in mesh.attributes:
-        if attribute.name.startswith(".") or (lit_follows and attribute.name in _LIT_ATTRIBUTES):
+        # The lighting's results may change from frame to frame (they are recomputed from the
+        # keyframed properties); every other attribute may not.
+        if attribute.name.startswith(".") or (lit_follows and attribute.name in LIT_ATTRIBUTES):
             continue
         field_name = {"FLOAT_COLOR": "color", "BYTE_COLOR": "color", "FLOAT_VECTOR": "vector",
                       "FLOAT": "value"}.get(attribute.data_type)

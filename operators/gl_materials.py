@@ -7,14 +7,15 @@ attributes (GL-exact for the camera and lights as imported).
 """
 from __future__ import annotations
 
+from ..addon.blender_contract import (COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES, INVERSE_W_ATTRIBUTE,
+                                      LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX, SHADING_MODES)
 from ..addon.gl.enums import GL_CW
 from ..addon.gl.state import LightingSetup, Material
-from ..addon.blender_contract import COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES, SHADING_MODES
 
 _FACE_NAMES = {face: name for name, face in COLOR_MATERIAL_FACES.items()}
 _MODE_NAMES = {mode: name for name, mode in COLOR_MATERIAL_MODES.items()}
-INVERSE_W = "gl_inverse_w"  # corner attribute: 1 / eye w, where a vertex had w != 1
-OVER_W = "_over_w"          # suffix of a colour attribute premultiplied by it
+# Only for nodes/equation_group.py, which imports them from here until it reads the contract.
+INVERSE_W, OVER_W = INVERSE_W_ATTRIBUTE, OVER_W_SUFFIX
 
 
 def _fill_face(face, material: Material) -> None:
@@ -62,12 +63,12 @@ def _colour_attribute(tree, name: str, rational: bool):
     w != 1 as (colour / w) interpolated over (1 / w) interpolated."""
     attribute = _new_node(tree, "ShaderNodeAttribute", name)
     attribute.attribute_type = "GEOMETRY"
-    attribute.attribute_name = name + OVER_W if rational else name
+    attribute.attribute_name = name + OVER_W_SUFFIX if rational else name
     if not rational:
         return attribute.outputs["Color"]
-    weight = _new_node(tree, "ShaderNodeAttribute", f"{name} {INVERSE_W}")
+    weight = _new_node(tree, "ShaderNodeAttribute", f"{name} {INVERSE_W_ATTRIBUTE}")
     weight.attribute_type = "GEOMETRY"
-    weight.attribute_name = INVERSE_W
+    weight.attribute_name = INVERSE_W_ATTRIBUTE
     divide = _new_node(tree, "ShaderNodeVectorMath", f"{name} over w")
     divide.operation = "DIVIDE"
     tree.links.new(attribute.outputs["Color"], divide.inputs[0])
@@ -84,12 +85,12 @@ def install_baked_shading(material, two_sided: bool, front_face: int, rational: 
     output = _new_node(tree, "ShaderNodeOutputMaterial", "output")
     emission = _new_node(tree, "ShaderNodeEmission", "emission")
     emission.inputs["Strength"].default_value = 1.0
-    front = _colour_attribute(tree, "gl_lit", rational)
+    front = _colour_attribute(tree, LIT_ATTRIBUTE, rational)
     tree.links.new(emission.outputs["Emission"], output.inputs["Surface"])
     if not two_sided:
         tree.links.new(front, emission.inputs["Color"])
         return
-    back = _colour_attribute(tree, "gl_lit_back", rational)
+    back = _colour_attribute(tree, LIT_BACK_ATTRIBUTE, rational)
     geometry = _new_node(tree, "ShaderNodeNewGeometry", "geometry")
     mix = _new_node(tree, "ShaderNodeMix", "facing")
     mix.data_type = "RGBA"

@@ -34,7 +34,8 @@ class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
                 from .event_animation import import_animated
                 built = import_animated(context.scene, self.filepath, self.keys, self.clicks, self.shading).built
             else:
-                built = scene_builder.import_into(context.scene, self.filepath, self.keys, self.clicks, self.shading)
+                built = scene_builder.import_into(context.scene, self.filepath, self.keys, self.clicks,
+                                                  self.shading)
         except ScriptError as error:
             self.report({"ERROR"}, str(error))
             return {"CANCELLED"}

@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..addon.blender_contract import SHADING_ITEMS
+from ..addon.blender_contract import (COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
+                                      NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE, SHADING_ITEMS)
 from ..addon.gl.enums import GL_FLAT
 from ..addon.scene.corner_data import CornerData, corner_data
 from ..addon.scene.description import Batch, SceneDescription, describe
@@ -91,22 +92,22 @@ def _write_mesh(mesh, corners: CornerData) -> None:
     mesh.polygons.add(count)
     mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * count, 3, dtype=np.int32))
     mesh.update(calc_edges=True)
-    vectors = {"gl_normal": corners.normals, "gl_position": corners.lit_positions}
+    vectors = {NORMAL_ATTRIBUTE: corners.normals, POSITION_ATTRIBUTE: corners.lit_positions}
     if corners.inverse_w is not None:  # Phong interpolates these as GL does its varyings (see below)
-        vectors.update({name + gl_materials.OVER_W: values * corners.inverse_w[:, None]
+        vectors.update({name + OVER_W_SUFFIX: values * corners.inverse_w[:, None]
                         for name, values in list(vectors.items())})
     for name, values in vectors.items():
         mesh.attributes.new(name, "FLOAT_VECTOR", "CORNER").data.foreach_set(
             "vector", values.astype(np.float32).ravel())
-    colours = {"gl_color": corners.colors, "gl_lit": corners.lit}
+    colours = {COLOR_ATTRIBUTE: corners.colors, LIT_ATTRIBUTE: corners.lit}
     if corners.lit_back is not None:
-        colours["gl_lit_back"] = corners.lit_back
+        colours[LIT_BACK_ATTRIBUTE] = corners.lit_back
     if corners.inverse_w is not None:
         # GL's interpolation weights carry 1/w: interpolate colour/w and 1/w, then divide.
-        mesh.attributes.new(gl_materials.INVERSE_W, "FLOAT", "CORNER").data.foreach_set(
+        mesh.attributes.new(INVERSE_W_ATTRIBUTE, "FLOAT", "CORNER").data.foreach_set(
             "value", corners.inverse_w.astype(np.float32))
         for name in list(colours):
-            colours[name + gl_materials.OVER_W] = colours[name] * corners.inverse_w[:, None]
+            colours[name + OVER_W_SUFFIX] = colours[name] * corners.inverse_w[:, None]
     for name, values in colours.items():
         mesh.color_attributes.new(name, "FLOAT_COLOR", "CORNER").data.foreach_set(
             "color", values.astype(np.float32).ravel())

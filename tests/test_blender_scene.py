@@ -12,6 +12,7 @@ import bpy
 import numpy as np
 import pytest
 
+from legacy_gl.addon.blender_contract import INVERSE_W_ATTRIBUTE
 from legacy_gl.addon.gl import matrices
 from legacy_gl.addon.gl.enums import (GL_BACK, GL_COLOR_MATERIAL, GL_CULL_FACE, GL_CW, GL_DEPTH_TEST, GL_DIFFUSE, GL_FLAT,
                                       GL_FRONT, GL_LIGHT0, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHTING,
@@ -466,7 +467,7 @@ def test_the_node_groups_light_as_the_import_baked_it(scene):
     assert built.camera["gl_eye_offset"] > 0  # the camera stands off GL's eye
     lit_objects = [obj for obj in built.objects if obj.modifiers]
     assert lit_objects and any(m.legacy_gl.material_per_corner for m in built.materials)
-    assert any(gl_materials.INVERSE_W in obj.data.attributes for obj in lit_objects)
+    assert any(INVERSE_W_ATTRIBUTE in obj.data.attributes for obj in lit_objects)
     bpy.context.evaluated_depsgraph_get()
     for obj in lit_objects:
         (modifier,) = obj.modifiers

@@ -10,15 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..blender_contract import MATERIAL_SIDES, corner_material_attribute
 from ..gl.state import LightingSetup
 from ..lighting.key import TERMS as COLOUR_TERMS
-
-SIDES = ("front", "back")
-
-
-def attribute_name(side: str, term: str) -> str:
-    """The corner attribute of one material value: RGB terms, "alpha" (diffuse alpha), "shininess"."""
-    return f"gl_{side}_{term}"
 
 
 def materials_vary(setups: list[LightingSetup], reference: LightingSetup) -> bool:
@@ -29,11 +23,13 @@ def materials_vary(setups: list[LightingSetup], reference: LightingSetup) -> boo
 def corner_materials(setups: list[LightingSetup], corners: np.ndarray) -> dict[str, np.ndarray]:
     """{attribute name: (C, 3) or (C,) values} of each corner's vertex's material."""
     values: dict[str, np.ndarray] = {}
-    for side in SIDES:
+    for side in MATERIAL_SIDES:
         materials = [getattr(setups[index], side) for index in corners]
         for term in COLOUR_TERMS:
-            values[attribute_name(side, term)] = np.array([getattr(m, term)[:3] for m in materials],
-                                                          dtype=np.float64).reshape(-1, 3)
-        values[attribute_name(side, "alpha")] = np.array([m.diffuse[3] for m in materials], dtype=np.float64)
-        values[attribute_name(side, "shininess")] = np.array([m.shininess for m in materials], dtype=np.float64)
+            values[corner_material_attribute(side, term)] = np.array(
+                [getattr(m, term)[:3] for m in materials], dtype=np.float64).reshape(-1, 3)
+        values[corner_material_attribute(side, "alpha")] = np.array([m.diffuse[3] for m in materials],
+                                                                    dtype=np.float64)
+        values[corner_material_attribute(side, "shininess")] = np.array([m.shininess for m in materials],
+                                                                        dtype=np.float64)
     return values

@@ -25,9 +25,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import bpy  # noqa: E402
 
 import test_nodes as helpers  # noqa: E402
+from legacy_gl.addon.blender_contract import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE  # noqa: E402
 from legacy_gl.addon.gl.state import LightingSetup, LightModel, LightSource, Material  # noqa: E402
 from legacy_gl.nodes import handlers, materials  # noqa: E402
-from legacy_gl.nodes.equation_group import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE  # noqa: E402
 
 
 def setup() -> LightingSetup:
