@@ -1,9 +1,12 @@
-"""Builds one imported frame into a Blender scene, in a collection of its own.
+"""Builds one imported frame into a Blender scene, in a collection of its own
+(``import_into``: a script interpreted, then built).
 
-The datablocks that exist before the build are noted; if anything fails, every
-datablock created since is removed and the scene's camera and world are put back,
-so a failed import leaves the file as it was. Nothing that existed before is
-modified except the scene's camera, world, render and colour settings.
+The script is interpreted completely before anything is created in Blender, so a
+ScriptError never leaves a half-built scene behind. The datablocks that exist
+before the build are noted; if anything fails, every datablock created since is
+removed and the scene's camera and world are put back, so a failed import leaves
+the file as it was. Nothing that existed before is modified except the scene's
+camera, world, render and colour settings.
 """
 from __future__ import annotations
 
@@ -12,14 +15,15 @@ from pathlib import Path
 
 import numpy as np
 
-from ..addon.blender_contract import SHADING_ITEMS
+from ..addon.blender_contract import (COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
+                                      NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE, SHADING_ITEMS)
 from ..addon.gl.enums import GL_FLAT
-from ..addon.scene.description import Batch, SceneDescription
+from ..addon.scene.corner_data import CornerData, corner_data
+from ..addon.scene.description import Batch, SceneDescription, describe
+from ..addon.scene.draw_order import DepthPlan, plan_depths
+from ..addon.scene.line_geometry import line_and_point_corners, per_fragment_line_corners
 from . import camera as camera_module
 from . import gl_lights, gl_materials, render_settings
-from .corner_data import CornerData, corner_data
-from .draw_order import DepthPlan, plan_depths
-from .line_geometry import line_and_point_corners, per_fragment_line_corners
 
 SHADING_OPTIONS = tuple(identifier for identifier, _, _ in SHADING_ITEMS)  # AUTO follows glShadeModel
 
@@ -88,22 +92,22 @@ def _write_mesh(mesh, corners: CornerData) -> None:
     mesh.polygons.add(count)
     mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * count, 3, dtype=np.int32))
     mesh.update(calc_edges=True)
-    vectors = {"gl_normal": corners.normals, "gl_position": corners.lit_positions}
+    vectors = {NORMAL_ATTRIBUTE: corners.normals, POSITION_ATTRIBUTE: corners.lit_positions}
     if corners.inverse_w is not None:  # Phong interpolates these as GL does its varyings (see below)
-        vectors.update({name + gl_materials.OVER_W: values * corners.inverse_w[:, None]
+        vectors.update({name + OVER_W_SUFFIX: values * corners.inverse_w[:, None]
                         for name, values in list(vectors.items())})
     for name, values in vectors.items():
         mesh.attributes.new(name, "FLOAT_VECTOR", "CORNER").data.foreach_set(
             "vector", values.astype(np.float32).ravel())
-    colours = {"gl_color": corners.colors, "gl_lit": corners.lit}
+    colours = {COLOR_ATTRIBUTE: corners.colors, LIT_ATTRIBUTE: corners.lit}
     if corners.lit_back is not None:
-        colours["gl_lit_back"] = corners.lit_back
+        colours[LIT_BACK_ATTRIBUTE] = corners.lit_back
     if corners.inverse_w is not None:
         # GL's interpolation weights carry 1/w: interpolate colour/w and 1/w, then divide.
-        mesh.attributes.new(gl_materials.INVERSE_W, "FLOAT", "CORNER").data.foreach_set(
+        mesh.attributes.new(INVERSE_W_ATTRIBUTE, "FLOAT", "CORNER").data.foreach_set(
             "value", corners.inverse_w.astype(np.float32))
         for name in list(colours):
-            colours[name + gl_materials.OVER_W] = colours[name] * corners.inverse_w[:, None]
+            colours[name + OVER_W_SUFFIX] = colours[name] * corners.inverse_w[:, None]
     for name, values in colours.items():
         mesh.color_attributes.new(name, "FLOAT_COLOR", "CORNER").data.foreach_set(
             "color", values.astype(np.float32).ravel())
@@ -188,6 +192,12 @@ def _lines_and_points(description: SceneDescription, script_name: str, depths: D
     gl_materials.install_baked_shading(material, two_sided=False, front_face=0)
     mesh.materials.append(material)
     return bpy.data.objects.new(f"{script_name} points and lines", mesh)
+
+
+def install_node_shading(material, mode: str) -> None:
+    """The generated node groups (``nodes.materials``) for ``material``."""
+    from ..nodes.materials import install_shading
+    install_shading(material, mode)
 
 
 def clear_colour_levels(colour) -> tuple[float, float, float]:
@@ -284,7 +294,7 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
         scene.world = world
         if use_nodes:
             for material in built.materials:
-                gl_materials.install_node_shading(material, modes[material.name])
+                install_node_shading(material, modes[material.name])
     except BaseException:
         snapshot.restore()
         raise
@@ -294,3 +304,15 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
     render_settings.configure_colour_management(scene)
     render_settings.configure_output(scene, *window_size, settings.pixel_aspect)
     return built
+
+
+def interpret(script: str | Path, keys: str = "", clicks: int = 0) -> SceneDescription:
+    """Runs the script's frame through the interpreter (raises ScriptError)."""
+    from ..addon.script.importer import import_script
+    return describe(import_script(str(script), keys=keys, clicks=clicks).frame)
+
+
+def import_into(scene, script: str | Path, keys: str = "", clicks: int = 0, shading: str = "AUTO",
+                use_nodes: bool | None = None, render_size: tuple[int, int] | None = None) -> BuiltScene:
+    description = interpret(script, keys, clicks)
+    return build_scene(scene, description, script, shading, use_nodes=use_nodes, render_size=render_size)

@@ -12,6 +12,7 @@ import bpy
 import numpy as np
 import pytest
 
+from legacy_gl.addon.blender_contract import INVERSE_W_ATTRIBUTE
 from legacy_gl.addon.gl import matrices
 from legacy_gl.addon.gl.enums import (GL_BACK, GL_COLOR_MATERIAL, GL_CULL_FACE, GL_CW, GL_DEPTH_TEST, GL_DIFFUSE, GL_FLAT,
                                       GL_FRONT, GL_LIGHT0, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHTING,
@@ -21,6 +22,7 @@ from legacy_gl.addon.gl.enums import (GL_BACK, GL_COLOR_MATERIAL, GL_CULL_FACE, 
                                       GL_QUADRATIC_ATTENUATION)
 from legacy_gl.addon.gl.state import GLState
 from legacy_gl.addon.lighting.equation import light_vertices
+from legacy_gl.addon.scene import camera_plan
 from legacy_gl.addon.scene.description import Frame, describe
 from legacy_gl.addon.script.runtime.interface import ScriptError
 from legacy_gl.operators import camera as camera_module
@@ -115,8 +117,8 @@ def test_camera_covers_the_window_around_an_offset_viewport(scene):
 def test_a_projection_that_is_not_gl_is_refused():
     skewed = np.eye(4)
     skewed[3] = (0.0, 0.3, -1.0, 0.0)
-    with pytest.raises(camera_module.ProjectionError, match="neither"):
-        camera_module.frustum_from_projection(skewed)
+    with pytest.raises(camera_plan.ProjectionError, match="neither"):
+        camera_plan.frustum_from_projection(skewed)
 
 
 # -- meshes, lights, materials -----------------------------------------------------------
@@ -124,7 +126,7 @@ def test_mesh_corners_carry_gl_data(scene):
     view = matrices.look_at((0.5, 1.0, 4.0), (0.0, 0.0, -5.0), (0.0, 1.0, 0.0))
     def draw(gl):
         # With the depth test, the builder keeps GL's depths (without it, it re-places the
-        # triangles in depth to reproduce the drawing order, see operators/draw_order.py).
+        # triangles in depth to reproduce the drawing order, see addon/scene/draw_order.py).
         gl.glEnable(GL_DEPTH_TEST)
         _lit_quad(gl, scale=2.5)
 
@@ -277,7 +279,7 @@ def test_a_failing_node_install_is_rolled_back_too(scene, monkeypatch):
     def broken(material, mode):
         bpy.data.node_groups.new("GL half-built", "ShaderNodeTree")
         raise ValueError("no group today")
-    monkeypatch.setattr(gl_materials, "install_node_shading", broken)
+    monkeypatch.setattr(scene_builder, "install_node_shading", broken)
     with pytest.raises(ValueError, match="no group"):
         build_scene(scene, describe(_frame(_lit_quad)), "quad.c", use_nodes=True)
     assert _datablocks() == before and scene.camera is None
@@ -286,7 +288,7 @@ def test_a_failing_node_install_is_rolled_back_too(scene, monkeypatch):
 def test_the_operator_reports_a_script_error_and_changes_nothing(scene, monkeypatch, tmp_path):
     def failing(script, keys="", clicks=0):
         raise ScriptError("unknown function 'glFoo'", None)
-    monkeypatch.setattr(pipeline, "interpret", failing)
+    monkeypatch.setattr(scene_builder, "interpret", failing)
     before = _datablocks()
     # In the background an operator's error report is raised (in the UI: the status bar).
     with pytest.raises(RuntimeError, match="unknown function 'glFoo'"):
@@ -295,7 +297,7 @@ def test_the_operator_reports_a_script_error_and_changes_nothing(scene, monkeypa
 
 
 def test_the_operator_imports(scene, monkeypatch):
-    monkeypatch.setattr(pipeline, "interpret", lambda script, keys="", clicks=0: describe(_frame(_lit_quad)))
+    monkeypatch.setattr(scene_builder, "interpret", lambda script, keys="", clicks=0: describe(_frame(_lit_quad)))
     assert bpy.ops.import_scene.legacy_gl(filepath="/nowhere/quad.c", shading="FLAT") == {"FINISHED"}
     (collection,) = scene.collection.children
     assert collection.name == "quad.c" and scene.legacy_gl.shading == "FLAT"
@@ -465,7 +467,7 @@ def test_the_node_groups_light_as_the_import_baked_it(scene):
     assert built.camera["gl_eye_offset"] > 0  # the camera stands off GL's eye
     lit_objects = [obj for obj in built.objects if obj.modifiers]
     assert lit_objects and any(m.legacy_gl.material_per_corner for m in built.materials)
-    assert any(gl_materials.INVERSE_W in obj.data.attributes for obj in lit_objects)
+    assert any(INVERSE_W_ATTRIBUTE in obj.data.attributes for obj in lit_objects)
     bpy.context.evaluated_depsgraph_get()
     for obj in lit_objects:
         (modifier,) = obj.modifiers
