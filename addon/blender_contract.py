@@ -33,6 +33,8 @@ def corner_material_attribute(side: str, value: str) -> str:
 # On the camera object: how far GL's eye lies along its -Z (an orthographic near plane at or
 # behind the eye, which a Blender camera cannot start at, stands the camera back).
 EYE_OFFSET_PROPERTY = "gl_eye_offset"
+# On the world: the RGBA glClearColor set, as given (the world colour is its clamped value).
+CLEAR_COLOR_PROPERTY = "gl_clear_color"
 
 # -- enums: (identifier, name, description), in the order Blender stores their indices --------------
 COLOR_MATERIAL_FACE_ITEMS = (("NONE", "Off", "GL_COLOR_MATERIAL disabled"), ("FRONT", "Front", ""),

@@ -15,8 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..addon.blender_contract import (COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
-                                      NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE, SHADING_ITEMS)
+from ..addon.blender_contract import (CLEAR_COLOR_PROPERTY, COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE,
+                                      LIT_BACK_ATTRIBUTE, NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE,
+                                      SHADING_ITEMS)
 from ..addon.gl.enums import GL_FLAT
 from ..addon.scene.corner_data import CornerData, corner_data
 from ..addon.scene.description import Batch, SceneDescription, describe
@@ -218,7 +219,7 @@ def _world_with_colour(name: str, colour) -> object:
     background.inputs["Color"].default_value = (*shown, 1.0)
     background.inputs["Strength"].default_value = 1.0
     world.color = shown
-    world["gl_clear_color"] = [float(c) for c in colour]  # the value glClearColor set, as given
+    world[CLEAR_COLOR_PROPERTY] = [float(c) for c in colour]
     return world
 
 
