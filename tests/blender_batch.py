@@ -10,7 +10,7 @@ attribute, and renders it through the product's camera and render settings:
   scene's projection and viewport, seen by the camera the product builds from
   that projection (colours interpolate perspective-correctly, as in Mesa).
 
-Run through ``legacy_gl.operators.batch_render.render_batch(jobs, module="blender_batch",
+Run through ``legacy_gl.cli.batch_render.render_batch(jobs, module="blender_batch",
 python_path=(tests folder,))`` (test_blender_parity.render_batch does).
 """
 from __future__ import annotations
@@ -74,7 +74,7 @@ def _build_feedback_job(scene, job: dict) -> None:
 
 
 def main(argv: list[str]) -> int:
-    from legacy_gl.operators import batch_render
+    from legacy_gl.cli import batch_render
     batch_render.JOB_KINDS["feedback"] = _build_feedback_job
     return batch_render.main(argv)
 

@@ -33,7 +33,7 @@ from legacy_gl.addon.gl.state import GLState
 from legacy_gl.addon.reference import compare, harness, images
 from legacy_gl.addon.scene.description import Frame
 from legacy_gl.addon.script.libraries.shapes import glut_solids, glut_wires
-from legacy_gl.operators import batch_render
+from legacy_gl.cli import batch_render
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"

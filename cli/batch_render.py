@@ -1,6 +1,6 @@
 """Renders many scenes in one Blender (bpy) process: EEVEE compiles its shaders once.
 
-Run as ``python -m legacy_gl.operators.batch_render JOBS.json RESULTS.json``. JOBS is a
+Run as ``python -m legacy_gl.cli.batch_render JOBS.json RESULTS.json``. JOBS is a
 list of objects, each with ``output`` (PNG path), ``engine`` (cycles | eevee) and
 either ``script`` (+ ``keys``, ``clicks``, ``shading``) or ``frame`` (a pickled
 ``addon.scene.description.Frame``, + ``name``, ``shading``). RESULTS gets, per job,
@@ -23,7 +23,7 @@ from typing import Callable
 
 
 def _build_script_job(scene, job: dict) -> None:
-    from .scene_builder import import_into
+    from ..operators.scene_builder import import_into
     import_into(scene, job["script"], job.get("keys", ""), int(job.get("clicks", 0)),
                 job.get("shading", "AUTO"), use_nodes=job.get("use_nodes"),
                 render_size=tuple(job["size"]) if job.get("size") else None)
@@ -31,7 +31,7 @@ def _build_script_job(scene, job: dict) -> None:
 
 def _build_frame_job(scene, job: dict) -> None:
     from ..addon.scene.description import describe
-    from .scene_builder import build_scene
+    from ..operators.scene_builder import build_scene
     with open(job["frame"], "rb") as handle:
         frame = pickle.load(handle)
     build_scene(scene, describe(frame), job.get("name", "frame.c"), job.get("shading", "AUTO"),
@@ -51,7 +51,7 @@ def _job_kind(job: dict) -> str:
 
 def run_jobs(jobs: list[dict]) -> list[dict]:
     import bpy
-    from .pipeline import empty_file, render_png
+    from ..operators.pipeline import empty_file, render_png
 
     results = []
     for job in jobs:
@@ -78,7 +78,7 @@ def main(argv: list[str]) -> int:
     return 0
 
 
-def render_batch(jobs: list[dict], module: str = "legacy_gl.operators.batch_render",
+def render_batch(jobs: list[dict], module: str = "legacy_gl.cli.batch_render",
                  python_path: tuple[str, ...] = (), timeout: float = 900) -> list[dict]:
     """Runs ``module``'s main on ``jobs`` in a fresh Python process (bpy); returns its results.
     ``python_path``: folders the process needs to import ``module`` from."""
