@@ -15,7 +15,7 @@ python_path=(tests folder,))`` (test_blender_parity.render_batch does).
 """
 from __future__ import annotations
 
-import pickle
+import json
 import sys
 
 import numpy as np
@@ -29,8 +29,8 @@ def _build_feedback_job(scene, job: dict) -> None:
     from legacy_gl.operators import gl_materials, render_settings
     from legacy_gl.operators.scene_builder import _world_with_colour
 
-    with open(job["feedback"], "rb") as handle:
-        data = pickle.load(handle)
+    with open(job["feedback"]) as handle:
+        data = json.load(handle)
     triangles = np.asarray(data["triangles"], dtype=np.float64)  # (T, 3, 7)
     width, height = data["window_size"]
     corners = triangles.reshape(-1, 7).copy()
@@ -46,8 +46,9 @@ def _build_feedback_job(scene, job: dict) -> None:
                                                       (width, height))
     else:
         viewport = tuple(data["viewport"])
-        positions = unproject(corners[:, :3], data["projection"], viewport)
-        camera, settings = camera_module.build_camera("camera", data["projection"], np.eye(4), viewport,
+        projection = np.asarray(data["projection"], dtype=np.float64)
+        positions = unproject(corners[:, :3], projection, viewport)
+        camera, settings = camera_module.build_camera("camera", projection, np.eye(4), viewport,
                                                       (width, height))
     count = len(triangles)
     mesh = bpy.data.meshes.new("feedback")

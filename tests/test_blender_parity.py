@@ -17,7 +17,7 @@ once). Each test prints the within-1 share, the mean difference and the render t
 """
 from __future__ import annotations
 
-import pickle
+import json
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,6 +32,7 @@ from legacy_gl.addon.gl.enums import (GL_DEPTH_TEST, GL_DIFFUSE, GL_FRONT, GL_LI
 from legacy_gl.addon.gl.state import GLState
 from legacy_gl.addon.reference import compare, harness, images
 from legacy_gl.addon.scene.description import Frame
+from legacy_gl.addon.scene.frame_json import frame_to_json
 from legacy_gl.addon.script.libraries.shapes import glut_solids, glut_wires
 from legacy_gl.cli import batch_render
 
@@ -164,16 +165,16 @@ def calibration_renders(tmp_path_factory):
     jobs = []
     for name, scene, camera in CALIBRATION_CASES:
         height, width = harness.render_reference(scene).shape[:2]
-        data_path = folder / f"feedback-{name}.pkl"
-        data_path.write_bytes(pickle.dumps({
-            "triangles": _feedback_triangles(scene), "window_size": (width, height),
+        data_path = folder / f"feedback-{name}.json"
+        data_path.write_text(json.dumps({
+            "triangles": np.asarray(_feedback_triangles(scene)).tolist(), "window_size": (width, height),
             "clear_color": (0.0, 0.0, 0.0, 0.0), "viewport": (0, 0, width, height),
-            "projection": matrices.perspective(40.0, width / height, 1.0, 20.0)}))
+            "projection": matrices.perspective(40.0, width / height, 1.0, 20.0).tolist()}))
         jobs.append(({"feedback": str(data_path), "camera": camera, "snap": 256},
                      ("calibration", name), (scene, "", 0)))
     for name, scene, clicks, make_frame in FRAME_CASES:
-        frame_path = folder / f"frame-{name}.pkl"
-        frame_path.write_bytes(pickle.dumps(make_frame()))
+        frame_path = folder / f"frame-{name}.json"
+        frame_path.write_text(json.dumps(frame_to_json(make_frame())))
         jobs.append(({"frame": str(frame_path), "name": scene.name}, ("frame", name), (scene, "", clicks)))
     return _render_jobs(folder, jobs)
 
@@ -295,9 +296,9 @@ def test_mesa_rasterises_a_quad_split_along_its_first_diagonal(tmp_path):
     splits = {"feedback's": [[v0, v1, v3], [v1, v2, v3]], "first diagonal": [[v0, v1, v2], [v0, v2, v3]]}
     jobs = []
     for name, triangles in splits.items():
-        data_path = tmp_path / f"{name}.pkl"
-        data_path.write_bytes(pickle.dumps({"triangles": np.array(triangles), "window_size": (120, 120),
-                                            "clear_color": (0.0, 0.0, 0.0, 0.0)}))
+        data_path = tmp_path / f"{name}.json"
+        data_path.write_text(json.dumps({"triangles": np.array(triangles).tolist(), "window_size": (120, 120),
+                                         "clear_color": (0.0, 0.0, 0.0, 0.0)}))
         jobs.append({"feedback": str(data_path), "camera": "window", "snap": 256, "engine": "cycles",
                      "output": str(tmp_path / f"{name}.png")})
     reference = harness.render_reference(scene)
