@@ -1,61 +1,121 @@
-"""File > Import > Legacy GL script (.c): the import as a Blender operator."""
+"""File › Import › Legacy GL script (.c), and dropping .c files on the viewport.
+
+As Blender's glTF and FBX importers do: several files at once (``files`` + ``directory``),
+each into a collection of its own; a ``draw()`` with property split and sub-panels; a
+``FileHandler`` for drag and drop. A file that fails is reported as
+``file:line:column: cause`` and leaves nothing of itself behind; the others still import.
+"""
 from __future__ import annotations
 
+import os
+
 import bpy
-from bpy.props import BoolProperty, EnumProperty, IntProperty, StringProperty
-from bpy_extras.io_utils import ImportHelper
+from bpy.props import BoolProperty, CollectionProperty, EnumProperty, IntProperty, StringProperty
+from bpy_extras.io_utils import ImportHelper, poll_file_object_drop
 
 from ..addon.blender_contract import SHADING_ITEMS
 from ..addon.script.runtime.interface import ScriptError
 
 
-
 class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
-    """Import a GLUT-era C scene script (interpreted, never compiled or run) lit as GL 1.x did"""
+    """Import GLUT-era C scene scripts (interpreted, never compiled or run) lit as GL 1.x did"""
     bl_idname = "import_scene.legacy_gl"
     bl_label = "Import Legacy GL Script"
     bl_options = {"REGISTER", "UNDO", "PRESET"}
 
     filename_ext = ".c"
     filter_glob: StringProperty(default="*.c", options={"HIDDEN"})
+    files: CollectionProperty(type=bpy.types.OperatorFileListElement, options={"HIDDEN", "SKIP_SAVE"})
+    directory: StringProperty(subtype="DIR_PATH", options={"HIDDEN", "SKIP_SAVE"})
     keys: StringProperty(name="Keys", default="",
                          description="Keys replayed before the frame, e.g. ts or <F1>")
-    clicks: IntProperty(name="Left clicks", default=0, min=0, max=10000,
+    clicks: IntProperty(name="Left Clicks", default=0, min=0, max=10000,
                         description="Left mouse clicks replayed before the frame")
     shading: EnumProperty(name="Shading", items=SHADING_ITEMS, default="AUTO")
-    animate_events: BoolProperty(name="Animate events", default=False,
+    animate_events: BoolProperty(name="Animate Events", default=False,
                                  description="One Blender frame per replayed event (the first frame, then one "
                                              "after each key and click), keyframed")
 
-    def execute(self, context):
+    def paths(self) -> list[str]:
+        """The chosen files: every name in ``files`` under ``directory``, else ``filepath``."""
+        names = [item.name for item in self.files if item.name]
+        if names and self.directory:
+            return [os.path.join(self.directory, name) for name in names]
+        return [self.filepath] if self.filepath else []
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        layout.use_property_decorate = False
+        header, body = layout.panel("LEGACY_GL_import_events", default_closed=False)
+        header.label(text="Events")
+        if body:
+            body.prop(self, "keys")
+            body.prop(self, "clicks")
+            body.prop(self, "animate_events")
+        header, body = layout.panel("LEGACY_GL_import_shading", default_closed=False)
+        header.label(text="Shading")
+        if body:
+            body.prop(self, "shading")
+
+    def invoke(self, context, event):
+        # A drop (the FileHandler) sets the files: ask for the options in a dialog, as glTF does.
+        return self.invoke_popup(context)
+
+    def _import_one(self, context, path: str):
         from . import scene_builder
-        try:
-            if self.animate_events:
-                from .event_animation import import_animated
-                built = import_animated(context.scene, self.filepath, self.keys, self.clicks, self.shading).built
-            else:
-                built = scene_builder.import_into(context.scene, self.filepath, self.keys, self.clicks,
-                                                  self.shading)
-        except ScriptError as error:
-            self.report({"ERROR"}, str(error))
+        if self.animate_events:
+            from .event_animation import import_animated
+            return import_animated(context.scene, path, self.keys, self.clicks, self.shading).built
+        return scene_builder.import_into(context.scene, path, self.keys, self.clicks, self.shading)
+
+    def execute(self, context):
+        paths = self.paths()
+        if not paths:
+            self.report({"ERROR"}, "no file chosen")
             return {"CANCELLED"}
-        except Exception as error:  # the file is unchanged (see scene_builder); say why
-            self.report({"ERROR"}, f"{self.filepath}: {type(error).__name__}: {error}")
-            return {"CANCELLED"}
-        self.report({"INFO"}, f"Imported {len(built.objects)} objects, {len(built.lights)} GL lights "
-                              f"into collection {built.collection.name!r}")
-        return {"FINISHED"}
+        imported = 0
+        for path in paths:
+            try:
+                built = self._import_one(context, path)
+            except ScriptError as error:  # already file:line:column: cause
+                self.report({"ERROR"}, str(error))
+                continue
+            except Exception as error:  # the file is unchanged (see scene_builder); say why
+                self.report({"ERROR"}, f"{path}: {type(error).__name__}: {error}")
+                continue
+            imported += 1
+            self.report({"INFO"}, f"Imported {len(built.objects)} objects, {len(built.lights)} GL lights "
+                                  f"into collection {built.collection.name!r}")
+        return {"FINISHED"} if imported else {"CANCELLED"}
+
+
+class IO_FH_legacy_gl(bpy.types.FileHandler):
+    """Drag and drop: a .c file dropped on the 3D Viewport or the Outliner imports."""
+    bl_idname = "IO_FH_legacy_gl"
+    bl_label = "Legacy GL script"
+    bl_import_operator = IMPORT_SCENE_OT_legacy_gl.bl_idname
+    bl_file_extensions = ".c"
+
+    @classmethod
+    def poll_drop(cls, context):
+        return poll_file_object_drop(context)
 
 
 def _menu_entry(self, context):
     self.layout.operator(IMPORT_SCENE_OT_legacy_gl.bl_idname, text="Legacy GL script (.c)")
 
 
+CLASSES = (IMPORT_SCENE_OT_legacy_gl, IO_FH_legacy_gl)
+
+
 def register() -> None:
-    bpy.utils.register_class(IMPORT_SCENE_OT_legacy_gl)
+    for cls in CLASSES:
+        bpy.utils.register_class(cls)
     bpy.types.TOPBAR_MT_file_import.append(_menu_entry)
 
 
 def unregister() -> None:
     bpy.types.TOPBAR_MT_file_import.remove(_menu_entry)
-    bpy.utils.unregister_class(IMPORT_SCENE_OT_legacy_gl)
+    for cls in reversed(CLASSES):
+        bpy.utils.unregister_class(cls)
