@@ -82,7 +82,7 @@ def ours(function):
 
 def left_behind():
     found = []
-    for name in ("IMPORT_SCENE_OT_legacy_gl", "LegacyGLMaterial", "LegacyGLLight", "LegacyGLScene"):
+    for name in ("IMPORT_SCENE_OT_legacy_gl", "IO_FH_legacy_gl", "LegacyGLMaterial", "LegacyGLLight", "LegacyGLScene"):
         if getattr(bpy.types, name, None) is not None:
             found.append(f"class {name}")
     found += [f"panel {name}" for name in dir(bpy.types) if name.startswith(("MATERIAL_PT_legacy", "OBJECT_PT_legacy",
