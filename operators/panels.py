@@ -1,4 +1,4 @@
-"""Properties-editor panels showing the GL parameters of the active material and GL light."""
+"""Properties-editor panels: the GL parameters of the active material and GL light, and the scene's import."""
 from __future__ import annotations
 
 import bpy
@@ -13,7 +13,7 @@ def _face(layout, face, title: str) -> None:
 
 
 class _PropertiesEditorPanel:
-    """Where both panels live: a tab of the Properties editor (``bl_context``)."""
+    """Where the panels live: a tab of the Properties editor (``bl_context``)."""
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
 
@@ -72,7 +72,21 @@ class OBJECT_PT_legacy_gl_light(_PropertiesEditorPanel, bpy.types.Panel):
             layout.prop(light, name)
 
 
-CLASSES = (MATERIAL_PT_legacy_gl, OBJECT_PT_legacy_gl_light)
+class SCENE_PT_legacy_gl(_PropertiesEditorPanel, bpy.types.Panel):
+    bl_label = "Legacy GL"
+    bl_context = "scene"
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        settings = context.scene.legacy_gl
+        if settings.source:
+            layout.prop(settings, "source")
+            layout.prop(settings, "shading")
+        layout.operator("scene.legacy_gl_colour_settings")
+
+
+CLASSES = (MATERIAL_PT_legacy_gl, OBJECT_PT_legacy_gl_light, SCENE_PT_legacy_gl)
 
 
 def register() -> None:
