@@ -47,11 +47,15 @@ class AnimatedScene:
     keyed_paths: dict = field(default_factory=dict)  # repr(datablock) → the data paths given keys
 
 
-def interpret_frames(script: str | Path, keys: str = "", clicks: int = 0) -> list[SceneDescription]:
-    """One description per event (and the first frame), as the event loop drew them."""
+def interpret_frames(script: str | Path, keys: str = "", clicks: int = 0, approximate: bool = False,
+                     warnings: list | None = None) -> list[SceneDescription]:
+    """One description per event (and the first frame), as the event loop drew them.
+    ``warnings``: a list the import's warnings are appended to."""
     from ..addon.script.importer import import_script
-    return [describe(frame) for frame in import_script(str(script), keys=keys, clicks=clicks,
-                                                       all_frames=True).frames]
+    result = import_script(str(script), keys=keys, clicks=clicks, all_frames=True, approximate=approximate)
+    if warnings is not None:
+        warnings.extend(result.warnings())
+    return [describe(frame) for frame in result.frames]
 
 
 def _group_values(group, prefix: str) -> dict:
@@ -369,7 +373,13 @@ def build_animation(scene, descriptions: list[SceneDescription], script: str | P
 
 
 def import_animated(scene, script: str | Path, keys: str = "", clicks: int = 0, shading: str = "AUTO",
-                    use_nodes: bool | None = None, render_size: tuple[int, int] | None = None) -> AnimatedScene:
-    """The script's frames (the first, then one after each event) as an animation in ``scene``."""
-    descriptions = interpret_frames(script, keys, clicks)
-    return build_animation(scene, descriptions, script, shading, use_nodes=use_nodes, render_size=render_size)
+                    use_nodes: bool | None = None, render_size: tuple[int, int] | None = None,
+                    approximate: bool = False) -> AnimatedScene:
+    """The script's frames (the first, then one after each event) as an animation in ``scene``;
+    the import's warnings are ``.built.warnings``."""
+    warnings: list = []
+    descriptions = interpret_frames(script, keys, clicks, approximate=approximate, warnings=warnings)
+    animation = build_animation(scene, descriptions, script, shading, use_nodes=use_nodes,
+                                render_size=render_size)
+    animation.built.warnings = warnings
+    return animation

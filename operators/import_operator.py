@@ -1,4 +1,9 @@
-"""File > Import > Legacy GL script (.c): the import as a Blender operator."""
+"""File > Import > Legacy GL script (.c): the import as a Blender operator.
+
+A script error cancels the import with an ERROR report naming file, line and column (state
+that changes the frame and is not modelled too, unless "Approximate unmodelled state" is
+on: then the frame is built without it); every warning of the interpreter is a WARNING
+report, position first."""
 from __future__ import annotations
 
 import bpy
@@ -6,7 +11,7 @@ from bpy.props import BoolProperty, EnumProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
 from ..addon.blender_contract import SHADING_ITEMS
-from ..addon.script.runtime.interface import ScriptError
+from ..addon.script.runtime.interface import NotModelledError, ScriptError
 
 
 
@@ -26,22 +31,33 @@ class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
     animate_events: BoolProperty(name="Animate events", default=False,
                                  description="One Blender frame per replayed event (the first frame, then one "
                                              "after each key and click), keyframed")
+    approximate: BoolProperty(name="Approximate unmodelled state", default=False,
+                              description="Build the frame without the GL state that changes it and is not "
+                                          "modelled (blending, fog, stipple...), with a warning for each, "
+                                          "instead of refusing the script")
 
     def execute(self, context):
         from . import scene_builder
         try:
             if self.animate_events:
                 from .event_animation import import_animated
-                built = import_animated(context.scene, self.filepath, self.keys, self.clicks, self.shading).built
+                built = import_animated(context.scene, self.filepath, self.keys, self.clicks, self.shading,
+                                        approximate=self.approximate).built
             else:
                 built = scene_builder.import_into(context.scene, self.filepath, self.keys, self.clicks,
-                                                  self.shading)
+                                                  self.shading, approximate=self.approximate)
+        except NotModelledError as error:
+            hint = " (Approximate unmodelled state builds the frame without it)" if error.approximable else ""
+            self.report({"ERROR"}, f"{error}{hint}")
+            return {"CANCELLED"}
         except ScriptError as error:
             self.report({"ERROR"}, str(error))
             return {"CANCELLED"}
         except Exception as error:  # the file is unchanged (see scene_builder); say why
             self.report({"ERROR"}, f"{self.filepath}: {type(error).__name__}: {error}")
             return {"CANCELLED"}
+        for entry in built.warnings:
+            self.report({"WARNING"}, f"{entry.position}: {entry.text}" if entry.position else entry.text)
         self.report({"INFO"}, f"Imported {len(built.objects)} objects, {len(built.lights)} GL lights "
                               f"into collection {built.collection.name!r}")
         return {"FINISHED"}

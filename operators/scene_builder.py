@@ -39,6 +39,7 @@ class BuiltScene:
     lights: list = field(default_factory=list)
     pixel_aspect: tuple[float, float] = (1.0, 1.0)
     window_size: tuple[int, int] = (0, 0)
+    warnings: list = field(default_factory=list)  # the interpreter's warnings (LogEntry), in order
 
 
 # The ID collections an import (or the node groups it installs) may add to.
@@ -307,13 +308,25 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
     return built
 
 
-def interpret(script: str | Path, keys: str = "", clicks: int = 0) -> SceneDescription:
-    """Runs the script's frame through the interpreter (raises ScriptError)."""
+def interpret(script: str | Path, keys: str = "", clicks: int = 0, approximate: bool = False,
+              warnings: list | None = None) -> SceneDescription:
+    """Runs the script's frame through the interpreter (raises ScriptError; NotModelledError for
+    state that changes the frame and is not modelled, unless ``approximate``). ``warnings``: a
+    list the import's warnings (LogEntry) are appended to."""
     from ..addon.script.importer import import_script
-    return describe(import_script(str(script), keys=keys, clicks=clicks).frame)
+    result = import_script(str(script), keys=keys, clicks=clicks, approximate=approximate)
+    if warnings is not None:
+        warnings.extend(result.warnings())
+    return describe(result.frame)
 
 
 def import_into(scene, script: str | Path, keys: str = "", clicks: int = 0, shading: str = "AUTO",
-                use_nodes: bool | None = None, render_size: tuple[int, int] | None = None) -> BuiltScene:
-    description = interpret(script, keys, clicks)
-    return build_scene(scene, description, script, shading, use_nodes=use_nodes, render_size=render_size)
+                use_nodes: bool | None = None, render_size: tuple[int, int] | None = None,
+                approximate: bool = False) -> BuiltScene:
+    """Interprets the script and builds its frame; ``approximate``: draw without the unmodelled
+    state instead of refusing it. The warnings are ``BuiltScene.warnings``."""
+    warnings: list = []
+    description = interpret(script, keys, clicks, approximate=approximate, warnings=warnings)
+    built = build_scene(scene, description, script, shading, use_nodes=use_nodes, render_size=render_size)
+    built.warnings = warnings
+    return built

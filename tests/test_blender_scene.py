@@ -286,7 +286,7 @@ def test_a_failing_node_install_is_rolled_back_too(scene, monkeypatch):
 
 
 def test_the_operator_reports_a_script_error_and_changes_nothing(scene, monkeypatch, tmp_path):
-    def failing(script, keys="", clicks=0):
+    def failing(script, keys="", clicks=0, **options):
         raise ScriptError("unknown function 'glFoo'", None)
     monkeypatch.setattr(scene_builder, "interpret", failing)
     before = _datablocks()
@@ -297,7 +297,8 @@ def test_the_operator_reports_a_script_error_and_changes_nothing(scene, monkeypa
 
 
 def test_the_operator_imports(scene, monkeypatch):
-    monkeypatch.setattr(scene_builder, "interpret", lambda script, keys="", clicks=0: describe(_frame(_lit_quad)))
+    monkeypatch.setattr(scene_builder, "interpret",
+                        lambda script, keys="", clicks=0, **options: describe(_frame(_lit_quad)))
     assert bpy.ops.import_scene.legacy_gl(filepath="/nowhere/quad.c", shading="FLAT") == {"FINISHED"}
     (collection,) = scene.collection.children
     assert collection.name == "quad.c" and scene.legacy_gl.shading == "FLAT"

@@ -1039,7 +1039,9 @@ def test_glu_project_and_unproject_agree_with_glu(tmp_path):
     assert check.passes(1e-6, 1e-6), check.summary()
 
 
-def test_all_bundled_headers_together_and_text_is_ignored_with_warnings(tmp_path):
+def test_all_bundled_headers_together_and_text_is_refused_or_approximated(tmp_path):
+    """Text draws into the frame (bitmaps at the raster position, strokes as lines), which is
+    not modelled: refused at the first text call; approximated, it is left out with a warning."""
     from legacy_gl.addon.script.importer import import_script
     scene = tmp_path / "text.c"
     scene.write_text(r"""
@@ -1064,7 +1066,12 @@ int main(int argc, char **argv)
     return 0;
 }
 """)
-    result = import_script(scene)
+    from legacy_gl.addon.script.runtime.interface import NotModelledError
+    with pytest.raises(NotModelledError) as caught:
+        import_script(scene)
+    assert str(caught.value) == (f"{scene}:10:5: glutBitmapCharacter: bitmap text draws at the raster "
+                                 f"position, which is not modelled")
+    result = import_script(scene, approximate=True)
     assert len(result.frame.primitives) == 1
-    warned = {entry.text.split()[0]: entry.position.line for entry in result.warnings()}
+    warned = {entry.text.split()[0].rstrip(":"): entry.position.line for entry in result.warnings()}
     assert warned == {"glRasterPos2f": 9, "glutBitmapCharacter": 10, "glutStrokeCharacter": 11}

@@ -1,15 +1,19 @@
 """Importing a GLUT-era C scene script: the frame (or frames) one run of it draws.
 
-``import_script(path, keys, clicks, all_frames, limits)`` compiles the script with
+``import_script(path, keys, clicks, all_frames, limits, approximate)`` compiles the script with
 the interpreter (``program``), runs ``main`` with the libc, GL, GLU and GLUT
 libraries, and returns what glutMainLoop's one-frame event loop drew (see
 ``glut_library`` for the event order, which is the Mesa reference runtime's).
 
 Everything that goes wrong is a ``ScriptError`` naming the file, line and column:
 the script's own faults, the calls outside the imported subset, an exit before
-the frame, a bad ``keys`` request. GL errors the script causes (an invalid enum,
-glEnd without glBegin...) are not: GL ignores such calls and so does the import,
-recording each in ``ImportResult.gl_errors`` and as a warning in ``log``.
+the frame, a bad ``keys`` request; and, as ``NotModelledError``, state or calls that
+would change the frame and are not modelled (``libraries.gl_classification``: blending,
+fog, stipple, bitmaps...), named at the call that set them and the draw they change.
+With ``approximate`` those are warnings and the frame is drawn without them. GL errors
+the script causes (an invalid enum, glEnd without glBegin...) are not errors: GL ignores
+such calls and so does the import, recording each in ``ImportResult.gl_errors`` and as
+a warning in ``log``. Calls ignored because they cannot change the frame are warnings too.
 """
 from __future__ import annotations
 
@@ -58,7 +62,7 @@ def _libraries(context: ScriptContext, gl: GLLibrary, glut: GLUTLibrary) -> dict
 
 
 def import_script(path, keys: str = "", clicks: int = 0, all_frames: bool = False,
-                  limits=None) -> ImportResult:
+                  limits=None, approximate: bool = False) -> ImportResult:
     """Runs the script's one frame (after ``keys`` and ``clicks``) and returns it."""
     from .c.program import Limits, compile_script
     path = Path(path)
@@ -71,7 +75,7 @@ def import_script(path, keys: str = "", clicks: int = 0, all_frames: bool = Fals
         raise ScriptError(f"clicks must be a count of 0 or more, not {clicks!r}", where)
     limits = limits or Limits()
     context = ScriptContext()
-    gl = GLLibrary(context, list_memory_bytes=limits.memory_bytes)
+    gl = GLLibrary(context, list_memory_bytes=limits.memory_bytes, approximate=approximate)
     glut = GLUTLibrary(gl, events, clicks, all_frames)
     libraries = _libraries(context, gl, glut)
     program = compile_script(path, limits=limits, library_names=frozenset(libraries))

@@ -1,19 +1,21 @@
 """``./legacygl import SCENE.c``: interpret a script and summarise what its frame draws.
 
 No Blender and no Mesa: the script is parsed and interpreted (never compiled or
-run), and the frame's camera, lights, batches and log are printed. ``--frames``
-turns the events into a sequence of frames (each click or key, one frame).
-Exit status 0, or 2 on a script error (file:line:column: cause).
+run), and the frame's camera, lights, batches and what the script printed are printed;
+every warning goes to standard error. ``--frames`` turns the events into a sequence of
+frames (each click or key, one frame). Exit status 0, or 2 on a script error
+(file:line:column: cause), among them state that changes the frame and is not modelled
+(``--approximate`` imports the frame without it, with a warning).
 """
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 
 from ...addon.gl.enums import GL_FLAT
 from .event_arguments import add_event_arguments
+from .reporting import print_script_error, print_warnings
 
 
 def add_arguments(parser) -> None:
@@ -21,6 +23,9 @@ def add_arguments(parser) -> None:
     add_event_arguments(parser)
     parser.add_argument("--frames", action="store_true", help="one frame per event, not only the last")
     parser.add_argument("--steps", type=int, default=None, help="step budget (default 50 million)")
+    parser.add_argument("--approximate", action="store_true",
+                        help="import without the GL state that changes the frame and is not modelled "
+                             "(a warning each) instead of refusing the script")
 
 
 def _light_lines(setup) -> list[str]:
@@ -65,13 +70,15 @@ def run(args) -> int:
     limits = Limits(step_budget=args.steps) if args.steps else None
     try:
         result = import_script(args.scene, keys=args.keys, clicks=args.clicks,
-                               all_frames=args.frames, limits=limits)
+                               all_frames=args.frames, limits=limits, approximate=args.approximate)
     except ScriptError as error:
-        print(f"legacygl import: {error}", file=sys.stderr)
+        print_script_error("import", error)
         return 2
+    print_warnings("import", result.warnings())
     for entry in result.log:
-        where = f"{entry.position}: " if entry.position else ""
-        print(f"{entry.kind}: {where}{entry.text.rstrip()}")
+        if entry.kind != "warning":
+            where = f"{entry.position}: " if entry.position else ""
+            print(f"{entry.kind}: {where}{entry.text.rstrip()}")
     for number, frame in enumerate(result.frames):
         label = frame.label or ("the frame" if len(result.frames) == 1 else f"frame {number}")
         print(f"{args.scene} — {label}:")

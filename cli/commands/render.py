@@ -5,7 +5,9 @@ scene, rendered once (Cycles on the CPU or EEVEE) and written as an 8-bit PNG;
 ``--blend`` also saves the .blend; ``--animate`` imports every event as a Blender frame
 (``operators.event_animation``) and renders ``--frame N`` of it (default the last).
 Exit status 0 on success, 2 on a script error (its message names file, line and
-column), 1 on any other failure.
+column), among them state that changes the frame and is not modelled (blending, fog,
+stipple...: ``--approximate`` renders without it), 1 on any other failure. Every warning of
+the interpreter goes to standard error, position first.
 """
 from __future__ import annotations
 
@@ -16,6 +18,7 @@ from pathlib import Path
 
 from ...addon.blender_contract import SHADING_ITEMS
 from .event_arguments import add_event_arguments
+from .reporting import print_script_error, print_warnings
 
 SHADINGS = tuple(identifier.lower() for identifier, _, _ in SHADING_ITEMS)
 ENGINES = ("cycles", "eevee")
@@ -45,6 +48,9 @@ def add_arguments(parser) -> None:
                         help="import every event as a keyframed Blender frame (1 = before the first event)")
     parser.add_argument("--frame", type=int, default=None,
                         help="with --animate: the Blender frame to render (default the last)")
+    parser.add_argument("--approximate", action="store_true",
+                        help="render without the GL state that changes the frame and is not modelled "
+                             "(a warning each) instead of refusing the script")
 
 
 def run(args) -> int:
@@ -70,7 +76,8 @@ def run(args) -> int:
         if getattr(args, "animate", False):
             from ...operators.event_animation import import_animated
             animation = import_animated(scene, args.scene, args.keys, args.clicks, args.shading.upper(),
-                                        render_size=args.size)
+                                        render_size=args.size, approximate=args.approximate)
+            print_warnings("render", animation.built.warnings)
             frame = animation.frame_count if frame is None else frame
             if not 1 <= frame <= animation.frame_count:
                 print(f"legacygl render: --frame {frame}: the animation has frames 1 to {animation.frame_count}",
@@ -78,15 +85,16 @@ def run(args) -> int:
                 return 1
             scene.frame_set(frame)
         else:
-            scene_builder.import_into(scene, args.scene, args.keys, args.clicks, args.shading.upper(),
-                                      render_size=args.size)
+            built = scene_builder.import_into(scene, args.scene, args.keys, args.clicks, args.shading.upper(),
+                                              render_size=args.size, approximate=args.approximate)
+            print_warnings("render", built.warnings)
         imported = time.perf_counter()
         seconds = pipeline.render_png(scene, args.engine, args.output)
         if args.blend is not None:
             args.blend.parent.mkdir(parents=True, exist_ok=True)
             bpy.ops.wm.save_as_mainfile(filepath=str(args.blend.resolve()), check_existing=False)
     except ScriptError as error:
-        print(f"legacygl render: {error}", file=sys.stderr)
+        print_script_error("render", error)
         return 2
     except Exception as error:  # the message is the report; a traceback would bury it
         print(f"legacygl render: {args.scene}: {type(error).__name__}: {error}", file=sys.stderr)

@@ -2,8 +2,9 @@
 
 The groups holding modelled state are saved and restored: current (colour and
 normal), enable, lighting, polygon, transform, viewport, and the colour and depth
-buffers' enables; 16 deep, as Mesa. Each group restores the enable flags of its
-own capabilities, as GL does.
+buffers' enables; and, by the same groups, the unmodelled settings and capabilities
+``gl_unmodelled`` keeps (so that state a program restores no longer counts at a draw);
+16 deep, as Mesa. Each group restores the enable flags of its own capabilities, as GL does.
 """
 from __future__ import annotations
 
@@ -11,18 +12,16 @@ from dataclasses import replace
 
 from ...gl.enums import (GL_COLOR_MATERIAL, GL_CULL_FACE, GL_DEPTH_TEST, GL_LIGHTING, GL_NORMALIZE,
                          GL_RESCALE_NORMAL, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW)
-from .gl_entry_points import COSMETIC_CAPABILITIES, GL_DITHER, STATE_CAPABILITIES
+from .gl_entry_points import STATE_CAPABILITIES
 
 GL_CURRENT_BIT, GL_POLYGON_BIT, GL_LIGHTING_BIT, GL_DEPTH_BUFFER_BIT = 0x1, 0x8, 0x40, 0x100
 GL_VIEWPORT_BIT, GL_TRANSFORM_BIT, GL_ENABLE_BIT, GL_COLOR_BUFFER_BIT = 0x800, 0x1000, 0x2000, 0x4000
 MAX_ATTRIB_STACK_DEPTH = 16   # Mesa's GL_MAX_ATTRIB_STACK_DEPTH
-# alpha test, blend, dither and the logic ops: the colour buffer group's enables
-_COLOR_BUFFER_CAPABILITIES = {0x0BC0, 0x0BE2, GL_DITHER, 0x0BF1, 0x0BF2}
 
 
 class AttribStack:
     """The attribute stack of one ``GLLibrary`` (its state, viewport, clear colour and
-    cosmetic enables)."""
+    unmodelled state)."""
 
     def __init__(self, library) -> None:
         self._library = library
@@ -37,7 +36,7 @@ class AttribStack:
             state._error(GL_STACK_OVERFLOW, "glPushAttrib", f"attribute stack is full ({MAX_ATTRIB_STACK_DEPTH} deep)")
             return
         state.flush_tracked_color()
-        saved = {"mask": mask, "enabled": set(state.enabled), "cosmetic": set(library.cosmetic_enabled),
+        saved = {"mask": mask, "enabled": set(state.enabled), "unmodelled": library.unmodelled.save(),
                  "light_enables": [light.enabled for light in state.lights]}
         if mask & GL_CURRENT_BIT:
             saved["current"] = (state.current_color, state.current_normal)
@@ -79,20 +78,21 @@ class AttribStack:
             library.viewport = saved["viewport"]
         if "color_buffer" in saved:
             library.clear_color = saved["color_buffer"]
-        for cap in _restored_enables(mask):
-            target, was_on = (library.cosmetic_enabled, cap in saved["cosmetic"]) if cap in COSMETIC_CAPABILITIES \
-                else (state.enabled, cap in saved["enabled"])
-            (target.add if was_on else target.discard)(cap)
+        restored = _restored_enables(mask)
+        for cap in restored:
+            (state.enabled.add if cap in saved["enabled"] else state.enabled.discard)(cap)
+        library.unmodelled.restore(saved["unmodelled"], mask, restored)
         if mask & (GL_ENABLE_BIT | GL_LIGHTING_BIT):
             state.lights = [replace(light, enabled=on) for light, on in zip(state.lights, saved["light_enables"])]
         state._changed()
 
 
 def _restored_enables(mask: int) -> set[int]:
-    """The capabilities whose enable flags the groups in ``mask`` restore."""
+    """GLState's capabilities whose enable flags the groups in ``mask`` restore (the
+    unmodelled ones: ``UnmodelledState.restore``)."""
     restored = set()
     if mask & GL_ENABLE_BIT:
-        restored |= STATE_CAPABILITIES | set(COSMETIC_CAPABILITIES)
+        restored |= STATE_CAPABILITIES
     if mask & GL_LIGHTING_BIT:
         restored |= {GL_LIGHTING, GL_COLOR_MATERIAL}
     if mask & GL_POLYGON_BIT:
@@ -101,6 +101,4 @@ def _restored_enables(mask: int) -> set[int]:
         restored |= {GL_NORMALIZE, GL_RESCALE_NORMAL}
     if mask & GL_DEPTH_BUFFER_BIT:
         restored |= {GL_DEPTH_TEST}
-    if mask & GL_COLOR_BUFFER_BIT:
-        restored |= _COLOR_BUFFER_CAPABILITIES
     return restored

@@ -11,8 +11,14 @@ declares to a callable the interpreter calls with converted arguments (see
   glPopAttrib (``gl_attrib_stack``). GL errors follow GL (the call is ignored and
   the error recorded, with its source position, in ``state.errors``; the log gets
   a warning);
-* ignored with a warning, or rejected with a ScriptError that names the call and
-  why, or unsupported (``gl_entry_points`` says which and why).
+* state the importer does not model, kept with where it was set and refused at the
+  first draw it changes (``gl_unmodelled``: blending, fog, stipple, depth functions...);
+* ignored with a warning, refused at the call (``NotModelledError``), or unsupported
+  (``gl_entry_points``). ``gl_classification`` is the table of which is which, and why.
+
+Refusals name the call and why (``file:line:column: glFoo: ... is not modelled``). With
+``approximate`` each is a warning instead, and the frame is drawn without what it refuses
+(queries stay refused: the program would read an answer the importer does not have).
 
 A NaN or infinite matrix, light or material value is a ScriptError (Mesa would
 draw garbage from it), a departure from GL, which lets it pass silently.
@@ -36,11 +42,13 @@ from .declarations import declared_functions
 from .display_lists import DisplayLists
 from .gl_attrib_stack import AttribStack
 from .gl_drawing import DrawingCalls
-from .gl_entry_points import COSMETIC_CAPABILITIES, GL_DITHER, GL_FILL, refused_capability, unmodelled_entry_point
+from .gl_classification import classify_capability
+from .gl_entry_points import capability_kind, unmodelled_entry_point
 from .gl_queries import GLQueries
 from .gl_script_state import ScriptGLState
 from .gl_values import finite
-from ..runtime.interface import ScriptContext, ScriptError
+from .gl_unmodelled import UnmodelledState
+from ..runtime.interface import LogEntry, NotModelledError, ScriptContext, ScriptError, SourcePosition
 
 # glCallLists' name types (values of <GL/gl.h>).
 GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT = 0x1400, 0x1401, 0x1402, 0x1403
@@ -51,15 +59,19 @@ GL_2_BYTES, GL_3_BYTES, GL_4_BYTES = 0x1407, 0x1408, 0x1409
 class GLLibrary:
     """The GL entry points of one script run, over one ``ScriptGLState``."""
 
-    def __init__(self, context: ScriptContext, list_memory_bytes: int = 256 * 2**20) -> None:
+    def __init__(self, context: ScriptContext, list_memory_bytes: int = 256 * 2**20,
+                 approximate: bool = False) -> None:
         self.context = context
+        self.approximate = approximate          # unmodelled state warns instead of refusing
         self.state = ScriptGLState(context)
         self.lists = DisplayLists(self.state, context, list_memory_bytes)
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
+        self.frame_clear_color: tuple | None = None  # the clear colour of the frame's last colour clear
         self.viewport = (0, 0, 300, 300)
         self.view: np.ndarray | None = None      # what gluLookAt set on an identity modelview
-        self.cosmetic_enabled: set[int] = {GL_DITHER}  # on by default
         self._warned: set = set()
+        self.unmodelled = UnmodelledState(self)
+        self.state.draw_check = self.unmodelled.check_draw
         self.drawing = DrawingCalls(self)
         self.attrib_stack = AttribStack(self)
         self.queries = GLQueries(self)
@@ -73,6 +85,20 @@ class GLLibrary:
         if key not in self._warned:
             self._warned.add(key)
             self.context.warn(text)
+
+    def warn_at(self, text: str, position) -> None:
+        """A warning about the call at ``position`` (a SourcePosition, or None for the current call)."""
+        if isinstance(position, tuple):
+            position = SourcePosition(*position)
+        self.context.log.append(LogEntry("warning", text, position or self.context.position))
+
+    def refuse(self, message: str, position: SourcePosition | None = None, approximable: bool = True) -> None:
+        """Stops the import at something that would change the frame and is not modelled;
+        approximating, warns instead and the caller goes on without it."""
+        if self.approximate and approximable:
+            self.warn_once(f"{message}; ignored (--approximate)")
+            return
+        raise NotModelledError(message, position, approximable)
 
     def emit(self, run: Callable, *args):
         """Runs a GL command, or records it into the list being compiled."""
@@ -116,12 +142,13 @@ class GLLibrary:
     def _build(self) -> None:
         table = self.functions
         for name in declared_functions("gl.h"):
-            table[name] = unmodelled_entry_point(name, self.warn_once)
+            table[name] = unmodelled_entry_point(name, self)
         table.update(self._state_functions())
         table.update(self._matrix_functions())
         table.update(self.drawing.functions())
         table.update(self._list_functions())
         table.update(self.queries.functions())
+        table.update(self.unmodelled.functions())
         table["glPushAttrib"] = lambda mask: self.emit(self.attrib_stack.push, mask)
         table["glPopAttrib"] = lambda: self.emit(self.attrib_stack.pop)
 
@@ -171,11 +198,6 @@ class GLLibrary:
             self.check_finite("glClearColor", r, g, b, a)
             emit(self._set_clear_color, r, g, b, a)
 
-        def polygon_mode(face, mode):
-            if mode != GL_FILL:
-                self.warn_once("glPolygonMode ignored: only filled polygons are imported "
-                               "(wireframe and point modes are not modelled)")
-
         return {
             "glLightf": scalar("glLightf", state.glLightf), "glLighti": scalar("glLighti", state.glLighti),
             "glLightfv": vector("glLightfv", state.glLightfv, light_count),
@@ -195,25 +217,29 @@ class GLLibrary:
             "glEnable": enable, "glDisable": disable,
             "glClearColor": clear_color,
             "glViewport": lambda x, y, w, h: emit(self._set_viewport, x, y, w, h),
-            "glPolygonMode": polygon_mode,
         }
 
     def _capability(self, cap: int, on: bool, function: str) -> None:
-        refusal = refused_capability(cap, function)
-        if refusal:
-            raise ScriptError(refusal)
-        if cap in COSMETIC_CAPABILITIES and on and cap != GL_DITHER:
-            self.warn_once(f"{function}({COSMETIC_CAPABILITIES[cap]}) ignored: it changes neither "
-                           f"lighting nor geometry")
+        kind = capability_kind(cap)
+        if kind == "refused":
+            name, row = classify_capability(cap)
+            self.refuse(f"{function}({name}): {row.reason}", approximable=row.approximable)
+            return
+        if kind == "tracked" and on and cap not in self.unmodelled.enabled:
+            name, row = classify_capability(cap)
+            what = "" if row.refused != "draw" else "; a draw it would change is refused"
+            self.warn_once(f"{function}({name}) ignored: {row.reason}{what}")
         self.emit(self._set_enabled, cap, on)
 
     def _set_enabled(self, cap: int, on: bool) -> None:
         state = self.state
-        if cap in COSMETIC_CAPABILITIES:
+        if capability_kind(cap) == "tracked":
             if state._outside_begin_end("glEnable" if on else "glDisable"):
-                (self.cosmetic_enabled.add if on else self.cosmetic_enabled.discard)(cap)
+                self.unmodelled.set_enabled(cap, on)
         else:
             (state.glEnable if on else state.glDisable)(cap)
+            if cap in state.enabled or not on:
+                self.unmodelled.note_enable(cap, on)
 
     def _set_clear_color(self, r, g, b, a) -> None:
         if self.state._outside_begin_end("glClearColor"):

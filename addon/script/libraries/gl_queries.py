@@ -16,7 +16,7 @@ from ...gl.enums import (GL_AMBIENT, GL_BACK, GL_CONSTANT_ATTENUATION, GL_DIFFUS
                          GL_SPOT_CUTOFF, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_TEXTURE, MAX_LIGHTS,
                          MODELVIEW_STACK_DEPTH, PROJECTION_STACK_DEPTH)
 from .display_lists import MAX_LIST_NESTING
-from .gl_entry_points import COSMETIC_CAPABILITIES, STATE_CAPABILITIES, TEXTURE_CAPABILITIES, is_clip_plane, is_light
+from .gl_entry_points import STATE_CAPABILITIES, capability_kind, is_light
 from .gl_values import c_string, round_to_float32
 
 GL_STRINGS = {0x1F00: "Legacy GL Lighting", 0x1F01: "Legacy GL Lighting script importer",  # vendor, renderer
@@ -100,9 +100,10 @@ class GLQueries:
         return c_string(text)
 
     def is_enabled(self, cap: int) -> int:
-        if cap in COSMETIC_CAPABILITIES:
-            return int(cap in self._library.cosmetic_enabled)
-        if cap in TEXTURE_CAPABILITIES or is_clip_plane(cap):
+        kind = capability_kind(cap)
+        if kind == "tracked":
+            return int(cap in self._library.unmodelled.enabled)
+        if kind == "refused":  # enabling one is refused: it is never on
             return 0
         if is_light(cap) or cap in STATE_CAPABILITIES:
             return int(self.state.glIsEnabled(cap))
@@ -120,7 +121,7 @@ class GLQueries:
         def matrix(m):
             return [(v, "float") for v in np.asarray(m).T.reshape(16)]
 
-        if is_light(pname) or pname in STATE_CAPABILITIES or pname in COSMETIC_CAPABILITIES:
+        if is_light(pname) or pname in STATE_CAPABILITIES or capability_kind(pname) == "tracked":
             return [(self.is_enabled(pname), "bool")]
         table = {
             0x0BA6: lambda: matrix(state.modelview),                        # GL_MODELVIEW_MATRIX

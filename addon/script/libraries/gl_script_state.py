@@ -3,7 +3,9 @@
 It takes the source position of each call from the running script (or from the
 display-list entry being replayed), logs every GL error as a warning, has fast
 setters for values the interpreter already rounded to float32, and applies
-GL_COLOR_MATERIAL's tracked colour only when something reads the material.
+GL_COLOR_MATERIAL's tracked colour only when something reads the material, and hands
+each primitive, as it ends, to ``draw_check`` (the unmodelled state's rules, which may
+refuse it).
 """
 from __future__ import annotations
 
@@ -64,6 +66,14 @@ class ScriptGLState(GLState):
         if self._setup_cache is None:
             self.flush_tracked_color()
         return super().lighting_setup()
+
+    draw_check = None  # called with each primitive as it ends (the unmodelled state's rules)
+
+    def glEnd(self) -> None:
+        count = len(self.primitives)
+        super().glEnd()
+        if self.draw_check is not None and len(self.primitives) > count:
+            self.draw_check(self.primitives[-1])
 
     def _set_capability(self, cap: int, on: bool, function: str) -> None:
         self.flush_tracked_color()

@@ -22,9 +22,12 @@ the reshape and after each key and each click, one Frame each.
 
 Exiting before the frame (exit() in a callback, main returning before
 glutMainLoop) is a ScriptError, as it is a failure for the reference runtime.
-Calls that only affect the window system (titles, cursors, menus, text) are
-ignored with a warning; ones that would change what is drawn or drive another
-event loop (sub-windows, overlays, game mode, glutMainLoopEvent) are ScriptErrors.
+Calls that only affect the window system (titles, cursors, menus) are ignored with
+a warning; text (bitmap and stroke characters) draws into the frame and is not
+modelled (``NotModelledError``, or a warning when approximating); ones that drive
+another event loop (sub-windows, overlays, game mode, glutMainLoopEvent) are ScriptErrors.
+The frame's clear colour is that of its last glClear(GL_COLOR_BUFFER_BIT), or the
+current one without such a clear.
 """
 from __future__ import annotations
 
@@ -40,7 +43,7 @@ from ..runtime.interface import ScriptError, ScriptExit, SourcePosition
 
 DEFAULT_WINDOW_SIZE = (300, 300)   # freeglut's, without glutInitWindowSize
 SCREEN_SIZE = (1600, 1200)         # the reference's Xvfb screen (reference/xdisplay.py)
-GLUT_INDEX = 1
+GLUT_INDEX, GLUT_DOUBLE, GLUT_STENCIL = 1, 2, 0x20
 GLUT_LEFT_BUTTON, GLUT_DOWN, GLUT_UP = 0, 0, 1
 GLUT_VISIBLE = 1
 # What freeglut reports when the reference runtime's window appears, measured under its Xvfb:
@@ -121,13 +124,17 @@ _IGNORED = re.compile(
     r"glutLeaveFullScreen|glutWarpPointer|glutSetCursor|glutPostWindowRedisplay|"
     r"glutDestroyMenu|glutSetMenu|glutAddMenuEntry|glutAddSubMenu|glutChangeTo\w+|"
     r"glutRemoveMenuItem|glutAttachMenu|glutDetachMenu|glutSetMenuFont|glutIgnoreKeyRepeat|"
-    r"glutSetKeyRepeat|glutSetOption|glutReportErrors|glutBitmapCharacter|glutBitmapString|"
-    r"glutStrokeCharacter|glutStrokeString|glutInitDisplayString|glutInitContext\w+|"
+    r"glutSetKeyRepeat|glutSetOption|glutReportErrors|glutInitDisplayString|glutInitContext\w+|"
     r"glutSetColor|glutCopyColormap|glutForceJoystickFunc|glutSetWindowData|glutSetMenuData")
 _ZERO_QUERIES = re.compile(
     r"glutGetModifiers|glutDeviceGet|glutLayerGet|glutBitmapWidth|glutStrokeWidthf?|"
     r"glutBitmapLength|glutStrokeLengthf?|glutBitmapHeight|glutStrokeHeight|glutExtensionSupported|"
     r"glutGetColor|glutGameModeGet|glutVideoResizeGet")
+# Text: drawn at the raster position (bitmap) or as lines (stroke), neither modelled.
+_TEXT = {"glutBitmapCharacter": "bitmap text draws at the raster position, which is not modelled",
+         "glutBitmapString": "bitmap text draws at the raster position, which is not modelled",
+         "glutStrokeCharacter": "stroke text (freeglut's font, drawn as lines) is not modelled",
+         "glutStrokeString": "stroke text (freeglut's font, drawn as lines) is not modelled"}
 # Callbacks that never fire in one frame: registered and kept, never called.
 _SILENT_CALLBACKS = re.compile(
     r"glut(Idle|Motion|PassiveMotion|Entry|KeyboardUp|SpecialUp|Joystick|MenuState|MenuStatus|"
@@ -177,6 +184,8 @@ class GLUTLibrary:
                     table[name] = self._zero_query(name)
                 elif _SILENT_CALLBACKS.fullmatch(name):
                     table[name] = self._callback_setter(name[4:-4].lower())
+                elif name in _TEXT:
+                    table[name] = self._text(name)
                 elif re.fullmatch(r"glut(Solid|Wire)\w+", name):
                     table[name] = self._shape(name)
                 else:
@@ -204,6 +213,13 @@ class GLUTLibrary:
         def call(*args):
             self.gl.warn_once(f"{name} ignored: it does not change the frame's lighting or geometry")
             return 0
+        return call
+
+    def _text(self, name: str) -> Callable:
+        text = f"{name}: {_TEXT[name]}"
+
+        def call(*args):
+            self.gl.refuse(text)
         return call
 
     def _zero_query(self, name: str) -> Callable:
@@ -243,6 +259,8 @@ class GLUTLibrary:
             raise ScriptError("glutInitDisplayMode: colour-index windows (GLUT_INDEX) are outside what "
                               "Legacy GL Lighting imports; use GLUT_RGB")
         self.display_mode = mode
+        self.gl.unmodelled.double_buffered = bool(mode & GLUT_DOUBLE)
+        self.gl.unmodelled.stencil_buffer = bool(mode & GLUT_STENCIL)
 
     def _init_window_size(self, width: int, height: int) -> None:
         # freeglut uses the size only when both are positive
@@ -377,6 +395,7 @@ class GLUTLibrary:
     def _draw_frame(self, label: str) -> None:
         state = self.gl.state
         state.primitives = []
+        self.gl.frame_clear_color = None
         self._run("display")
         if state.inside_begin_end:
             opened = state._open.position
@@ -385,6 +404,6 @@ class GLUTLibrary:
                               SourcePosition(*opened) if opened else None)
         gl = self.gl
         self.frames.append(Frame(primitives=state.primitives, window_size=self.window_size,
-                                 viewport=gl.viewport, clear_color=gl.clear_color,
+                                 viewport=gl.viewport, clear_color=gl.frame_clear_color or gl.clear_color,
                                  view=None if gl.view is None else gl.view.copy(), label=label))
         state.primitives = []

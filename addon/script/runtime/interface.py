@@ -11,8 +11,9 @@ it) knows C; the libraries (GL, GLU and GLUT in ``libraries``, libc and libm in
   array arguments, ``CFunction`` for function pointers, and ``None`` for NULL.
 * A library reports a problem by raising ``ScriptError`` without a position;
   the interpreter adds the file, line and column of the call it was running.
-  A call that does not affect lighting and is ignored is reported with
-  ``ScriptContext.warn``.
+  A call that cannot change the frame and is ignored is reported with
+  ``ScriptContext.warn``; one that would change it and is not modelled raises
+  ``NotModelledError`` (a ScriptError), or, when the import approximates, warns.
 * ``ScriptExit`` is how ``exit()`` (and GLUT, once its frames are drawn) ends
   the program.
 """
@@ -42,6 +43,16 @@ class ScriptError(Exception):
 
     def __str__(self) -> str:
         return f"{self.position}: {self.message}" if self.position else self.message
+
+
+class NotModelledError(ScriptError):
+    """State or a call that changes the frame and that the importer does not model
+    (``libraries.gl_classification``): the import stops, exit status 2, unless it was asked to
+    approximate. ``approximable``: whether approximating may go on without it."""
+
+    def __init__(self, message: str, position: SourcePosition | None = None, approximable: bool = True):
+        super().__init__(message, position)
+        self.approximable = approximable
 
 
 class ScriptExit(Exception):
