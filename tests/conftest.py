@@ -30,6 +30,7 @@ MODULE_MARKERS = {
     "test_graph_backend": ("blender",),
     "test_render_command": ("blender", "mesa", "slow"),
     "test_cli_import": ("mesa",),
+    "test_classification": ("mesa",),
     "test_import_vs_mesa": ("mesa",),
     "test_phong_reference": ("mesa",),
     "test_reference": ("mesa",),
@@ -49,6 +50,10 @@ SLOW_TESTS = {
     ("test_script_gl", "test_random_well_typed_calls_never_escape_as_other_exceptions"),
     ("test_hard_cases", "test_all_eight_lights_of_mixed_kinds"),
     ("test_script_hostile", "test_macro_bomb_is_stopped"),
+    ("test_classification", "test_mesa_draws_the_harmless_cases_unchanged_and_the_refused_ones_differently"),
+    ("test_classification", "test_each_refused_feature_stops_the_import_at_its_position_and_the_harmless_ones_pass"),
+    ("test_classification", "test_glenable_accepts_what_mesa_s_accepts"),
+    ("test_classification", "test_the_import_command_exits_2_at_a_refused_feature_with_its_position"),
 }
 
 

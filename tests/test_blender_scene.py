@@ -305,6 +305,29 @@ def test_the_operator_imports(scene, monkeypatch):
     assert hasattr(bpy.types, "IMPORT_SCENE_OT_legacy_gl")
 
 
+def test_the_operator_refuses_unmodelled_state_and_approximates_it_with_warnings(scene, tmp_path, capfd):
+    """Blending stops the operator with an ERROR naming the call and the draw, the file as it was;
+    with "Approximate unmodelled state" it imports, and every warning is a WARNING report."""
+    import re
+
+    from unmodelled_cases import write_program
+    program = write_program(tmp_path, "blended")
+    case = program.case("blending")
+    where = program.position_of(case, case.refused)
+    before = _datablocks()
+    with pytest.raises(RuntimeError, match=re.escape(f"{where}: {case.refused} changes the GL_TRIANGLES drawn at")):
+        bpy.ops.import_scene.legacy_gl(filepath=str(program.path), keys=program.keys(case))
+    assert _datablocks() == before
+    capfd.readouterr()
+    assert bpy.ops.import_scene.legacy_gl(filepath=str(program.path), keys=program.keys(case),
+                                          approximate=True) == {"FINISHED"}
+    captured = capfd.readouterr()
+    reports = [line for line in (captured.out + captured.err).splitlines() if line.startswith("Warning: ")]
+    assert f"Warning: {where}: {case.refused} changes the GL_TRIANGLES drawn at" in "\n".join(reports)
+    assert any(line.startswith(f"Warning: {program.path}:") and "glClear ignored" in line for line in reports)
+    assert len(scene.collection.children) == 1
+
+
 def test_properties_survive_saving_and_loading(scene, tmp_path):
     build_scene(scene, describe(_frame(_lit_quad)), "quad.c", use_nodes=False)
     path = tmp_path / "saved.blend"

@@ -79,3 +79,38 @@ def test_bad_arguments_exit_1_with_a_reason(tmp_path, arguments, message):
 def test_a_malformed_size_is_refused():
     result = render_command(LIGHT, "-o", "x.png", "--size", "big")
     assert result.returncode == 2 and "size" in result.stderr  # argparse's usage error
+
+
+def test_unmodelled_state_exits_2_at_its_draw_and_approximate_renders_without_it(tmp_path):
+    """Blending is refused at the draw it changes (exit 2, the setting call's position first);
+    --approximate renders the frame without it, with the warning, as Mesa draws it unblended."""
+    from unmodelled_cases import write_program
+    program = write_program(tmp_path, "blended")
+    case, base = program.case("blending"), program.case("base")
+    output = tmp_path / "blended.png"
+    refused = render_command(program.path, "-o", output, "--keys", program.keys(case))
+    assert refused.returncode == 2, refused.stderr
+    message, hint = refused.stderr.splitlines()[:2]
+    assert message.startswith(f"legacygl render: {program.position_of(case, case.refused)}: {case.refused} changes "
+                              f"the GL_TRIANGLES drawn at {program.path}:{program.draw_lines['GL_TRIANGLES']}:5")
+    assert message.endswith("blending is not modelled") and "--approximate" in hint
+    assert not output.exists()
+    approximated = render_command(program.path, "-o", output, "--keys", program.keys(case), "--approximate")
+    assert approximated.returncode == 0, approximated.stderr
+    assert f"legacygl render: warning: {program.position_of(case, case.refused)}: {case.refused}" in approximated.stderr
+    _assert_matches(images.read_png(output), harness.render_reference(program.path, keys=program.keys(base)))
+
+
+def test_harmless_state_renders_mesa_s_picture_with_its_warnings(tmp_path):
+    """glBlendFunc with blending off and glDepthFunc(GL_GREATER) with the depth test off pass:
+    the render is Mesa's frame of the same program, and the calls' warnings are on stderr."""
+    from unmodelled_cases import write_program
+    program = write_program(tmp_path, "harmless")
+    for name in ("glBlendFunc with blending off", "glDepthFunc(GL_GREATER) with the depth test off"):
+        case = program.case(name)
+        output = tmp_path / f"{program.keys(case)}.png"
+        result = render_command(program.path, "-o", output, "--keys", program.keys(case))
+        assert result.returncode == 0, result.stderr
+        call = case.code.split("(")[0]
+        assert f"legacygl render: warning: {program.position_of(case, call)}: {call}(" in result.stderr
+        _assert_matches(images.read_png(output), harness.render_reference(program.path, keys=program.keys(case)))

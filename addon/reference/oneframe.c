@@ -99,16 +99,29 @@ void oneframe_glutTimerFunc(unsigned int msecs, void (*callback)(int), int value
 /* display() runs exactly once whatever the scene asks for. */
 void oneframe_glutPostRedisplay(void) {}
 
+/* The frame as the screen shows it: the program's pixel storage and pixel transfer
+ * (scales, biases, colour maps), which glReadPixels would apply, are set aside. */
 static void capture(GLenum buffer)
 {
     glFinish();
     glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+    glPushAttrib(GL_PIXEL_MODE_BIT);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glPixelStorei(GL_PACK_ROW_LENGTH, 0);
     glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
     glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+    glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    glPixelTransferf(GL_RED_SCALE, 1.0f);
+    glPixelTransferf(GL_GREEN_SCALE, 1.0f);
+    glPixelTransferf(GL_BLUE_SCALE, 1.0f);
+    glPixelTransferf(GL_ALPHA_SCALE, 1.0f);
+    glPixelTransferf(GL_RED_BIAS, 0.0f);
+    glPixelTransferf(GL_GREEN_BIAS, 0.0f);
+    glPixelTransferf(GL_BLUE_BIAS, 0.0f);
+    glPixelTransferf(GL_ALPHA_BIAS, 0.0f);
     glReadBuffer(buffer);
     glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, pixels);
+    glPopAttrib();
     glPopClientAttrib();
     frame_captured = 1;
 }

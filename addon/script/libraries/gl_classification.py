@@ -199,7 +199,7 @@ ROWS: tuple[Row, ...] = (
     Row("selection and feedback", UNMODELLED, r"glRenderMode", (),
         "GL_RENDER, the mode the frame is drawn in, passes (and answers 0); GL_SELECT and GL_FEEDBACK "
         "are refused at the call (the program would read hits or feedback)",
-        reason="selection mode and feedback mode are not modelled", refused="call", approximable=False),
+        reason="selection mode (and feedback mode) is not modelled", refused="call", approximable=False),
     Row("selection and feedback", HARMLESS,
         r"glSelectBuffer|glFeedbackBuffer|glInitNames|glLoadName|glPushName|glPopName|glPassThrough", (),
         "GL ignores them outside selection and feedback mode",
@@ -213,18 +213,18 @@ ROWS: tuple[Row, ...] = (
         "read only by glEvalCoord, glEvalPoint and glEvalMesh, which are refused",
         reason="only glEvalCoord, glEvalPoint and glEvalMesh read it"),
     Row("evaluators", UNMODELLED, r"glEvalCoord[12][fd]v?|glEvalPoint[12]|glEvalMesh[12]", (),
-        "refused at the call, which draws", reason="evaluators are not modelled", refused="call"),
+        "refused at the call, which draws", reason="drawing with evaluators is not modelled", refused="call"),
     Row("evaluators", UNMODELLED, r"glGetMap[dfi]v", (), "refused at the call: the program would read it",
-        reason="evaluators are not modelled", refused="call", approximable=False),
+        reason="the evaluators' state is not modelled", refused="call", approximable=False),
     Row("vertex arrays", UNMODELLED,
         r"gl(Vertex|Normal|Color|Index|TexCoord|EdgeFlag)Pointer|glArrayElement|glDraw(Range)?(Arrays|Elements)|"
         r"glInterleavedArrays|gl(Enable|Disable)ClientState",
         ("GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY", "GL_INDEX_ARRAY", "GL_TEXTURE_COORD_ARRAY",
          "GL_EDGE_FLAG_ARRAY"),
         "refused at the call (draw with glBegin/glEnd); Mesa's glEnable also takes the client arrays",
-        reason="vertex arrays are not modelled (draw with glBegin/glEnd)", refused="call"),
+        reason="drawing with vertex arrays is not modelled", refused="call"),
     Row("vertex arrays", UNMODELLED, r"glGetPointerv", (), "refused at the call: the program would read it",
-        reason="vertex arrays are not modelled", refused="call", approximable=False),
+        reason="the vertex arrays' state is not modelled", refused="call", approximable=False),
     Row("imaging subset", HARMLESS,
         r"glColorTable|glColorSubTable|glColorTableParameter[fi]v|glCopyColor(Sub)?Table|glHistogram|"
         r"glResetHistogram|glMinmax|glResetMinmax|glConvolutionFilter[12]D|glConvolutionParameter[fi]v?|"

@@ -96,7 +96,7 @@ class GLLibrary:
         """Stops the import at something that would change the frame and is not modelled;
         approximating, warns instead and the caller goes on without it."""
         if self.approximate and approximable:
-            self.warn_once(f"{message}; ignored (--approximate)")
+            self.warn_once(f"{message}; ignored (approximating)")
             return
         raise NotModelledError(message, position, approximable)
 

@@ -149,6 +149,11 @@ def _number(value: float) -> str:
     return f"{value:g}"
 
 
+def _mask(value: int) -> str:
+    value &= 0xFFFFFFFF
+    return str(value) if value < 256 else f"{value:#x}"
+
+
 class UnmodelledState:
     """The unmodelled settings and capabilities of one ``GLLibrary``, and their draw-time rules."""
 
@@ -258,12 +263,12 @@ class UnmodelledState:
             if "point_size" in settings:
                 return settings["point_size"], "the point size", None
             if POINT_SMOOTH in enabled:
-                return self._enable_setting(POINT_SMOOTH), "antialiased points", None
+                return self._enable_setting(POINT_SMOOTH), "point antialiasing", None
         elif kind == "lines":
             if "line_width" in settings:
                 return settings["line_width"], "the line width", None
             if LINE_SMOOTH in enabled:
-                return self._enable_setting(LINE_SMOOTH), "antialiased lines", None
+                return self._enable_setting(LINE_SMOOTH), "line antialiasing", None
             if LINE_STIPPLE in enabled and "line_stipple" in settings:
                 return settings["line_stipple"], "line stippling", LINE_STIPPLE
         else:
@@ -301,7 +306,7 @@ class UnmodelledState:
             key = (setting.call, setting.position)
             if key not in self._approximated:
                 self._approximated.add(key)
-                library.warn_at(f"{message}; drawn without it (--approximate)", setting.position)
+                library.warn_at(f"{message}; drawn without it (approximating)", setting.position)
             return
         raise NotModelledError(message, setting.position)
 
@@ -364,7 +369,7 @@ class UnmodelledState:
             "glScissor": setter("glScissor", self._scissor, lambda x, y, w, h: f"glScissor({x}, {y}, {w}, {h})",
                                 always),
             "glStencilFunc": setter("glStencilFunc", self._stencil_func,
-                                    lambda f, r, m: f"glStencilFunc({_name(_FUNCTIONS, f)}, {r}, {m:#x})",
+                                    lambda f, r, m: f"glStencilFunc({_name(_FUNCTIONS, f)}, {r}, {_mask(m)})",
                                     lambda f, r, m: f != GL_ALWAYS),
             "glPolygonOffset": setter("glPolygonOffset", self._polygon_offset,
                                       lambda f, u: f"glPolygonOffset({_number(f)}, {_number(u)})",
@@ -463,7 +468,7 @@ class UnmodelledState:
         if function not in _FUNCTIONS:
             self.state._error(GL_INVALID_ENUM, "glStencilFunc", f"invalid function {function:#x}")
         elif self.state._outside_begin_end("glStencilFunc"):
-            self._set("stencil_func", f"glStencilFunc({_FUNCTIONS[function]}, {reference}, {mask & 0xFFFFFFFF:#x})",
+            self._set("stencil_func", f"glStencilFunc({_FUNCTIONS[function]}, {reference}, {_mask(mask)})",
                       (function, reference, mask), function == GL_ALWAYS)
 
     def _polygon_offset(self, factor, units) -> None:
