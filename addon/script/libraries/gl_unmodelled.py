@@ -35,7 +35,7 @@ from ...gl.enums import (GL_BACK, GL_CULL_FACE, GL_DEPTH_TEST, GL_FRONT, GL_FRON
                          GL_INVALID_VALUE, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS)
 from .declarations import header_constant
 from .gl_classification import capability_name, classify
-from ..runtime.interface import NotModelledError, ScriptError, SourcePosition
+from ..runtime.interface import NotModelledError, SourcePosition
 
 
 def _gl(name: str) -> int:
@@ -616,10 +616,3 @@ class UnmodelledState:
             else:
                 self.enabled_at.pop(cap, None)
 
-
-def refusal_text(name: str) -> str:
-    """The refusal of an entry point refused at the call (``gl_classification``'s reason)."""
-    row = classify(name)
-    if row is None:
-        raise ScriptError(f"{name} is not classified")  # the tests keep every entry point classified
-    return f"{name}: {row.reason}"
