@@ -2,8 +2,11 @@
 
 As Blender's glTF and FBX importers do: several files at once (``files`` + ``directory``),
 each into a collection of its own; a ``draw()`` with property split and sub-panels; a
-``FileHandler`` for drag and drop. A file that fails is reported as
-``file:line:column: cause`` and leaves nothing of itself behind; the others still import.
+``FileHandler`` for drag and drop. A file that fails (a script error, or state that changes
+the frame and is not modelled, unless "Approximate unmodelled state" is on: then the frame
+is built without it) is reported as ``file:line:column: cause`` and leaves nothing of itself
+behind; the others still import. Every warning of the interpreter is a WARNING report,
+position first.
 """
 from __future__ import annotations
 
@@ -14,7 +17,7 @@ from bpy.props import BoolProperty, CollectionProperty, EnumProperty, IntPropert
 from bpy_extras.io_utils import ImportHelper, poll_file_object_drop
 
 from ..addon.blender_contract import SHADING_ITEMS
-from ..addon.script.runtime.interface import ScriptError
+from ..addon.script.runtime.interface import NotModelledError, ScriptError
 
 
 class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
@@ -35,6 +38,10 @@ class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
     animate_events: BoolProperty(name="Animate Events", default=False,
                                  description="One Blender frame per replayed event (the first frame, then one "
                                              "after each key and click), keyframed")
+    approximate: BoolProperty(name="Approximate unmodelled state", default=False,
+                              description="Build the frame without the GL state that changes it and is not "
+                                          "modelled (blending, fog, stipple...), with a warning for each, "
+                                          "instead of refusing the script")
 
     def paths(self) -> list[str]:
         """The chosen files: every name in ``files`` under ``directory``, else ``filepath``."""
@@ -57,6 +64,7 @@ class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
         header.label(text="Shading")
         if body:
             body.prop(self, "shading")
+            body.prop(self, "approximate")
 
     def invoke(self, context, event):
         # A drop (the FileHandler) sets the files: ask for the options in a dialog, as glTF does.
@@ -66,8 +74,10 @@ class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
         from . import scene_builder
         if self.animate_events:
             from .event_animation import import_animated
-            return import_animated(context.scene, path, self.keys, self.clicks, self.shading).built
-        return scene_builder.import_into(context.scene, path, self.keys, self.clicks, self.shading)
+            return import_animated(context.scene, path, self.keys, self.clicks, self.shading,
+                                   approximate=self.approximate).built
+        return scene_builder.import_into(context.scene, path, self.keys, self.clicks, self.shading,
+                                         approximate=self.approximate)
 
     def execute(self, context):
         paths = self.paths()
@@ -78,6 +88,10 @@ class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
         for path in paths:
             try:
                 built = self._import_one(context, path)
+            except NotModelledError as error:
+                hint = " (Approximate unmodelled state builds the frame without it)" if error.approximable else ""
+                self.report({"ERROR"}, f"{error}{hint}")
+                continue
             except ScriptError as error:  # already file:line:column: cause
                 self.report({"ERROR"}, str(error))
                 continue
@@ -85,6 +99,8 @@ class IMPORT_SCENE_OT_legacy_gl(bpy.types.Operator, ImportHelper):
                 self.report({"ERROR"}, f"{path}: {type(error).__name__}: {error}")
                 continue
             imported += 1
+            for entry in built.warnings:
+                self.report({"WARNING"}, f"{entry.position}: {entry.text}" if entry.position else entry.text)
             self.report({"INFO"}, f"Imported {len(built.objects)} objects, {len(built.lights)} GL lights "
                                   f"into collection {built.collection.name!r}")
         return {"FINISHED"} if imported else {"CANCELLED"}

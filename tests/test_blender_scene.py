@@ -286,7 +286,7 @@ def test_a_failing_node_install_is_rolled_back_too(scene, monkeypatch):
 
 
 def test_the_operator_reports_a_script_error_and_changes_nothing(scene, monkeypatch, tmp_path):
-    def failing(script, keys="", clicks=0):
+    def failing(script, keys="", clicks=0, **options):
         raise ScriptError("unknown function 'glFoo'", None)
     monkeypatch.setattr(scene_builder, "interpret", failing)
     before = _datablocks()
@@ -297,11 +297,35 @@ def test_the_operator_reports_a_script_error_and_changes_nothing(scene, monkeypa
 
 
 def test_the_operator_imports(scene, monkeypatch):
-    monkeypatch.setattr(scene_builder, "interpret", lambda script, keys="", clicks=0: describe(_frame(_lit_quad)))
+    monkeypatch.setattr(scene_builder, "interpret",
+                        lambda script, keys="", clicks=0, **options: describe(_frame(_lit_quad)))
     assert bpy.ops.import_scene.legacy_gl(filepath="/nowhere/quad.c", shading="FLAT") == {"FINISHED"}
     (collection,) = scene.collection.children
     assert collection.name == "quad.c" and scene.legacy_gl.shading == "FLAT"
     assert hasattr(bpy.types, "IMPORT_SCENE_OT_legacy_gl")
+
+
+def test_the_operator_refuses_unmodelled_state_and_approximates_it_with_warnings(scene, tmp_path, capfd):
+    """Blending stops the operator with an ERROR naming the call and the draw, the file as it was;
+    with "Approximate unmodelled state" it imports, and every warning is a WARNING report."""
+    import re
+
+    from unmodelled_cases import write_program
+    program = write_program(tmp_path, "blended")
+    case = program.case("blending")
+    where = program.position_of(case, case.refused)
+    before = _datablocks()
+    with pytest.raises(RuntimeError, match=re.escape(f"{where}: {case.refused} changes the GL_TRIANGLES drawn at")):
+        bpy.ops.import_scene.legacy_gl(filepath=str(program.path), keys=program.keys(case))
+    assert _datablocks() == before
+    capfd.readouterr()
+    assert bpy.ops.import_scene.legacy_gl(filepath=str(program.path), keys=program.keys(case),
+                                          approximate=True) == {"FINISHED"}
+    captured = capfd.readouterr()
+    reports = [line for line in (captured.out + captured.err).splitlines() if line.startswith("Warning: ")]
+    assert f"Warning: {where}: {case.refused} changes the GL_TRIANGLES drawn at" in "\n".join(reports)
+    assert any(line.startswith(f"Warning: {program.path}:") and "glClear ignored" in line for line in reports)
+    assert len(scene.collection.children) == 1
 
 
 def test_properties_survive_saving_and_loading(scene, tmp_path):
