@@ -29,6 +29,12 @@ def test_random_states_match_mesa(mesa):
     assert len(report.restatements) == report.over_tolerance
     # The float32 core rounds differently from Mesa but stays near it.
     assert report.max_float32 <= 1e-4, report.summary()
+    # The node groups' own equation (each state's key emitted onto the numpy backend, float32 as
+    # Blender's geometry nodes evaluate it, with the inputs the drivers give) meets the float32
+    # core's bar, and every vertex is within 1e-5 plus the float32 rounding bound.
+    assert report.backend_vertices == report.compared, report.summary()
+    assert report.max_backend <= 1e-4, report.summary()
+    assert report.backend_beyond_rounding_bound == 0, report.summary()
 
 
 def test_agreement_report_detects_a_wrong_core(mesa, monkeypatch):
@@ -45,6 +51,15 @@ def test_agreement_report_detects_a_wrong_core(mesa, monkeypatch):
     report = compare_random_states(mesa, np.random.default_rng(7), 200)
     assert report.over_tolerance > 0
     assert report.beyond_rounding_bound > 0
+
+
+def test_agreement_report_detects_a_wrong_backend(mesa, monkeypatch):
+    """The backend's comparison can fail too: a Vector Math Add 0.1% off disagrees with Mesa."""
+    from legacy_gl.nodes import numpy_graph
+    monkeypatch.setitem(numpy_graph._VECTOR_MATH, "ADD", lambda a, b: (a + b) * np.float32(1.001))
+    report = compare_random_states(mesa, np.random.default_rng(7), 200)
+    assert report.over_tolerance == 0  # the core is untouched
+    assert report.backend_beyond_rounding_bound > 0
 
 
 def _sticky_case():

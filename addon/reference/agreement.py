@@ -3,7 +3,11 @@
 A case is a list of calls ``(name, *args)`` that both :class:`~addon.gl.state.GLState`
 and Mesa's replay program (:mod:`.feedback`) execute verbatim, so the two sides
 see the same GL. Random states are drawn over every lighting parameter; the
-report gives the largest float64 and float32 differences from Mesa's feedback.
+report gives the largest float64 and float32 differences from Mesa's feedback, and those
+of the node groups' own equation (the emitter of ``nodes/equation_emitter.py`` for each
+state's lighting key) evaluated by the numpy backend (``nodes/numpy_graph.py``) with the
+group inputs the drivers would give (``nodes/group_inputs.py``), in float32 as Blender's
+geometry nodes compute it.
 """
 from __future__ import annotations
 
@@ -12,10 +16,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ...nodes import group_inputs
+from ...nodes.numpy_graph import evaluate_vertex
 from ..gl.enums import *  # noqa: F403
 from ..gl.state import GLState, LightingSetup, LightSource
 from ..lighting import eye_normals, eye_positions, light_vertices
 from ..lighting.equation import LightGeometry, light_geometry, material_arrays
+from ..lighting.key import lighting_key
 
 WINDOW_CENTRE = (32.0, 32.0)  # the replay window is 64×64
 
@@ -449,6 +456,13 @@ class AgreementReport:
     max_float32: float = 0.0
     seconds_core: float = 0.0         # both cores, float64 and float32
     seconds_mesa: float = 0.0
+    # The node groups' equation per state's key, by the numpy backend (float32, as Blender).
+    backend_vertices: int = 0         # compared (off every discontinuity)
+    backend_keys: int = 0             # distinct lighting keys, one emitted equation each
+    max_backend: float = 0.0
+    backend_over_tolerance: int = 0
+    backend_beyond_rounding_bound: int = 0
+    seconds_backend: float = 0.0      # the emitter, its group inputs and the float32 evaluation
     restatements: list = field(default_factory=list)  # one Restatement per vertex over TOLERANCE
     worst: list = field(default_factory=list)  # (difference, calls, probe), largest first
 
@@ -468,6 +482,13 @@ class AgreementReport:
                       f"{e.exact_spread:.3g}" for e in sorted(self.restatements, key=lambda e: -e.difference)[:5]]
         lines.append(f"  time: cores (float64 and float32) {self.seconds_core:.2f} s, "
                      f"Mesa (replay, incl. shader builds) {self.seconds_mesa:.2f} s")
+        if self.backend_vertices:
+            lines += [f"node groups' equation (numpy backend, float32 as Blender evaluates it) vs Mesa feedback: "
+                      f"{self.backend_vertices} vertices compared, {self.backend_keys} lighting keys",
+                      f"  largest difference: {self.max_backend:.3g}; over {TOLERANCE:g}: "
+                      f"{self.backend_over_tolerance} vertices, {self.backend_beyond_rounding_bound} of them beyond "
+                      f"1e-5 plus the float32 rounding bound",
+                      f"  time: {self.seconds_backend:.2f} s"]
         return "\n".join(lines)
 
     def add(self, ours64: np.ndarray, ours32: np.ndarray, theirs: np.ndarray, keep: np.ndarray,
@@ -483,6 +504,16 @@ class AgreementReport:
         self.max_float64 = max(self.max_float64, float(difference64.max()))
         self.max_float32 = max(self.max_float32, float(difference32.max()))
 
+    def add_backend(self, ours: np.ndarray, theirs: np.ndarray, keep: np.ndarray,
+                    rounding_bound: np.ndarray) -> None:
+        if not keep.any():
+            return
+        difference = np.abs(ours - theirs).max(axis=1)[keep]
+        self.backend_vertices += int(keep.sum())
+        self.backend_over_tolerance += int((difference > TOLERANCE).sum())
+        self.backend_beyond_rounding_bound += int((difference > TOLERANCE + rounding_bound[keep]).sum())
+        self.max_backend = max(self.max_backend, float(difference.max()))
+
 
 @dataclass
 class Expected:
@@ -492,6 +523,18 @@ class Expected:
     keep: np.ndarray            # off every discontinuity of the equation
     overflow: np.ndarray        # under Mesa's float32 specular overflow (modelled)
     rounding_bound: np.ndarray  # float32_rounding_bound, infinite under the overflow
+    shown: np.ndarray           # (N, 3) the RGB Mesa shows under that overflow, NaN elsewhere
+    setup: LightingSetup
+    eye: np.ndarray             # (N, 4) the probe in eye space, and its eye normals (N, 3)
+    normals: np.ndarray
+    colors: np.ndarray          # (N, 4) float32 values
+
+
+def with_mesa_overflow(colors: np.ndarray, shown: np.ndarray) -> np.ndarray:
+    """Front RGBA with the channels under Mesa's float32 specular overflow as Mesa shows them."""
+    colors = np.array(colors, dtype=np.float64)
+    colors[:, :3] = np.where(np.isnan(shown), colors[:, :3], shown)
+    return colors
 
 
 def expected_colors(state: GLState, probe: Probe) -> Expected:
@@ -503,13 +546,47 @@ def expected_colors(state: GLState, probe: Probe) -> Expected:
     terms = light_terms(setup, eye, normals)
     shown = mesa_specular_overflow(setup, terms, colors)
     overflow = ~np.isnan(shown).all(axis=1)
-    expected64 = light_vertices(setup, eye, normals, colors).front.copy()
-    expected32 = light_vertices(setup, eye, normals, colors, np.float32).front.astype(np.float64)
-    for expected in (expected64, expected32):
-        expected[:, :3] = np.where(np.isnan(shown), expected[:, :3], shown)
+    expected64 = with_mesa_overflow(light_vertices(setup, eye, normals, colors).front, shown)
+    expected32 = with_mesa_overflow(light_vertices(setup, eye, normals, colors, np.float32).front, shown)
     bound = float32_rounding_bound(setup, terms, normals, colors)
     bound[overflow] = np.inf
-    return Expected(expected64, expected32, ~near_discontinuity(terms, normals), overflow, bound)
+    return Expected(expected64, expected32, ~near_discontinuity(terms, normals), overflow, bound, shown,
+                    setup, eye, normals, colors)
+
+
+def backend_colors(expected: list[Expected]) -> tuple[list[np.ndarray], int]:
+    """The per-vertex node group's front colours for each probe, as feedback shows them (the
+    primary colour, RGBA; Mesa's float32 specular overflow modelled), and how many keys: the
+    emitter's equation for each setup's lighting key, evaluated by the numpy backend in
+    float32 on the probe in eye space (the group's world, with Blender's camera at GL's eye)
+    with the group inputs the drivers would give there. Probes whose setups share a key are
+    evaluated together, their inputs per vertex."""
+    groups: dict = {}
+    for index, case in enumerate(expected):
+        groups.setdefault(lighting_key(case.setup), []).append(index)
+    out: list[np.ndarray] = [None] * len(expected)
+    for key, indices in groups.items():
+        cases = [expected[i] for i in indices]
+        counts = [len(case.colors) for case in cases]
+        tables = [group_inputs.SetupInputs(case.setup, key) for case in cases]
+
+        def inputs(name: str, tables=tables, counts=counts):
+            values = [table.by_name(name) for table in tables]
+            if all(value is None for value in values):
+                return None  # no driver anywhere: the socket's default
+            width = len(next(value for value in values if value is not None))
+            default = group_inputs.by_name(name).kind.default or 0.0
+            rows = np.array([value if value is not None else (default,) * width for value in values], np.float32)
+            rows = np.repeat(rows, counts, axis=0)
+            return rows[:, 0] if width == 1 else rows
+
+        lit = evaluate_vertex(key, inputs, np.concatenate([case.eye[:, :3] for case in cases]),
+                              np.concatenate([case.normals for case in cases]),
+                              np.concatenate([case.colors for case in cases]), primary=True)
+        front = np.concatenate([lit["Primary"], lit["Alpha"][:, None]], axis=1)
+        for index, rows in zip(indices, np.split(front, np.cumsum(counts)[:-1])):
+            out[index] = with_mesa_overflow(rows, expected[index].shown)
+    return out, len(groups)
 
 
 def restate_vertex(mesa, calls: list[tuple], probe: Probe, row: int, exact: np.ndarray,
@@ -530,10 +607,12 @@ def restate_vertex(mesa, calls: list[tuple], probe: Probe, row: int, exact: np.n
 
 def compare_random_states(mesa, rng, states: int, states_per_structure: int = 100,
                           batch: int = 1000) -> AgreementReport:
-    """Draws ``states`` random states (two vertices each) and compares core and Mesa."""
+    """Draws ``states`` random states (two vertices each) and compares core and Mesa, then the
+    node groups' equation through the numpy backend (:func:`backend_colors`) and Mesa."""
     report = AgreementReport(states=states)
     structure = None
     done = 0
+    compared = []  # (Expected, Mesa's colours) of every probe, for the backend
     while done < states:
         calls, cases = [], []
         for _ in range(min(batch, states - done)):
@@ -560,6 +639,7 @@ def compare_random_states(mesa, rng, states: int, states_per_structure: int = 10
             report.compared += int(expected.keep.sum())
             report.specular_overflow += int(expected.overflow.sum())
             report.add(expected.float64, expected.float32, theirs, expected.keep, expected.rounding_bound)
+            compared.append((expected, theirs))
             differences = np.abs(expected.float64 - theirs).max(axis=1)
             for vertex in np.nonzero(expected.keep & (differences > TOLERANCE))[0]:
                 report.restatements.append(restate_vertex(mesa, state_calls, probe, int(vertex),
@@ -567,4 +647,9 @@ def compare_random_states(mesa, rng, states: int, states_per_structure: int = 10
             if differences.max() > TOLERANCE:
                 report.worst = sorted(report.worst + [(float(differences.max()), state_calls, probe)],
                                       key=lambda entry: -entry[0])[:5]
+    started = time.perf_counter()
+    ours, report.backend_keys = backend_colors([expected for expected, _ in compared])
+    for colors, (expected, theirs) in zip(ours, compared):
+        report.add_backend(colors, theirs, expected.keep, expected.rounding_bound)
+    report.seconds_backend = time.perf_counter() - started
     return report
