@@ -38,18 +38,13 @@ def components(name: str, material: bpy.types.Material, lights: list[bpy.types.O
                camera: bpy.types.Object | None) -> list[Component] | None:
     """The driver components for the group input ``name``; None for a light slot with no light."""
     entry = group_inputs.by_name(name)
-    if entry is None or entry.kind.owner is None:
+    if entry is None or entry.kind.recipe is None:
         raise DriverError(f"no driver for group input {name!r}")
-    if entry.kind.owner == group_inputs.LIGHT_OWNER:
-        if entry.slot >= len(lights):
-            return None
-        owner = lights[entry.slot]
-    elif entry.kind.owner == group_inputs.CAMERA_OWNER:
-        if camera is None:
-            raise DriverError(f"material {material.name!r}: the scene has no camera to light it from")
-        owner = camera
-    else:
-        owner = material
+    if entry.kind.owner == group_inputs.CAMERA_OWNER and camera is None:
+        raise DriverError(f"material {material.name!r}: the scene has no camera to light it from")
+    owner = group_inputs.DataInputs(lights, material, camera).owner(entry)
+    if owner is None:
+        return None
     return [Component(recipe.expression, [Variable(read.variable, owner, read.data_path) for read in recipe.reads])
             for recipe in entry.recipe(owner)]
 

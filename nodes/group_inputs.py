@@ -17,6 +17,7 @@ names. No bpy here.
 from __future__ import annotations
 
 import math
+from array import array
 from dataclasses import dataclass, field
 from types import SimpleNamespace
 from typing import Callable
@@ -321,8 +322,8 @@ class _Data(SimpleNamespace):
 
 
 def _f32(values) -> tuple:
-    """Values as Blender's float32 storage rounds them, as Python floats."""
-    return tuple(np.asarray(values, dtype=np.float64).astype(np.float32).ravel().tolist())
+    """Values (a flat sequence) as Blender's float32 storage rounds them (±inf beyond its range)."""
+    return tuple(array("f", values).tolist())
 
 
 def _rotation_with_z(direction: np.ndarray) -> np.ndarray:
