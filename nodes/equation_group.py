@@ -14,11 +14,8 @@ from ..addon.blender_contract import (COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_
                                       corner_material_attribute)
 from ..addon.lighting.key import LightingKey
 from . import group_inputs as inputs
-from .equation_emitter import PER_CORNER_SUFFIX, EquationEmitter, GeometrySources  # noqa: F401 - re-exported
+from .equation_emitter import PER_CORNER_SUFFIX, EquationEmitter, GeometrySources
 from .graph import Graph
-
-__all__ = ["EquationEmitter", "GeometrySources", "INVERSE_W_ATTRIBUTE", "LIT_ATTRIBUTE", "LIT_BACK_ATTRIBUTE",
-           "OVER_W_SUFFIX", "group_key_text", "group_name", "shader_group", "vertex_group"]
 
 
 # -- the two kinds of group -----------------------------------------------------------------

@@ -14,8 +14,6 @@ from ..addon.gl.state import LightingSetup, Material
 
 _FACE_NAMES = {face: name for name, face in COLOR_MATERIAL_FACES.items()}
 _MODE_NAMES = {mode: name for name, mode in COLOR_MATERIAL_MODES.items()}
-# Only for nodes/equation_group.py, which imports them from here until it reads the contract.
-INVERSE_W, OVER_W = INVERSE_W_ATTRIBUTE, OVER_W_SUFFIX
 
 
 def _fill_face(face, material: Material) -> None:

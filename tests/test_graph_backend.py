@@ -19,7 +19,6 @@ import numpy as np
 import pytest
 
 import bpy  # noqa: E402
-import mathutils  # noqa: E402
 
 from legacy_gl.addon.gl.enums import (GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_DIFFUSE, GL_FRONT,  # noqa: E402
                                       GL_FRONT_AND_BACK, GL_SPECULAR)
@@ -27,7 +26,7 @@ from legacy_gl.addon.gl.state import LightingSetup, LightModel, LightSource, Mat
 from legacy_gl.addon.lighting.equation import light_vertices  # noqa: E402
 from legacy_gl.addon.lighting.key import all_on_key, lighting_key  # noqa: E402
 from legacy_gl.nodes import group_inputs, materials  # noqa: E402
-from legacy_gl.nodes.equation_group import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE  # noqa: E402
+from legacy_gl.addon.blender_contract import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE  # noqa: E402
 from legacy_gl.nodes.graph import Graph  # noqa: E402
 from legacy_gl.nodes.numpy_graph import NumpyGraph, evaluate_vertex  # noqa: E402
 from legacy_gl.operators.gl_lights import build_light  # noqa: E402

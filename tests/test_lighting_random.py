@@ -8,12 +8,13 @@ from legacy_gl.addon.gl.enums import (GL_FRONT_AND_BACK, GL_LIGHT0, GL_LIGHTING,
 from legacy_gl.addon.reference.agreement import (TOLERANCE, Probe, compare_random_states, expected_colors, flat_float32,
                                                  points_calls, run_state)
 from legacy_gl.addon.reference.feedback import MesaReplay
+from legacy_gl.nodes.setup_lighting import light_setups
 
 RANDOM_STATES = 20_000
 
 
 def test_random_states_match_mesa(mesa):
-    report = compare_random_states(mesa, np.random.default_rng(20261214), RANDOM_STATES)
+    report = compare_random_states(mesa, np.random.default_rng(20261214), RANDOM_STATES, backend=light_setups)
     print("\n" + report.summary())
     assert report.states == RANDOM_STATES and report.vertices == 2 * RANDOM_STATES
     # Only vertices within 1e-6 of a step of the equation are left out, and they are rare.
@@ -57,7 +58,7 @@ def test_agreement_report_detects_a_wrong_backend(mesa, monkeypatch):
     """The backend's comparison can fail too: a Vector Math Add 0.1% off disagrees with Mesa."""
     from legacy_gl.nodes import numpy_graph
     monkeypatch.setitem(numpy_graph._VECTOR_MATH, "ADD", lambda a, b: (a + b) * np.float32(1.001))
-    report = compare_random_states(mesa, np.random.default_rng(7), 200)
+    report = compare_random_states(mesa, np.random.default_rng(7), 200, backend=light_setups)
     assert report.over_tolerance == 0  # the core is untouched
     assert report.backend_beyond_rounding_bound > 0
 

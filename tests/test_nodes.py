@@ -21,7 +21,8 @@ from legacy_gl.addon.gl.state import LightingSetup, LightModel, LightSource, Mat
 from legacy_gl.addon.lighting.equation import light_vertices  # noqa: E402
 from legacy_gl.addon.lighting.key import lighting_key  # noqa: E402
 from legacy_gl.nodes import materials  # noqa: E402
-from legacy_gl.nodes.equation_group import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, shader_group  # noqa: E402
+from legacy_gl.addon.blender_contract import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE  # noqa: E402
+from legacy_gl.nodes.equation_group import shader_group  # noqa: E402
 
 from test_lighting_key import TOGGLES, base_setup, light_c_setup  # noqa: E402
 
@@ -322,7 +323,6 @@ def test_vertex_colors_match_the_core_on_random_setups(scene, method, all_on):
 
 @pytest.mark.parametrize("method", ["NUMPY", "GEOMETRY_NODES"])
 def test_moving_a_light_or_the_camera_or_editing_updates_the_colours(scene, method):
-    from legacy_gl.nodes import handlers
     restore_handlers = register_update_handlers()
     try:
         rng = np.random.default_rng(5)
@@ -355,7 +355,7 @@ def test_moving_a_light_or_the_camera_or_editing_updates_the_colours(scene, meth
         camera = random.world_from_camera.copy()
         camera[:3, :] = look_at(camera[:3, 3] + (2.0, 1.0, 0.0), (0.0, 0.0, 0.0))[:3, :]
         random.camera.matrix_world = mathutils.Matrix(camera.tolist())
-        random.world_from_camera, old_eye = camera, random.eye_from_world
+        random.world_from_camera = camera
         random.eye_from_world = np.linalg.inv(camera)
         world_from_light, spot = random.placements[0]
         random.place_light(0, world_from_light, spot)
@@ -377,7 +377,6 @@ def test_a_changed_key_gets_its_group(scene):
     assert random.material.node_tree.nodes["GL lighting"].node_tree.name.endswith(
         f"[{lighting_key(replace(base_setup(), front=replace(base_setup().front, emission=(0, 0, 0, 1))))}]")
     # Switching the light off, through the handler as an edit in Blender would.
-    from legacy_gl.nodes import handlers
     restore_handlers = register_update_handlers()
     try:
         random.objects[0].legacy_gl_light.enabled = False

@@ -3,11 +3,9 @@
 A case is a list of calls ``(name, *args)`` that both :class:`~addon.gl.state.GLState`
 and Mesa's replay program (:mod:`.feedback`) execute verbatim, so the two sides
 see the same GL. Random states are drawn over every lighting parameter; the
-report gives the largest float64 and float32 differences from Mesa's feedback, and those
-of the node groups' own equation (the emitter of ``nodes/equation_emitter.py`` for each
-state's lighting key) evaluated by the numpy backend (``nodes/numpy_graph.py``) with the
-group inputs the drivers would give (``nodes/group_inputs.py``), in float32 as Blender's
-geometry nodes compute it.
+report gives the largest float64 and float32 differences from Mesa's feedback, and, given a
+``backend`` (the caller's: ``nodes.setup_lighting.light_setups`` is the node groups' own
+equation on the numpy backend), that backend's.
 """
 from __future__ import annotations
 
@@ -16,13 +14,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ...nodes import group_inputs
-from ...nodes.numpy_graph import evaluate_vertex
-from ..gl.enums import *  # noqa: F403
+from ..gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_CCW, GL_COLOR_MATERIAL,
+                        GL_CONSTANT_ATTENUATION, GL_CW, GL_DIFFUSE, GL_EMISSION, GL_FRONT, GL_FRONT_AND_BACK,
+                        GL_LIGHT0, GL_LIGHTING, GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_COLOR_CONTROL,
+                        GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LINEAR_ATTENUATION, GL_MODELVIEW,
+                        GL_NORMALIZE, GL_POINTS, GL_POSITION, GL_PROJECTION, GL_QUADRATIC_ATTENUATION,
+                        GL_RESCALE_NORMAL, GL_SEPARATE_SPECULAR_COLOR, GL_SHININESS, GL_SINGLE_COLOR, GL_SPECULAR,
+                        GL_SPOT_CUTOFF, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_TRIANGLES)
 from ..gl.state import GLState, LightingSetup, LightSource
 from ..lighting import eye_normals, eye_positions, light_vertices
 from ..lighting.equation import LightGeometry, light_geometry, material_arrays
-from ..lighting.key import lighting_key
 
 WINDOW_CENTRE = (32.0, 32.0)  # the replay window is 64×64
 
@@ -554,41 +555,6 @@ def expected_colors(state: GLState, probe: Probe) -> Expected:
                     setup, eye, normals, colors)
 
 
-def backend_colors(expected: list[Expected]) -> tuple[list[np.ndarray], int]:
-    """The per-vertex node group's front colours for each probe, as feedback shows them (the
-    primary colour, RGBA; Mesa's float32 specular overflow modelled), and how many keys: the
-    emitter's equation for each setup's lighting key, evaluated by the numpy backend in
-    float32 on the probe in eye space (the group's world, with Blender's camera at GL's eye)
-    with the group inputs the drivers would give there. Probes whose setups share a key are
-    evaluated together, their inputs per vertex."""
-    groups: dict = {}
-    for index, case in enumerate(expected):
-        groups.setdefault(lighting_key(case.setup), []).append(index)
-    out: list[np.ndarray] = [None] * len(expected)
-    for key, indices in groups.items():
-        cases = [expected[i] for i in indices]
-        counts = [len(case.colors) for case in cases]
-        tables = [group_inputs.SetupInputs(case.setup, key) for case in cases]
-
-        def inputs(name: str, tables=tables, counts=counts):
-            values = [table.by_name(name) for table in tables]
-            if all(value is None for value in values):
-                return None  # no driver anywhere: the socket's default
-            width = len(next(value for value in values if value is not None))
-            default = group_inputs.by_name(name).kind.default or 0.0
-            rows = np.array([value if value is not None else (default,) * width for value in values], np.float32)
-            rows = np.repeat(rows, counts, axis=0)
-            return rows[:, 0] if width == 1 else rows
-
-        lit = evaluate_vertex(key, inputs, np.concatenate([case.eye[:, :3] for case in cases]),
-                              np.concatenate([case.normals for case in cases]),
-                              np.concatenate([case.colors for case in cases]), primary=True)
-        front = np.concatenate([lit["Primary"], lit["Alpha"][:, None]], axis=1)
-        for index, rows in zip(indices, np.split(front, np.cumsum(counts)[:-1])):
-            out[index] = with_mesa_overflow(rows, expected[index].shown)
-    return out, len(groups)
-
-
 def restate_vertex(mesa, calls: list[tuple], probe: Probe, row: int, exact: np.ndarray,
                    theirs: np.ndarray) -> Restatement:
     """Lights ``probe``'s vertex ``row`` under the equivalent restatements of ``calls``;
@@ -606,9 +572,11 @@ def restate_vertex(mesa, calls: list[tuple], probe: Probe, row: int, exact: np.n
 
 
 def compare_random_states(mesa, rng, states: int, states_per_structure: int = 100,
-                          batch: int = 1000) -> AgreementReport:
-    """Draws ``states`` random states (two vertices each) and compares core and Mesa, then the
-    node groups' equation through the numpy backend (:func:`backend_colors`) and Mesa."""
+                          batch: int = 1000, backend=None) -> AgreementReport:
+    """Draws ``states`` random states (two vertices each) and compares core and Mesa, then, when
+    given, ``backend`` and Mesa: ``backend(cases)`` takes (setup, eye positions (N, 3), eye
+    normals (N, 3), colours (N, 4)) per probe and returns each probe's front primary RGBA and
+    how many distinct lighting keys it evaluated."""
     report = AgreementReport(states=states)
     structure = None
     done = 0
@@ -647,9 +615,11 @@ def compare_random_states(mesa, rng, states: int, states_per_structure: int = 10
             if differences.max() > TOLERANCE:
                 report.worst = sorted(report.worst + [(float(differences.max()), state_calls, probe)],
                                       key=lambda entry: -entry[0])[:5]
-    started = time.perf_counter()
-    ours, report.backend_keys = backend_colors([expected for expected, _ in compared])
-    for colors, (expected, theirs) in zip(ours, compared):
-        report.add_backend(colors, theirs, expected.keep, expected.rounding_bound)
-    report.seconds_backend = time.perf_counter() - started
+    if backend is not None:
+        started = time.perf_counter()
+        ours, report.backend_keys = backend([(e.setup, e.eye[:, :3], e.normals, e.colors) for e, _ in compared])
+        for colors, (expected, theirs) in zip(ours, compared):
+            report.add_backend(with_mesa_overflow(colors, expected.shown), theirs, expected.keep,
+                               expected.rounding_bound)
+        report.seconds_backend = time.perf_counter() - started
     return report

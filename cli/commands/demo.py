@@ -73,8 +73,9 @@ def run(args) -> int:
     if args.states > 0:
         from ...addon.reference.agreement import compare_random_states
         from ...addon.reference.feedback import MesaReplay
+        from ...nodes.setup_lighting import light_setups
         with MesaReplay() as replay:
-            report = compare_random_states(replay, np.random.default_rng(2024), args.states)
+            report = compare_random_states(replay, np.random.default_rng(2024), args.states, backend=light_setups)
         print("\nLighting core against Mesa's lit vertex colours:")
         print(report.summary())
     return status
