@@ -513,6 +513,129 @@ int main(void) {
     return 0;
 }
 ''',
+    'switches': r'''#include <stdio.h>
+/* Switch semantics beyond the flat case list: a switch nested in a case, with and without
+   braces; case labels inside plain blocks; fall-through; default in the middle; break and
+   continue in loops inside cases; declarations among the labels. */
+enum { LEFT, MIDDLE, RIGHT };
+enum { DOWN, UP };
+static int spin = 0, zoom = 0;
+void mouse(int button, int state) {
+    switch (button) {
+    case LEFT:
+        switch (state) {
+        case DOWN: spin += 30; break;
+        case UP: spin -= 1; break;
+        }
+        break;
+    case MIDDLE: {
+        switch (state) {
+        case DOWN: zoom++;
+        default: zoom += 10;
+        }
+    }
+    case RIGHT:
+        if (state == DOWN) zoom *= 2;
+        break;
+    default:
+        spin = -999;
+    }
+}
+int nested_unbraced(int a, int b) {
+    int r = 0;
+    switch (a)
+    case 0:
+        switch (b)
+        case 1:
+            r = 7;
+    return r;
+}
+int blocks(int n) {
+    int r = 0;
+    switch (n) {
+        int scratch;
+    case 0: {
+        int y = 5;
+        r += y;
+    case 1:
+        r += 10;
+        {
+            case 2: r += 100;
+            {
+                scratch = r;
+                case 3: r += 1000;
+            }
+        }
+    }
+    default: r += 10000;
+    case 5: r += 100000; break;
+    case 6: { r = -1; break; }
+    case 7: ;
+    }
+    return r;
+}
+int declared(int n) {
+    switch (n) {
+    case 0: {
+        int a = 3, b[3] = {1, 2, 3};
+        return a + b[2];
+    }
+    case 1:;
+        int c = 40;
+        return c + 2;
+    case 2:
+        {
+            struct { int x, y; } p = {5, 6};
+            return p.x * p.y;
+        }
+    }
+    return -1;
+}
+int loops(int n) {
+    int r = 0, i, j;
+    switch (n) {
+    case 0:
+        for (i = 0; i < 10; i++) { if (i == 3) break; r += i; }
+        while (1) { r += 100; break; }
+    case 1:
+        for (i = 0; i < 5; i++) {
+            switch (i) {
+            case 2: continue;
+            case 3: for (j = 0; j < 3; j++) { switch (j) { case 1: continue; } r += 10000; } break;
+            default: r += 1000;
+            }
+            r += 1;
+        }
+        break;
+    case 2:
+        i = 0;
+        do { switch (i & 1) { case 0: i += 3; continue; } i++; } while (i < 10);
+        r = i;
+    }
+    return r;
+}
+char grade(int score) {
+    switch (score / 10) {
+    default: return 'F';
+    case 10: case 9: return 'A';
+    case 8: return 'B';
+    case 7: return 'C';
+    }
+}
+int main(void) {
+    int a, b;
+    for (a = -1; a < 4; a++)
+        for (b = 0; b < 3; b++) {
+            spin = 0; zoom = 1;
+            mouse(a, b);
+            printf("mouse %d %d: %d %d\n", a, b, spin, zoom);
+        }
+    for (a = 0; a < 3; a++) for (b = 0; b < 3; b++) printf("unbraced %d %d: %d\n", a, b, nested_unbraced(a, b));
+    for (a = -1; a < 9; a++) printf("%d: %d %d %d\n", a, blocks(a), declared(a), loops(a));
+    for (a = 0; a <= 100; a += 15) printf("%d %c\n", a, grade(a));
+    return 0;
+}
+''',
     'libm_edge_cases': r'''#include <stdio.h>
 #include <math.h>
 int main(void) {

@@ -4,12 +4,15 @@ Loops become ``while True:`` with the step budget charged at the head of every
 iteration (``_steps -= K`` where K counts the body's statements; a check against zero
 raises the budget error at the loop). ``for`` loops whose body contains ``continue`` run
 their increment at the top of the next iteration (a flag skips it the first time), so
-``continue`` is Python's. ``switch`` is a one-shot ``while True:`` whose case bodies are
-guarded by ``if _c <= k:``, which gives C's fall-through; ``continue`` inside a switch
-sets a flag, leaves the switch and continues the loop outside it. ``goto`` is rejected.
+``continue`` is Python's. ``switch`` is a one-shot ``while True:`` whose statements are
+guarded by ``if _c <= k:`` (k the label before them), which gives C's fall-through, also
+into plain blocks holding labels; a label inside a loop or an if of its switch (Duff's
+device) is rejected. ``continue`` inside a switch sets a flag, leaves the switch and
+continues the loop outside it. ``goto`` is rejected.
 """
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 from pycparser import c_ast
@@ -39,6 +42,49 @@ def contains_increment(node) -> bool:
     if isinstance(node, c_ast.UnaryOp) and node.op in ("++", "--", "p++", "p--"):
         return True
     return any(contains_increment(child) for _, child in node.children())
+
+
+def first_label(node):
+    """The first case or default label in ``node`` that belongs to the switch around it
+    (a nested switch's own labels are not), or None."""
+    if isinstance(node, (c_ast.Case, c_ast.Default)):
+        return node
+    if isinstance(node, c_ast.Switch):
+        return None
+    for _, child in node.children():
+        label = first_label(child)
+        if label is not None:
+            return label
+    return None
+
+
+_LOOPS = (c_ast.For, c_ast.While, c_ast.DoWhile)
+_STATEMENT_NAMES = {c_ast.For: "a for loop", c_ast.While: "a while loop", c_ast.DoWhile: "a do-while loop",
+                    c_ast.If: "an if statement", c_ast.Label: "a labelled statement"}
+
+
+@dataclass
+class _SwitchRegion:
+    """Where the compilation of a switch body stands: the label last passed (-1: none yet)
+    and whether an ``if selector <= label:`` block is open for the statements after it."""
+    selector: str
+    label: int = -1
+    guard_open: bool = False
+    _lines_at_open: int = 0
+
+    def open(self, compiler) -> None:
+        if not self.guard_open:
+            compiler.emit(f"if {self.selector} <= {self.label}:")
+            compiler.fn.indent += 1
+            self.guard_open = True
+            self._lines_at_open = len(compiler.fn.lines)
+
+    def close(self, compiler) -> None:
+        if self.guard_open:
+            if len(compiler.fn.lines) == self._lines_at_open:
+                compiler.emit("pass")
+            compiler.fn.indent -= 1
+            self.guard_open = False
 
 
 def statement_count(node) -> int:
@@ -255,24 +301,13 @@ class StatementCompiler:
         control = promote(value.type)
         code = self.convert(value, control, node)
         items = node.stmt.block_items if isinstance(node.stmt, c_ast.Compound) else [node.stmt]
-        items = items or []
-        cases: list[tuple[object, list]] = []      # (value or "default", statements)
-        for item in items:
-            if isinstance(item, c_ast.Case):
-                label = self.constant_int(item.expr, "a case label")
-                cases.append((control.wrap(label), item.stmts or []))
-            elif isinstance(item, c_ast.Default):
-                cases.append(("default", item.stmts or []))
-            elif not cases:
-                if contains(item, (c_ast.Case, c_ast.Default), (c_ast.Switch,)):
-                    raise self.error("a case label nested inside a statement of its switch is not supported", item)
-                continue     # unreachable code before the first label
-            else:
-                cases[-1][1].append(item)
-        table, default = {}, len(cases)
-        for k, (label, _) in enumerate(cases):
+        items = [item for item in items or [] if item is not None]
+        labels: list[object] = []                  # each label's value (or "default"), in textual order
+        self._collect_labels(items, labels, control)
+        table, default = {}, len(labels)
+        for k, label in enumerate(labels):
             if label == "default":
-                if default != len(cases):
+                if default != len(labels):
                     raise self.error("two default labels in one switch", node)
                 default = k
             elif label in table:
@@ -289,23 +324,9 @@ class StatementCompiler:
         self.emit("while True:")
         self.fn.indent += 1
         self.push_scope()
-        for k, (_, statements) in enumerate(cases):
-            self.emit(f"if {selector} <= {k}:")
-            before = len(self.fn.lines)
-            self.fn.indent += 1
-            for statement in statements:
-                if isinstance(statement, (c_ast.Case, c_ast.Default)) or contains(
-                        statement, (c_ast.Case, c_ast.Default), (c_ast.Switch,)):
-                    raise self.error("a case label nested inside a statement of its switch is not supported",
-                                     statement)
-                self.set_position(statement)
-                if isinstance(statement, c_ast.Decl):
-                    self.declare_local(statement)
-                else:
-                    self.statement(statement)
-            if len(self.fn.lines) == before:
-                self.emit("pass")
-            self.fn.indent -= 1
+        region = _SwitchRegion(selector)
+        self._switch_items(items, region)
+        region.close(self)
         self.emit("break")
         self.pop_scope()
         self.fn.indent -= 1
@@ -316,6 +337,83 @@ class StatementCompiler:
             self.emit(f"if {frame.continue_flag}:")
             self.fn.indent += 1
             self.s_Continue(node)
+            self.fn.indent -= 1
+
+    # A switch body is compiled flat: its labels are numbered in textual order, the selector
+    # is the number of the label jumped to (past the last one when none matches), and a
+    # statement that follows label k (textually, before label k + 1) is guarded by
+    # ``if selector <= k:``, which is C's fall-through. Blocks holding labels are opened
+    # into the same sequence (C's scopes stay), so a label may sit in a nested block; a
+    # label inside a loop or an if (Duff's device) would need a jump into that statement,
+    # and is refused. Nested switches keep their own labels.
+    def _collect_labels(self, items, labels: list, control) -> None:
+        for item in items:
+            if isinstance(item, c_ast.Case):
+                labels.append(control.wrap(self.constant_int(item.expr, "a case label")))
+                self._collect_labels(item.stmts or [], labels, control)
+            elif isinstance(item, c_ast.Default):
+                labels.append("default")
+                self._collect_labels(item.stmts or [], labels, control)
+            elif isinstance(item, c_ast.Compound):
+                self._collect_labels(item.block_items or [], labels, control)
+            else:
+                label = first_label(item)
+                if label is not None:
+                    kind = _STATEMENT_NAMES.get(type(item), "a statement")
+                    what = " (Duff's device)" if type(item) in _LOOPS else ""
+                    raise self.error(f"a case label inside {kind} of its switch{what} is not supported: only "
+                                     f"labels directly in the switch body or in plain blocks of it are", label)
+
+    def _switch_items(self, items, region: "_SwitchRegion") -> None:
+        for item in items:
+            if isinstance(item, (c_ast.Case, c_ast.Default)):
+                region.close(self)
+                region.label += 1
+                self._switch_items(item.stmts or [], region)
+            elif isinstance(item, c_ast.Compound) and first_label(item) is not None:
+                region.close(self)
+                self.push_scope()
+                self._switch_items(item.block_items or [], region)
+                region.close(self)
+                self.pop_scope()
+            elif isinstance(item, c_ast.Typedef):
+                self.set_position(item)
+                self.declare_typedef(item)
+            elif isinstance(item, c_ast.Decl):
+                self._switch_declaration(item, region)
+            elif region.label >= 0:      # before the first label: unreachable
+                region.open(self)
+                self.set_position(item)
+                self.statement(item)
+
+    def _switch_declaration(self, decl, region: "_SwitchRegion") -> None:
+        """A declaration among a switch's labels: in scope from here on whichever label was
+        jumped to, initialised only when control passes through it (as in C, where a jump past
+        it leaves the object indeterminate: here it holds zeros)."""
+        self.set_position(decl)
+        if region.label < 0 or decl.name is None or decl.init is None or isinstance(decl.type, c_ast.FuncDecl) \
+                or {"static", "extern"} & set(decl.storage):
+            region.close(self)
+            if decl.init is not None and region.label < 0 and not {"static", "extern"} & set(decl.storage):
+                decl = copy.copy(decl)
+                decl.init = None
+            self.declare_local(decl)
+            return
+        region.close(self)
+        self.emit(f"if {region.selector} <= {region.label}:")
+        self.fn.indent += 1
+        self.declare_local(decl)
+        self.fn.indent -= 1
+        var = self.current_scope().vars.get(decl.name)
+        if var is not None and var.kind in ("local", "block"):
+            self.emit("else:")
+            self.fn.indent += 1
+            if var.kind == "local":
+                self.emit(f"{var.py} = {self.default_value(var.type)}")
+            elif var.type.is_scalar:
+                self.emit(f"{var.py} = [{self.default_value(var.type)}]")
+            else:
+                self.initialise(var, var.type, None, decl, charge=False)
             self.fn.indent -= 1
 
     def s_Case(self, node) -> None:
