@@ -30,6 +30,7 @@ MODULE_MARKERS = {
     "test_graph_backend": ("blender",),
     "test_render_command": ("blender", "mesa", "slow"),
     "test_cli_import": ("mesa",),
+    "test_color_material": ("mesa",),
     "test_import_vs_mesa": ("mesa",),
     "test_phong_reference": ("mesa",),
     "test_reference": ("mesa",),

@@ -267,7 +267,8 @@ def test_colour_material_leaves_the_last_colour_in_the_material(tmp_path):
 
 def test_colour_material_mode_change_applies_the_colour_to_both_modes(tmp_path):
     # (Mesa 22.3 does this only while no vertices are buffered: after a drawn primitive it
-    # gives the pending colour to the new mode alone, an artefact the importer does not copy.)
+    # gives the pending colour to the new mode alone, which the importer models too:
+    # tests/test_color_material.py's draw-mode-change case.)
     display = [*LIGHT_SETUP, ("glLightfv", GL_LIGHT0, GL_DIFFUSE, Arr("GLfloat", [0.125, 0.125, 0.125, 1.0])),
                ("glLightModelfv", GL_LIGHT_MODEL_AMBIENT, Arr("GLfloat", [0.0, 0.0, 0.0, 1.0])),
                ("glColor3f", 0.0, 0.0, 0.0), ("glNormal3f", 0.0, 0.0, 1.0),
@@ -545,6 +546,66 @@ def test_list_memory_limit_is_a_script_error():
     with pytest.raises(ScriptError, match="display lists exceed the importer's memory limit"):
         for _ in range(1000):
             gl.functions["glVertex3f"](0.0, 0.0, 0.0)
+
+
+def test_recorded_vertices_count_against_the_memory_limit_display_lists_share():
+    from legacy_gl.addon.gl.state import RECORDED_VERTEX_BYTES, VERTEX_CHUNK
+    gl = GLLibrary(ScriptContext(), list_memory_bytes=2**20)
+    begin, vertex, end = gl.functions["glBegin"], gl.functions["glVertex2f"], gl.functions["glEnd"]
+    begin(GL_POINTS)
+    recorded = 0
+    with pytest.raises(ScriptError, match="the vertices and primitives recorded exceed the importer's memory limit"):
+        while True:
+            vertex(0.25, 0.5)
+            recorded += 1
+    # refused within a chunk of the limit, at a vertex's cost
+    assert abs(recorded * RECORDED_VERTEX_BYTES - 2**20) <= VERTEX_CHUNK * RECORDED_VERTEX_BYTES
+    # what display lists hold counts against the same limit
+    gl = GLLibrary(ScriptContext(), list_memory_bytes=2**20)
+    gl.functions["glNewList"](1, GL_COMPILE)
+    for _ in range(5000):
+        gl.functions["glTranslatef"](1.0, 0.0, 0.0)
+    gl.functions["glEndList"]()
+    held = gl.memory.used
+    assert held > 2**18
+    gl.functions["glBegin"](GL_POINTS)
+    with pytest.raises(ScriptError, match="memory limit"):
+        for _ in range(2**20 // RECORDED_VERTEX_BYTES):
+            gl.functions["glVertex2f"](0.0, 0.0)
+    gl.functions["glDeleteLists"](1, 1)
+    assert gl.memory.used < held
+
+
+def test_a_million_vertices_fit_the_default_memory_limit_and_drawing_outside_display_is_released():
+    from legacy_gl.addon.gl.state import RECORDED_VERTEX_BYTES
+    session = Session()
+    gl = session.gl
+    begin, normal, vertex, end = (gl.functions[name] for name in ("glBegin", "glNormal3f", "glVertex3f", "glEnd"))
+    limit = gl.memory.limit
+
+    def draw(rows):
+        for row in range(rows):
+            begin(GL_TRIANGLE_STRIP)
+            for column in range(1000):
+                normal(0.0, 0.0, 1.0)
+                vertex(column / 1024.0, row / 1024.0, 0.0)
+            end()
+
+    draw(10)                                   # outside display(): discarded with the frame's start
+    outside = gl.memory.used
+    assert outside >= 10_000 * RECORDED_VERTEX_BYTES
+    frame = session.frames([])[-1]
+    assert not frame.primitives and gl.memory.used == 0
+    session = Session()
+    gl = session.gl
+    begin, normal, vertex, end = (gl.functions[name] for name in ("glBegin", "glNormal3f", "glVertex3f", "glEnd"))
+    draw(1000)
+    assert len(gl.state.primitives) == 1000
+    assert gl.memory.used < limit / 4          # 1,000,000 vertices: about 49 MB of 256 MiB
+    primitive = gl.state.primitives[0]
+    assert primitive.positions.dtype == np.float32 and primitive.positions.shape == (1000, 4)
+    assert sum(a.nbytes for a in (primitive.positions, primitive.normals, primitive.colors,
+                                  primitive.setup_index)) == 1000 * RECORDED_VERTEX_BYTES
 
 
 def test_call_lists_reads_every_name_type():

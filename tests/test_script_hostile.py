@@ -194,3 +194,39 @@ def test_library_script_error_gets_call_position(tmp_path):
         program.run({"strict": strict, "run": lambda f: f()}, ScriptContext())
     assert caught.value.message == "strict refuses"
     assert (caught.value.position.line, caught.value.position.column) == (4, 5)
+
+
+VERTEX_FLOOD = """#include <GL/glut.h>
+static void display(void)
+{
+    long i;
+    glBegin(GL_POINTS);
+    for (i = 0; i < 400000000L; i++)
+        glVertex2f(0.0f, 0.0f);
+    glEnd();
+}
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    glutCreateWindow("flood");
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
+"""
+
+
+def test_a_flood_of_vertices_is_stopped_by_the_memory_limit_not_the_step_budget(tmp_path):
+    # 400 million glVertex2f: the vertices recorded count against the memory limit, which stops
+    # the script long before the step budget (the default one) would.
+    path = tmp_path / "flood.c"
+    path.write_text(VERTEX_FLOOD)
+    limits = Limits(memory_bytes=32 * 2**20)
+    start = time.perf_counter()
+    with pytest.raises(ScriptError) as caught:
+        import_script(path, limits=limits)
+    assert "exceed the importer's memory limit of 33,554,432 bytes" in caught.value.message
+    assert "step budget" not in caught.value.message
+    position = caught.value.position
+    assert (position.file, position.line, position.column) == (str(path), 7, 9)
+    assert time.perf_counter() - start < 30

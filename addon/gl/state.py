@@ -5,11 +5,27 @@ interpreter or a test can replay a call list verbatim. Values are kept as GL
 keeps them: float32, light positions and spot directions already in eye
 coordinates (transformed by the modelview in force at the call). Invalid calls
 record GL's error and change nothing, as Mesa does.
+
+GL_COLOR_MATERIAL follows Mesa 22.3, which keeps glColor, glNormal and glMaterial
+calls made outside glBegin/glEnd in its vertex template (vbo_exec) and copies them
+into the GL state only at a flush (``_copy_to_current``, Mesa's
+``vbo_exec_copy_to_current``): a template material is copied over the material even
+where GL_COLOR_MATERIAL has started tracking it since, and the current colour reaches
+the tracked properties at a flush only when it differs from the colour Mesa last
+copied. The flushes are Mesa's: FLUSH_CURRENT (glEnable/glDisable(GL_COLOR_MATERIAL),
+glColorMaterial while enabled, colour and material queries) copies and keeps the
+template, after which the next FLUSH_VERTICES (any state change; ``flush_vertices``)
+copies again and empties it, as does a glBegin that finds attributes but no vertex in
+the template. A primitive whose colour is no per-vertex attribute (no glColor since
+the template was last emptied) is lit by Mesa's fixed-function program with the
+material as held, not with the vertex colour; where the two differ its vertices get
+a setup without colour material (``LightingSetup.color_material`` None).
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
+from itertools import chain
 
 import numpy as np
 
@@ -142,12 +158,16 @@ ERROR_NAMES = {GL_INVALID_ENUM: "GL_INVALID_ENUM", GL_INVALID_VALUE: "GL_INVALID
 
 @dataclass
 class Primitive:
-    """One glBegin/glEnd: object-space vertices with the state each was given."""
+    """One glBegin/glEnd: object-space vertices with the state each was given.
+
+    The per-vertex arrays are float32 (the values GL holds) and int32, so that a
+    recorded vertex costs ``RECORDED_VERTEX_BYTES``; arithmetic on them promotes to the
+    float64 of the matrices."""
     mode: int
-    positions: np.ndarray        # (N, 4) object coordinates
-    normals: np.ndarray          # (N, 3) raw, as glNormal gave them
-    colors: np.ndarray           # (N, 4) current colour at each vertex
-    setup_index: np.ndarray      # (N,) index into ``setups``
+    positions: np.ndarray        # (N, 4) float32 object coordinates
+    normals: np.ndarray          # (N, 3) float32, raw, as glNormal gave them
+    colors: np.ndarray           # (N, 4) float32 current colour at each vertex
+    setup_index: np.ndarray      # (N,) int32 index into ``setups``
     setups: list[LightingSetup]
     modelview: np.ndarray
     projection: np.ndarray
@@ -178,15 +198,74 @@ _STACK_DEPTHS = {GL_MODELVIEW: MODELVIEW_STACK_DEPTH, GL_PROJECTION: PROJECTION_
                  GL_TEXTURE: TEXTURE_STACK_DEPTH}
 
 
-@dataclass
+# Recording: vertices gather in Python lists, sealed every VERTEX_CHUNK vertices into
+# float32 arrays, so a vertex holds RECORDED_VERTEX_BYTES (position 4, normal 3 and colour 4
+# float32, setup index int32). The hooks ``_charge_recording`` (a sealed chunk, a primitive,
+# a setup) let the script's state count them against its memory limit.
+VERTEX_CHUNK = 4096
+_PIECE_SIZES = {GL_POINTS: 1, GL_LINES: 2, GL_TRIANGLES: 3, GL_QUADS: 4}
+RECORDED_VERTEX_BYTES = 4 * (4 + 3 + 4) + 4
+RECORDED_PRIMITIVE_BYTES = 1024     # the Primitive, its two matrices, array headers
+RECORDED_SETUP_BYTES = 640          # an entry of a primitive's setups (a new one per glMaterial between vertices)
+
+
 class _OpenPrimitive:
-    mode: int
-    position: tuple | None
-    positions: list = field(default_factory=list)
-    normals: list = field(default_factory=list)
-    colors: list = field(default_factory=list)
-    setup_index: list = field(default_factory=list)
-    setups: list = field(default_factory=list)
+    """A glBegin/glEnd being recorded."""
+    __slots__ = ("mode", "position", "positions", "normals", "colors", "sealed", "sealed_count",
+                 "setups", "setup_starts", "last_setup", "untracked")
+
+    def __init__(self, mode: int, position: tuple | None, untracked: bool) -> None:
+        self.mode, self.position = mode, position
+        self.positions: list = []       # the chunk being filled: (x, y, z, w) tuples
+        self.normals: list = []
+        self.colors: list = []
+        self.sealed: list = []          # sealed chunks: (positions, normals, colours) flat float32
+        self.sealed_count = 0
+        self.setups: list = []
+        self.setup_starts: list = []    # the first vertex given each entry of ``setups``
+        self.last_setup = None
+        # Mesa lights this primitive with the material as held, not with the vertex colour
+        # (GL_COLOR_MATERIAL on, the colour no per-vertex attribute, the two different)
+        self.untracked = untracked
+
+    @property
+    def count(self) -> int:
+        return self.sealed_count + len(self.positions)
+
+    def add_setup(self, setup) -> None:
+        self.setups.append(setup)
+        self.setup_starts.append(self.count)
+        self.last_setup = setup
+
+    def seal(self) -> int:
+        """Moves the chunk being filled into float32 arrays; returns its vertex count."""
+        count = len(self.positions)
+        if count:
+            with _overflow_is_a_result():
+                chunk = tuple(np.fromiter(chain.from_iterable(values), np.float32, count * width)
+                              for values, width in ((self.positions, 4), (self.normals, 3), (self.colors, 4)))
+            self.sealed.append(chunk)
+            self.sealed_count += count
+            self.positions, self.normals, self.colors = [], [], []
+        return count
+
+    def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(positions, normals, colours, setup index) of the whole primitive, sealed first;
+        the chunks are released as they are copied, so the peak is one copy plus a chunk."""
+        self.seal()
+        total = self.sealed_count
+        out = [np.empty(total * width, dtype=np.float32) for width in (4, 3, 4)]
+        offset = 0
+        self.sealed.reverse()
+        while self.sealed:
+            chunk = self.sealed.pop()
+            count = chunk[0].size // 4
+            for target, values, width in zip(out, chunk, (4, 3, 4)):
+                target[offset * width:(offset + count) * width] = values
+            offset += count
+        starts = np.asarray(self.setup_starts + [total], dtype=np.int64)
+        index = np.repeat(np.arange(len(self.setups), dtype=np.int32), np.diff(starts))
+        return out[0].reshape(total, 4), out[1].reshape(total, 3), out[2].reshape(total, 4), index
 
 
 class GLState:
@@ -211,7 +290,17 @@ class GLState:
         self.source_position: tuple | None = None  # set by the caller before each call
         self.primitives: list[Primitive] = []
         self._open: _OpenPrimitive | None = None
-        self._setup_cache: LightingSetup | None = None
+        self._setup_cache: LightingSetup | None = None      # the setup a vertex gets now
+        self._base_setup: LightingSetup | None = None       # the same with colour material as enabled
+        self._untracked_setup: tuple | None = None          # (base, the base without colour material)
+        # Mesa's vertex template (vbo_exec) and flush flags, for GL_COLOR_MATERIAL:
+        self._mesa_color: Vec4 = (1.0, 1.0, 1.0, 1.0)      # ctx->Current colour: the last copied
+        self._pending_materials: dict = {}                  # (side, property) -> a template material
+        self._template_color = False                        # glColor since the template was emptied
+        self._template_attributes = False                   # any attribute in the template
+        self._template_vertex = False                       # a vertex in the template
+        self._need_update = False                           # NeedFlush & FLUSH_UPDATE_CURRENT
+        self._need_stored = False                           # NeedFlush & FLUSH_STORED_VERTICES
 
     # -- errors ---------------------------------------------------------------------------
     def _error(self, code: int, function: str, message: str) -> None:
@@ -231,6 +320,97 @@ class GLState:
 
     def _changed(self) -> None:
         self._setup_cache = None
+        self._base_setup = None
+
+    def _charge_recording(self, nbytes: int) -> None:
+        """Recorded geometry is about to hold ``nbytes`` more (a hook: the script's state
+        counts it against its memory limit)."""
+
+    # -- Mesa's vertex template and flushes -------------------------------------------------
+    def _note_attribute(self) -> None:
+        """A glColor, glNormal or glMaterial reached the template."""
+        self._need_update = True
+        self._template_attributes = True
+
+    def _note_color(self) -> None:
+        self._note_attribute()
+        if not self._template_color:
+            self._template_color = True
+            primitive = self._open
+            if primitive is not None and primitive.untracked:
+                # The colour becomes a per-vertex attribute: Mesa draws the pieces complete so
+                # far as they were, and sends the vertices of the incomplete one again with their
+                # colours, which they track from here on, as the vertices that follow do. (Where
+                # pieces share vertices, in strips, fans, loops and polygons, Mesa lights a copied
+                # vertex both ways; here it keeps the way it was recorded.)
+                primitive.untracked = False
+                self._setup_cache = None
+                piece = _PIECE_SIZES.get(primitive.mode)
+                if piece:
+                    self._track_from(primitive, primitive.count - primitive.count % piece)
+
+    def _track_from(self, primitive: _OpenPrimitive, first: int) -> None:
+        """Gives the vertices of ``primitive`` from ``first`` on their setups with colour
+        material tracking again."""
+        starts, setups = primitive.setup_starts, primitive.setups
+        if first >= primitive.count:
+            return
+        tracking = (self.color_material_face, self.color_material_mode)
+        k = len(starts) - 1
+        while k > 0 and starts[k] > first:
+            k -= 1
+        if starts[k] < first:            # the run holding ``first`` splits there
+            starts.insert(k + 1, first)
+            setups.insert(k + 1, setups[k])
+            k += 1
+        for j in range(k, len(setups)):
+            setups[j] = replace(setups[j], color_material=tracking)
+        primitive.last_setup = None
+
+    def _copy_to_current(self) -> None:
+        """Mesa's vbo_exec_copy_to_current: the template's materials go to the material (tracked
+        or not), then the colour to the tracked properties if it changed."""
+        changed = False
+        for (side, name), value in self._pending_materials.items():
+            material = self.materials[side]
+            if getattr(material, name) != value:
+                self.materials[side] = replace(material, **{name: value})
+                changed = True
+        if self._template_color:
+            color_changed = self.current_color != self._mesa_color
+            self._mesa_color = self.current_color
+            if color_changed and GL_COLOR_MATERIAL in self.enabled:
+                self._track_color(self.current_color, invalidate=False)
+                changed = True
+        if changed:
+            self._changed()
+
+    def _flush_stored(self) -> None:
+        """FLUSH_STORED_VERTICES: copy the template, then empty it."""
+        if self._template_attributes or self._template_vertex:
+            self._copy_to_current()
+        self._pending_materials = {}
+        self._template_color = self._template_attributes = self._template_vertex = False
+        self._need_update = self._need_stored = False
+
+    def flush_current(self) -> None:
+        """Mesa's FLUSH_CURRENT: copy the template, keep it; Mesa then leaves every flush flag
+        but FLUSH_UPDATE_CURRENT set, so the next FLUSH_VERTICES copies again and empties it."""
+        if self._need_update and self._open is None:
+            self._copy_to_current()
+            self._need_update = False
+            self._need_stored = True
+
+    def flush_vertices(self) -> None:
+        """Mesa's FLUSH_VERTICES, which a state change does first."""
+        if self._need_stored and self._open is None:
+            self._flush_stored()
+
+    def flush_tracked_color(self) -> None:
+        """What a query of the material or the current colour flushes (FLUSH_VERTICES, then
+        FLUSH_CURRENT)."""
+        self.flush_vertices()
+        self.flush_current()
 
     # -- enables --------------------------------------------------------------------------
     def _light_index(self, light: int) -> int | None:
@@ -242,12 +422,18 @@ class GLState:
             return
         index = self._light_index(cap)
         if index is not None:
-            self.lights[index] = replace(self.lights[index], enabled=on)
+            if self.lights[index].enabled != on:
+                self.flush_vertices()
+                self.lights[index] = replace(self.lights[index], enabled=on)
         elif cap in _CAPABILITIES:
-            was_on = cap in self.enabled
+            if (cap in self.enabled) == on:
+                return
+            self.flush_vertices()
+            if cap == GL_COLOR_MATERIAL:
+                self.flush_current()
             (self.enabled.add if on else self.enabled.discard)(cap)
-            if cap == GL_COLOR_MATERIAL and on and not was_on:
-                self._track_color(self.current_color)  # GL applies the current colour at once
+            if cap == GL_COLOR_MATERIAL and on:
+                self._track_color(self._mesa_color)  # Mesa applies its current colour at once
         else:
             self._error(GL_INVALID_ENUM, function, f"unknown capability {cap:#x}")
             return
@@ -297,7 +483,9 @@ class GLState:
         else:
             self._error(GL_INVALID_ENUM, function, f"unknown light parameter {pname:#x}")
             return
-        self.lights[index] = source
+        if source != self.lights[index]:
+            self.flush_vertices()
+            self.lights[index] = source
         self._changed()
 
     def glLightf(self, light: int, pname: int, param: float) -> None:
@@ -342,6 +530,9 @@ class GLState:
                     if not self._is_tracked(side, name)}
             if kept:
                 self.materials[side] = replace(self.materials[side], **kept)
+                # ... and keeps the others in its vertex template, copied again at each flush
+                self._pending_materials.update({(side, name): value for name, value in kept.items()})
+                self._note_attribute()
         self._changed()
 
     def glMaterialf(self, face: int, pname: int, param: float) -> None:
@@ -383,9 +574,13 @@ class GLState:
         if mode not in TRACKED_PROPERTIES:
             self._error(GL_INVALID_ENUM, "glColorMaterial", f"invalid mode {mode:#x}")
             return
+        if (face, mode) == (self.color_material_face, self.color_material_mode):
+            return  # Mesa returns before flushing anything
+        self.flush_vertices()
         self.color_material_face, self.color_material_mode = face, mode
         if GL_COLOR_MATERIAL in self.enabled:
-            self._track_color(self.current_color)
+            self.flush_current()
+            self._track_color(self._mesa_color)
         self._changed()
 
     # -- light model ----------------------------------------------------------------------
@@ -393,6 +588,12 @@ class GLState:
                        function: str = "glLightModelfv") -> None:
         if not self._outside_begin_end(function):
             return
+        before = self.light_model
+        self._set_light_model(pname, params, integer, function)
+        if self.light_model != before:
+            self.flush_vertices()  # (Mesa flushes first; the flush reads no light-model state)
+
+    def _set_light_model(self, pname: int, params, integer: bool, function: str) -> None:
         if pname == GL_LIGHT_MODEL_AMBIENT:
             values = [v * _INT_TO_UNIT for v in params[:4]] if integer else params
             self.light_model = replace(self.light_model, ambient=f32_tuple(values, 4))
@@ -434,6 +635,8 @@ class GLState:
         if mode not in (GL_FLAT, GL_SMOOTH):
             self._error(GL_INVALID_ENUM, "glShadeModel", f"invalid mode {mode:#x}")
             return
+        if mode != self.shade_model:
+            self.flush_vertices()
         self.shade_model = mode
 
     def glFrontFace(self, mode: int) -> None:
@@ -442,6 +645,8 @@ class GLState:
         if mode not in (GL_CW, GL_CCW):
             self._error(GL_INVALID_ENUM, "glFrontFace", f"invalid mode {mode:#x}")
             return
+        if mode != self.front_face:
+            self.flush_vertices()
         self.front_face = mode
 
     def glCullFace(self, mode: int) -> None:
@@ -450,6 +655,8 @@ class GLState:
         if mode not in FACES:
             self._error(GL_INVALID_ENUM, "glCullFace", f"invalid mode {mode:#x}")
             return
+        if mode != self.cull_face_mode:
+            self.flush_vertices()
         self.cull_face_mode = mode
 
     # -- matrices -------------------------------------------------------------------------
@@ -467,9 +674,12 @@ class GLState:
         if mode not in _STACK_DEPTHS:
             self._error(GL_INVALID_ENUM, "glMatrixMode", f"invalid mode {mode:#x}")
             return
+        if mode != self.matrix_mode:
+            self.flush_vertices()
         self.matrix_mode = mode
 
     def _set_top(self, matrix: np.ndarray) -> None:
+        self.flush_vertices()
         self.stacks[self.matrix_mode][-1] = matrices.to_float32(matrix)
 
     def _multiply(self, function: str, matrix: np.ndarray | None, problem: str = "") -> None:
@@ -539,6 +749,7 @@ class GLState:
         if len(stack) >= _STACK_DEPTHS[self.matrix_mode]:
             self._error(GL_STACK_OVERFLOW, "glPushMatrix", f"matrix stack is full ({len(stack)} deep)")
             return
+        self.flush_vertices()
         stack.append(stack[-1].copy())
 
     def glPopMatrix(self) -> None:
@@ -548,37 +759,44 @@ class GLState:
         if len(stack) == 1:
             self._error(GL_STACK_UNDERFLOW, "glPopMatrix", "matrix stack has only one matrix")
             return
+        self.flush_vertices()
         stack.pop()
 
     # -- current vertex attributes ----------------------------------------------------------
     def glNormal3f(self, x, y, z) -> None:
         self.current_normal = f32_tuple((x, y, z), 3)
+        self._note_attribute()
 
     glNormal3d = glNormal3f
 
     def glColor4f(self, r, g, b, a=1.0) -> None:
+        # The tracked properties follow at the next flush (outside glBegin/glEnd) or, per
+        # vertex, through the vertex colours the lighting reads.
         self.current_color = f32_tuple((r, g, b, a), 4)
-        if GL_COLOR_MATERIAL in self.enabled:
-            # The snapshot may keep the old tracked values: lighting reads tracked
-            # properties from each vertex's colour, so per-vertex colours cost no snapshots.
-            self._track_color(self.current_color, invalidate=False)
+        self._note_color()
 
     glColor3f = glColor4f
 
     def glVertex4f(self, x, y, z, w=1.0) -> None:
-        if self._open is None:
-            return  # outside glBegin/glEnd a vertex has no effect (undefined in GL 1.x)
         primitive = self._open
+        if primitive is None:
+            return  # outside glBegin/glEnd a vertex has no effect (undefined in GL 1.x)
         setup = self.lighting_setup()
-        if not primitive.setups or primitive.setups[-1] is not setup:
-            primitive.setups.append(setup)
+        if setup is not primitive.last_setup:
+            self._charge_recording(RECORDED_SETUP_BYTES)
+            primitive.add_setup(setup)
         primitive.positions.append((x, y, z, w))
         primitive.normals.append(self.current_normal)
         primitive.colors.append(self.current_color)
-        primitive.setup_index.append(len(primitive.setups) - 1)
+        if len(primitive.positions) >= VERTEX_CHUNK:
+            self._seal_chunk(primitive)
 
     def glVertex3f(self, x, y, z) -> None:
         self.glVertex4f(x, y, z, 1.0)
+
+    def _seal_chunk(self, primitive: _OpenPrimitive) -> None:
+        self._charge_recording(len(primitive.positions) * RECORDED_VERTEX_BYTES)
+        primitive.seal()
 
     def glBegin(self, mode: int) -> None:
         if self._open is not None:
@@ -587,20 +805,39 @@ class GLState:
         if mode not in _PRIMITIVES:
             self._error(GL_INVALID_ENUM, "glBegin", f"invalid primitive {mode:#x}")
             return
-        self._open = _OpenPrimitive(mode, self.source_position)
+        self._charge_recording(RECORDED_PRIMITIVE_BYTES)
+        if self._template_attributes and not self._template_vertex:
+            self._flush_stored()  # Mesa's heuristic: attributes set outside glBegin/glEnd are flushed
+        untracked = (GL_COLOR_MATERIAL in self.enabled and not self._template_color
+                     and self._material_differs_from_color())
+        self._open = _OpenPrimitive(mode, self.source_position, untracked)
+        if untracked:
+            self._setup_cache = None
+
+    def _material_differs_from_color(self) -> bool:
+        color = self.current_color
+        return any(getattr(self.materials[side], name) != color
+                   for side in FACES[self.color_material_face] for name in self._tracked_properties())
 
     def glEnd(self) -> None:
         if self._open is None:
             self._error(GL_INVALID_OPERATION, "glEnd", "glEnd without glBegin")
             return
-        primitive, self._open = self._open, None
-        count = len(primitive.positions)
+        primitive = self._open
+        self._charge_recording(len(primitive.positions) * RECORDED_VERTEX_BYTES)
+        positions, normals, colors, setup_index = primitive.arrays()
+        self._open = None
+        if primitive.untracked:
+            self._setup_cache = None
+        if len(positions):
+            self._template_vertex = True
+            self._need_stored = True
         self.primitives.append(Primitive(
             mode=primitive.mode,
-            positions=np.asarray(primitive.positions, dtype=np.float32).reshape(count, 4).astype(np.float64),
-            normals=np.asarray(primitive.normals, dtype=np.float64).reshape(count, 3),
-            colors=np.asarray(primitive.colors, dtype=np.float64).reshape(count, 4),
-            setup_index=np.asarray(primitive.setup_index, dtype=np.int64),
+            positions=positions,
+            normals=normals,
+            colors=colors,
+            setup_index=setup_index,
             setups=primitive.setups,
             modelview=self.modelview.copy(),
             projection=self.projection.copy(),
@@ -616,9 +853,21 @@ class GLState:
 
     # -- snapshot -------------------------------------------------------------------------
     def lighting_setup(self) -> LightingSetup:
-        """The lighting state now, as an immutable value (shared while nothing changes)."""
+        """The lighting state a vertex gets now, as an immutable value (shared while nothing
+        changes)."""
         if self._setup_cache is None:
-            self._setup_cache = LightingSetup(
+            setup = self._current_setup()
+            if self._open is not None and self._open.untracked and setup.color_material is not None:
+                cached = self._untracked_setup
+                if cached is None or cached[0] is not setup:
+                    cached = self._untracked_setup = (setup, replace(setup, color_material=None))
+                setup = cached[1]
+            self._setup_cache = setup
+        return self._setup_cache
+
+    def _current_setup(self) -> LightingSetup:
+        if self._base_setup is None:
+            self._base_setup = LightingSetup(
                 lighting=GL_LIGHTING in self.enabled,
                 lights=tuple(self.lights),
                 front=self.materials["front"],
@@ -628,7 +877,7 @@ class GLState:
                                 if GL_COLOR_MATERIAL in self.enabled else None),
                 normalize=GL_NORMALIZE in self.enabled,
                 rescale_normal=GL_RESCALE_NORMAL in self.enabled)
-        return self._setup_cache
+        return self._base_setup
 
 
 def _invalid_light_scalar(pname: int, value: float) -> str:

@@ -150,7 +150,7 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             setup=parts["setup"], shade_model=primitive.shade_model, front_face=primitive.front_face,
             cull_face=primitive.cull_face, projection=primitive.projection,
             eye_positions=np.concatenate(parts["eye"]), eye_normals=np.concatenate(parts["normals"]),
-            colors=np.concatenate(parts["colors"]), vertex_setups=parts["setups"],
+            colors=np.concatenate(parts["colors"]).astype(np.float64), vertex_setups=parts["setups"],
             block_setups=parts["block_setups"],
             triangles=np.concatenate(parts["triangles"]), provoking=np.concatenate(parts["provoking"]),
             sources=parts["sources"], depth_test=primitive.depth_test,

@@ -22,7 +22,9 @@ Additions to the API the other modules code against (all additive):
 
 Memory: ``Limits.memory_bytes`` counts what arrays, structs and malloc'd blocks cost as
 the interpreter holds them (the larger of the C size and 8 bytes per element), so a
-script cannot make the importer's process grow past about the limit.
+script cannot make the importer's process grow past about the limit; the GL library
+counts its display lists and the vertices and primitives it records against a limit
+of the same size (``gl_script_state.RecordedMemory``).
 
 Every failure is a ``ScriptError`` with a position: the interpreter's own checks carry
 the faulting construct's position; a library's ScriptError without one gets the

@@ -14,9 +14,10 @@ nothing; calls nest at most ``MAX_LIST_NESTING`` (64) deep, deeper calls do
 nothing; glCallLists adds the list base in force when it executes.
 
 Runaway scripts: each executed entry is charged to the step budget (a list
-calling itself twice per level would otherwise run 2^64 entries), and all
-lists together may hold at most ``memory_bytes`` (an estimate per entry), beyond
-which compiling is a ScriptError.
+calling itself twice per level would otherwise run 2^64 entries), and the lists
+(an estimate per entry) count against the GL library's memory limit, which the
+geometry recorded by glBegin/glEnd shares (``RecordedMemory``); compiling past it
+is a ScriptError.
 """
 from __future__ import annotations
 
@@ -24,6 +25,7 @@ from typing import Callable
 
 from ...gl.enums import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from ..runtime.interface import ScriptContext, ScriptError
+from .gl_script_state import RecordedMemory
 
 GL_COMPILE = 0x1300
 GL_COMPILE_AND_EXECUTE = 0x1301
@@ -43,11 +45,10 @@ def _entry_size(args: tuple) -> int:
 class DisplayLists:
     """The lists of one GL context, and the one being compiled."""
 
-    def __init__(self, state, context: ScriptContext, memory_bytes: int) -> None:
+    def __init__(self, state, context: ScriptContext, memory: RecordedMemory) -> None:
         self._state = state                      # a GLState: errors and source positions
         self._context = context
-        self.memory_bytes = memory_bytes
-        self.used_bytes = 0
+        self.memory = memory
         self.lists: dict[int, tuple] = {}
         self._sizes: dict[int, int] = {}
         self.recording: list | None = None       # the entries of the list being compiled
@@ -62,9 +63,7 @@ class DisplayLists:
     def record(self, run: Callable, args: tuple) -> None:
         """Adds one call to the list being compiled (the caller checked ``recording``)."""
         size = _entry_size(args)
-        if self.used_bytes + self._recording_bytes + size > self.memory_bytes:
-            raise ScriptError(f"display lists exceed the importer's memory limit of "
-                              f"{self.memory_bytes:,} bytes (list {self.recording_name} is being compiled)")
+        self.memory.charge(size, "display lists", f"list {self.recording_name} is being compiled")
         self._recording_bytes += size
         self.recording.append((run, args, self._state.source_position))
 
@@ -82,7 +81,7 @@ class DisplayLists:
         else:
             self.recording, self.recording_name, self.recording_mode = [], name, mode
             self.execute_while_recording = mode == GL_COMPILE_AND_EXECUTE
-            self._recording_bytes = 0
+            self._recording_bytes = 0  # charged as recorded
 
     def end_list(self) -> None:
         state = self._state
@@ -93,8 +92,7 @@ class DisplayLists:
             state._error(GL_INVALID_OPERATION, "glEndList", "no list is being compiled (glNewList)")
             return
         name = self.recording_name
-        self.used_bytes -= self._sizes.get(name, 0)
-        self.used_bytes += self._recording_bytes
+        self.memory.release(self._sizes.get(name, 0))  # the list it replaces
         self.lists[name] = tuple(self.recording)
         self._sizes[name] = self._recording_bytes
         self.recording, self.recording_name, self.recording_mode = None, 0, 0
@@ -130,7 +128,7 @@ class DisplayLists:
         for name in candidates:
             if first <= name < first + count and name in self.lists:
                 del self.lists[name]
-                self.used_bytes -= self._sizes.pop(name, 0)
+                self.memory.release(self._sizes.pop(name, 0))
 
     def is_list(self, name: int) -> bool:
         return name in self.lists

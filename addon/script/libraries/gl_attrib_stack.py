@@ -36,7 +36,7 @@ class AttribStack:
         if len(self._saved) >= MAX_ATTRIB_STACK_DEPTH:
             state._error(GL_STACK_OVERFLOW, "glPushAttrib", f"attribute stack is full ({MAX_ATTRIB_STACK_DEPTH} deep)")
             return
-        state.flush_tracked_color()
+        state.flush_current()   # Mesa flushes the current values it pushes
         saved = {"mask": mask, "enabled": set(state.enabled), "cosmetic": set(library.cosmetic_enabled),
                  "light_enables": [light.enabled for light in state.lights]}
         if mask & GL_CURRENT_BIT:
@@ -67,6 +67,7 @@ class AttribStack:
         state.flush_tracked_color()
         if "current" in saved:
             state.current_color, state.current_normal = saved["current"]
+            state._mesa_color = state.current_color
         if "lighting" in saved:
             lights, materials, state.light_model, state.color_material_face, \
                 state.color_material_mode, state.shade_model = saved["lighting"]

@@ -38,7 +38,7 @@ from .gl_attrib_stack import AttribStack
 from .gl_drawing import DrawingCalls
 from .gl_entry_points import COSMETIC_CAPABILITIES, GL_DITHER, GL_FILL, refused_capability, unmodelled_entry_point
 from .gl_queries import GLQueries
-from .gl_script_state import ScriptGLState
+from .gl_script_state import RecordedMemory, ScriptGLState
 from .gl_values import finite
 from ..runtime.interface import ScriptContext, ScriptError
 
@@ -53,8 +53,9 @@ class GLLibrary:
 
     def __init__(self, context: ScriptContext, list_memory_bytes: int = 256 * 2**20) -> None:
         self.context = context
-        self.state = ScriptGLState(context)
-        self.lists = DisplayLists(self.state, context, list_memory_bytes)
+        self.memory = RecordedMemory(list_memory_bytes)   # display lists and recorded geometry
+        self.state = ScriptGLState(context, self.memory)
+        self.lists = DisplayLists(self.state, context, self.memory)
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
         self.viewport = (0, 0, 300, 300)
         self.view: np.ndarray | None = None      # what gluLookAt set on an identity modelview
@@ -210,14 +211,18 @@ class GLLibrary:
     def _set_enabled(self, cap: int, on: bool) -> None:
         state = self.state
         if cap in COSMETIC_CAPABILITIES:
-            if state._outside_begin_end("glEnable" if on else "glDisable"):
+            if state._outside_begin_end("glEnable" if on else "glDisable") and (cap in self.cosmetic_enabled) != on:
+                state.flush_vertices()
                 (self.cosmetic_enabled.add if on else self.cosmetic_enabled.discard)(cap)
         else:
             (state.glEnable if on else state.glDisable)(cap)
 
     def _set_clear_color(self, r, g, b, a) -> None:
         if self.state._outside_begin_end("glClearColor"):
-            self.clear_color = tuple(min(max(v, 0.0), 1.0) for v in (r, g, b, a))
+            color = tuple(min(max(v, 0.0), 1.0) for v in (r, g, b, a))
+            if color != self.clear_color:
+                self.state.flush_vertices()
+            self.clear_color = color
 
     def _set_viewport(self, x, y, width, height) -> None:
         if not self.state._outside_begin_end("glViewport"):
@@ -225,6 +230,8 @@ class GLLibrary:
         if width < 0 or height < 0:
             self.state._error(GL_INVALID_VALUE, "glViewport", f"negative size {width}x{height}")
             return
+        if (x, y, width, height) != self.viewport:
+            self.state.flush_vertices()
         self.viewport = (x, y, width, height)
 
     # -- matrices ------------------------------------------------------------------------

@@ -155,6 +155,8 @@ class GLQueries:
         if produce is None:
             state._error(GL_INVALID_ENUM, function, f"parameter {pname:#x} is not one the importer models")
             return None
+        if pname in (0x0B00, 0x0B02):
+            state.flush_current()  # Mesa's glGet flushes the current values first (EXTRA_FLUSH_CURRENT)
         return produce()
 
     def light_values(self, light: int, pname: int, function: str):

@@ -2,24 +2,44 @@
 
 It takes the source position of each call from the running script (or from the
 display-list entry being replayed), logs every GL error as a warning, has fast
-setters for values the interpreter already rounded to float32, and applies
-GL_COLOR_MATERIAL's tracked colour only when something reads the material.
+setters for values the interpreter already rounded to float32, and counts the
+geometry it records (each sealed chunk of vertices, each primitive, each new setup
+in a primitive) against the GL library's memory limit, which display lists share.
 """
 from __future__ import annotations
 
-from ...gl.enums import GL_COLOR_MATERIAL
-from ...gl.state import ERROR_NAMES, GLState
-from ..runtime.interface import LogEntry, ScriptContext, SourcePosition
+from ...gl.state import ERROR_NAMES, RECORDED_SETUP_BYTES, VERTEX_CHUNK, GLState
+from ..runtime.interface import LogEntry, ScriptContext, ScriptError, SourcePosition
+
+
+class RecordedMemory:
+    """What the GL library holds for a script, display lists and recorded geometry
+    together, against one limit (``Limits.memory_bytes``)."""
+
+    def __init__(self, limit: int) -> None:
+        self.limit = limit
+        self.used = 0
+
+    def charge(self, nbytes: int, what: str, detail: str = "") -> None:
+        if nbytes > self.limit - self.used:
+            detail = f"{detail}; " if detail else ""
+            raise ScriptError(f"{what} exceed the importer's memory limit of {self.limit:,} bytes ({detail}display "
+                              f"lists and recorded geometry together hold {self.used:,})")
+        self.used += nbytes
+
+    def release(self, nbytes: int) -> None:
+        self.used -= nbytes
 
 
 class ScriptGLState(GLState):
     """GLState with the source position taken from the running script, and fast setters
     for values that arrive already rounded to float32."""
 
-    def __init__(self, context: ScriptContext) -> None:
+    def __init__(self, context: ScriptContext, memory: RecordedMemory | None = None) -> None:
         self._context = context
         self._position_override: tuple | None = None
-        self._tracked_color_pending = False
+        self.memory = memory if memory is not None else RecordedMemory(256 * 2**20)
+        self.recorded_bytes = 0           # what ``primitives`` holds (released when discarded)
         super().__init__()
 
     @property
@@ -43,39 +63,34 @@ class ScriptGLState(GLState):
             "warning", f"GL error {ERROR_NAMES.get(code, hex(code))} in {function}: {message} "
                        f"(the call is ignored, as GL does)", where))
 
+    # -- memory -----------------------------------------------------------------------------
+    def _charge_recording(self, nbytes: int) -> None:
+        if nbytes:
+            self.memory.charge(nbytes, "the vertices and primitives recorded")
+            self.recorded_bytes += nbytes
+
+    def discard_primitives(self) -> None:
+        """Drops what was recorded so far (drawing outside display()) and its charge."""
+        self.primitives = []
+        self.memory.release(self.recorded_bytes)
+        self.recorded_bytes = 0
+
+    def take_primitives(self) -> list:
+        """Hands the recorded primitives over (to a frame, which keeps them and their charge)."""
+        primitives, self.primitives = self.primitives, []
+        self.recorded_bytes = 0
+        return primitives
+
     # -- fast setters (values already float32) ------------------------------------------
     def normal_f32(self, x, y, z) -> None:
         self.current_normal = (x, y, z)
+        if not self._need_update:
+            self._note_attribute()
 
     def color_f32(self, r, g, b, a) -> None:
-        # With GL_COLOR_MATERIAL on, lighting reads the tracked properties from each vertex's
-        # colour, so the material itself is brought up to date only when something reads it.
         self.current_color = (r, g, b, a)
-        self._tracked_color_pending = True
-
-    def flush_tracked_color(self) -> None:
-        """Applies the current colour to the materials GL_COLOR_MATERIAL tracks."""
-        if self._tracked_color_pending:
-            self._tracked_color_pending = False
-            if GL_COLOR_MATERIAL in self.enabled:
-                self._track_color(self.current_color, invalidate=False)
-
-    def lighting_setup(self):
-        if self._setup_cache is None:
-            self.flush_tracked_color()
-        return super().lighting_setup()
-
-    def _set_capability(self, cap: int, on: bool, function: str) -> None:
-        self.flush_tracked_color()
-        super()._set_capability(cap, on, function)
-
-    def glColorMaterial(self, face: int, mode: int) -> None:
-        self.flush_tracked_color()
-        super().glColorMaterial(face, mode)
-
-    def glMaterialfv(self, *args, **kwargs) -> None:
-        self.flush_tracked_color()
-        super().glMaterialfv(*args, **kwargs)
+        if not self._need_update or not self._template_color:
+            self._note_color()
 
     def vertex(self, x, y, z, w) -> None:
         primitive = self._open
@@ -84,11 +99,12 @@ class ScriptGLState(GLState):
         setup = self._setup_cache
         if setup is None:
             setup = self.lighting_setup()
-        setups = primitive.setups
-        if not setups or setups[-1] is not setup:
-            setups.append(setup)
-        primitive.positions.append((x, y, z, w))
+        if setup is not primitive.last_setup:
+            self._charge_recording(RECORDED_SETUP_BYTES)
+            primitive.add_setup(setup)
+        positions = primitive.positions
+        positions.append((x, y, z, w))
         primitive.normals.append(self.current_normal)
         primitive.colors.append(self.current_color)
-        primitive.setup_index.append(len(setups) - 1)
-
+        if len(positions) >= VERTEX_CHUNK:
+            self._seal_chunk(primitive)

@@ -376,7 +376,7 @@ class GLUTLibrary:
 
     def _draw_frame(self, label: str) -> None:
         state = self.gl.state
-        state.primitives = []
+        state.discard_primitives()   # drawn outside display(): not part of the frame
         self._run("display")
         if state.inside_begin_end:
             opened = state._open.position
@@ -384,7 +384,6 @@ class GLUTLibrary:
             raise ScriptError(f"display() returned with the glBegin at {where} still open (no glEnd)",
                               SourcePosition(*opened) if opened else None)
         gl = self.gl
-        self.frames.append(Frame(primitives=state.primitives, window_size=self.window_size,
+        self.frames.append(Frame(primitives=state.take_primitives(), window_size=self.window_size,
                                  viewport=gl.viewport, clear_color=gl.clear_color,
                                  view=None if gl.view is None else gl.view.copy(), label=label))
-        state.primitives = []
