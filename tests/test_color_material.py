@@ -11,13 +11,14 @@ Every order of glMaterial, glColorMaterial, glEnable(GL_COLOR_MATERIAL) and glCo
 (and of the first three without glColor) is a named case, run as immediate calls, in a
 display list compiled then called (GL_COMPILE), and in one compiled and executed at
 once (GL_COMPILE_AND_EXECUTE); a few more cases pin the flushes between them (a query,
-a draw, a repeated call). All the cases of one kind run in one program: each starts
+a draw, a repeated call), and random sequences of those calls check the rest. All the cases of one kind run in one program: each starts
 from a reset that empties Mesa's template, and each case's feedback is told apart by a
 glPassThrough marker (in the C program only; the import has no feedback mode).
 """
 from __future__ import annotations
 
 import itertools
+import random
 from dataclasses import replace
 
 import pytest
@@ -33,6 +34,7 @@ from legacy_gl.addon.script.runtime.interface import ScriptExit
 from test_script_gl import Arr, Session, _c_call
 
 GL_CURRENT_COLOR = 0x0B00
+GL_FLAT, GL_SMOOTH = 0x1D00, 0x1D01
 GREY = Arr("GLfloat", [0.5, 0.5, 0.5, 1.0])
 STEPS = {
     "material": ("glMaterialfv", GL_FRONT, GL_DIFFUSE, GREY),
@@ -167,6 +169,61 @@ def _mesa(cases: dict[str, list], folder) -> dict[str, list]:
             split[-1].append(item)
     assert len(split) == len(cases)
     return dict(zip(cases, split))
+
+
+def _random_step(rng: random.Random, colour_inside: bool) -> list:
+    def colour():
+        return [rng.choice([0.0, 0.25, 0.5, 0.75, 1.0]) for _ in range(3)]
+
+    k = rng.random()
+    if k < 0.2:
+        return [("glMaterialfv", rng.choice([GL_FRONT, GL_FRONT_AND_BACK]),
+                 rng.choice([GL_DIFFUSE, GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_EMISSION, GL_SPECULAR]),
+                 Arr("GLfloat", colour() + [1.0]))]
+    if k < 0.32:
+        return [("glColorMaterial", rng.choice([GL_FRONT, GL_FRONT_AND_BACK]),
+                 rng.choice([GL_DIFFUSE, GL_AMBIENT_AND_DIFFUSE, GL_EMISSION, GL_SPECULAR]))]
+    if k < 0.42:
+        return [("glEnable", GL_COLOR_MATERIAL)]
+    if k < 0.48:
+        return [("glDisable", GL_COLOR_MATERIAL)]
+    if k < 0.62:
+        return [("glColor3f", *colour())]
+    if k < 0.80:
+        return TRIANGLE
+    if k < 0.85:
+        return [("glShadeModel", rng.choice([GL_FLAT, GL_SMOOTH]))]
+    if k < 0.88:
+        return [("glNormal3f", 0.0, 0.0, 1.0)]
+    if k < 0.92 or not colour_inside:
+        return [("glGetFloatv", GL_CURRENT_COLOR, Arr("GLfloat", [0.0] * 4))]
+    return TRIANGLE[:3] + [("glColor3f", *colour())] + TRIANGLE[3:]
+
+
+def random_cases(seed: int, count: int, kind: str) -> dict[str, list]:
+    """Random sequences of the calls that move colour and material through Mesa's template:
+    glMaterial, glColorMaterial, glEnable/glDisable, glColor (also inside a primitive), draws,
+    a state change, glNormal and a query. In lists, without a glColor inside a primitive:
+    Mesa's feedback of a list whose primitive changes colour midway reports triangles of its
+    own (a display-list matter, not colour material)."""
+    rng = random.Random(seed)
+    cases = {}
+    for number in range(1, count + 1):
+        calls = [call for _ in range(rng.randint(3, 10)) for call in _random_step(rng, kind == "immediate")]
+        cases[f"random{number}"] = _in_list(calls + TRIANGLE, kind, number)
+    return cases
+
+
+@pytest.mark.parametrize("kind", ["immediate", "compile"])
+def test_random_sequences_light_as_mesa(kind, tmp_path):
+    cases = random_cases(10, 60, kind)
+    frames, mesa = _imported(cases), _mesa(cases, tmp_path)
+    failures = []
+    for name, frame in frames.items():
+        check = compare_feedback(predict_feedback(frame), mesa[name], frame.viewport)
+        if not check.passes(1e-5, 1e-5):
+            failures.append(f"{name}: {check.summary()}")
+    assert not failures, "\n".join(failures[:5])
 
 
 @pytest.fixture(scope="module")
