@@ -551,7 +551,7 @@ def test_list_memory_limit_is_a_script_error():
 def test_recorded_vertices_count_against_the_memory_limit_display_lists_share():
     from legacy_gl.addon.gl.state import RECORDED_VERTEX_BYTES, VERTEX_CHUNK
     gl = GLLibrary(ScriptContext(), list_memory_bytes=2**20)
-    begin, vertex, end = gl.functions["glBegin"], gl.functions["glVertex2f"], gl.functions["glEnd"]
+    begin, vertex = gl.functions["glBegin"], gl.functions["glVertex2f"]
     begin(GL_POINTS)
     recorded = 0
     with pytest.raises(ScriptError, match="the vertices and primitives recorded exceed the importer's memory limit"):
