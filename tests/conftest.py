@@ -33,6 +33,7 @@ MODULE_MARKERS = {
     "test_render_command": ("blender", "mesa", "slow"),
     "test_cli_import": ("mesa",),
     "test_classification": ("mesa",),
+    "test_color_material": ("mesa",),
     "test_import_vs_mesa": ("mesa",),
     "test_phong_reference": ("mesa",),
     "test_reference": ("mesa",),

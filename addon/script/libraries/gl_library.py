@@ -45,7 +45,7 @@ from .gl_drawing import DrawingCalls
 from .gl_classification import classify_capability
 from .gl_entry_points import capability_kind, unmodelled_entry_point
 from .gl_queries import GLQueries
-from .gl_script_state import ScriptGLState
+from .gl_script_state import RecordedMemory, ScriptGLState
 from .gl_values import finite
 from .gl_unmodelled import UnmodelledState
 from ..runtime.interface import LogEntry, NotModelledError, ScriptContext, ScriptError, SourcePosition
@@ -63,8 +63,9 @@ class GLLibrary:
                  approximate: bool = False) -> None:
         self.context = context
         self.approximate = approximate          # unmodelled state warns instead of refusing
-        self.state = ScriptGLState(context)
-        self.lists = DisplayLists(self.state, context, list_memory_bytes)
+        self.memory = RecordedMemory(list_memory_bytes)   # display lists and recorded geometry
+        self.state = ScriptGLState(context, self.memory)
+        self.lists = DisplayLists(self.state, context, self.memory)
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
         self.frame_clear_color: tuple | None = None  # the clear colour of the frame's last colour clear
         self.viewport = (0, 0, 300, 300)
@@ -234,7 +235,8 @@ class GLLibrary:
     def _set_enabled(self, cap: int, on: bool) -> None:
         state = self.state
         if capability_kind(cap) == "tracked":
-            if state._outside_begin_end("glEnable" if on else "glDisable"):
+            if state._outside_begin_end("glEnable" if on else "glDisable") and (cap in self.unmodelled.enabled) != on:
+                state.flush_vertices()   # Mesa's FLUSH_VERTICES, before a state change
                 self.unmodelled.set_enabled(cap, on)
         else:
             (state.glEnable if on else state.glDisable)(cap)
@@ -243,7 +245,10 @@ class GLLibrary:
 
     def _set_clear_color(self, r, g, b, a) -> None:
         if self.state._outside_begin_end("glClearColor"):
-            self.clear_color = tuple(min(max(v, 0.0), 1.0) for v in (r, g, b, a))
+            color = tuple(min(max(v, 0.0), 1.0) for v in (r, g, b, a))
+            if color != self.clear_color:
+                self.state.flush_vertices()
+            self.clear_color = color
 
     def _set_viewport(self, x, y, width, height) -> None:
         if not self.state._outside_begin_end("glViewport"):
@@ -251,6 +256,8 @@ class GLLibrary:
         if width < 0 or height < 0:
             self.state._error(GL_INVALID_VALUE, "glViewport", f"negative size {width}x{height}")
             return
+        if (x, y, width, height) != self.viewport:
+            self.state.flush_vertices()
         self.viewport = (x, y, width, height)
 
     # -- matrices ------------------------------------------------------------------------
