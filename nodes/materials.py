@@ -258,6 +258,19 @@ def install_shading(material: bpy.types.Material, mode: str, method: str | None 
     return key
 
 
+def remove_shading(material: bpy.types.Material) -> None:
+    """Take the GL shading off ``material`` (its ``GL ...`` nodes and drivers, the vertex
+    modifiers, what the install recorded); ``material.legacy_gl`` is left as it is."""
+    if material.node_tree is not None:
+        _clear(material)
+    for obj in _users(material):
+        remove_vertex_modifier(obj, material)
+    for name in (MODE_PROPERTY, METHOD_PROPERTY, ALL_ON_PROPERTY, SLOTS_PROPERTY):
+        if name in material:
+            del material[name]
+    material.legacy_gl.group_key = ""
+
+
 def refresh(scene: bpy.types.Scene | None = None) -> None:
     """Bring every installed GL material up to date: a new key (a term became zero or
     non-zero, a light was switched...) gets its group; numpy corner colours are re-lit."""

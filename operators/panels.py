@@ -30,6 +30,11 @@ class MATERIAL_PT_legacy_gl(_PropertiesEditorPanel, bpy.types.Panel):
     def draw(self, context):
         gl = context.material.legacy_gl
         layout = self.layout
+        if context.material.get("legacy_gl_converted"):
+            layout.label(text="Shown as a Principled BSDF; the GL values below are kept")
+            layout.operator("material.legacy_gl_restore").active_only = True
+        else:
+            layout.operator("material.legacy_gl_to_principled").active_only = True
         layout.prop(gl, "lighting")
         layout.prop(gl, "shade_model")
         column = layout.column(heading="Light model")
@@ -51,6 +56,20 @@ class MATERIAL_PT_legacy_gl(_PropertiesEditorPanel, bpy.types.Panel):
             box.prop(reference, "light", text="")
         if gl.group_key:
             layout.label(text=f"Node group key: {gl.group_key}")
+
+
+class MATERIAL_PT_legacy_gl_apply(_PropertiesEditorPanel, bpy.types.Panel):
+    """For a material that is not GL: make the selected objects' materials GL (Apply GL Lighting)."""
+    bl_label = "Legacy GL"
+    bl_context = "material"
+
+    @classmethod
+    def poll(cls, context):
+        material = context.material
+        return material is not None and not material.legacy_gl.is_gl
+
+    def draw(self, context):
+        self.layout.operator("object.legacy_gl_apply")
 
 
 class OBJECT_PT_legacy_gl_light(_PropertiesEditorPanel, bpy.types.Panel):
@@ -86,7 +105,7 @@ class SCENE_PT_legacy_gl(_PropertiesEditorPanel, bpy.types.Panel):
         layout.operator("scene.legacy_gl_colour_settings")
 
 
-CLASSES = (MATERIAL_PT_legacy_gl, OBJECT_PT_legacy_gl_light, SCENE_PT_legacy_gl)
+CLASSES = (MATERIAL_PT_legacy_gl, MATERIAL_PT_legacy_gl_apply, OBJECT_PT_legacy_gl_light, SCENE_PT_legacy_gl)
 
 
 def register() -> None:

@@ -29,6 +29,7 @@ MODULE_MARKERS = {
     "test_nodes": ("blender",),
     "test_graph_backend": ("blender",),
     "test_import_operator": ("blender",),
+    "test_conversions": ("blender", "mesa", "slow"),
     "test_blender_files": ("blender", "mesa", "slow"),
     "test_render_command": ("blender", "mesa", "slow"),
     "test_cli_import": ("mesa",),
