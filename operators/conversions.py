@@ -128,15 +128,37 @@ def gl_face_from_material(material) -> dict[str, object]:
 
 # --- Blender light -> GL light -----------------------------------------------------------------
 
-def spot_exponent_from_blend(spot_size: float, spot_blend: float) -> float:
-    """GL's (cos θ)^e falls to 1/2 where Blender's smoothstep edge is half way: at the middle
-    (in cos θ) of the blend band, cos θ_m = cos(size/2) + blend · (1 − cos(size/2)) / 2."""
-    cos_half = math.cos(spot_size / 2.0)
+def spot_cone_from_blend(spot_size: float, spot_blend: float) -> tuple[float, float]:
+    """GL's (cutoff in degrees, exponent) for Blender's spot cone and soft edge. Cycles'
+    edge (measured: it is exactly this) is a smoothstep in cos θ from the cone,
+    cos(size/2), over ``blend · (1 − cos(size/2))``; GL's cutoff goes where that edge is
+    one half, and the exponent is the least-squares fit of GL's (cos θ)^e inside it to
+    Blender's profile over the cone's solid angle (weight sin θ). Blend 0: size/2 and 0."""
+    half = min(spot_size / 2.0, math.pi / 2.0)
+    cos_half = math.cos(half)
     band = spot_blend * (1.0 - cos_half)
-    cos_middle = cos_half + band / 2.0
-    if band <= 0.0 or cos_middle >= 1.0:
-        return 0.0
-    return min(math.log(0.5) / math.log(cos_middle), SHININESS_MAX)
+    if band <= 0.0 or half <= 0.0:
+        return math.degrees(half), 0.0
+    cutoff = math.acos(min(cos_half + band / 2.0, 1.0))
+    theta = (np.arange(1024) + 0.5) * (half / 1024)
+    cos_theta, weight = np.cos(theta), np.sin(theta)
+    t = np.clip((cos_theta - cos_half) / band, 0.0, 1.0)
+    target = t * t * (3.0 - 2.0 * t)
+    inside, log_cos = theta <= cutoff, np.log(cos_theta)
+
+    def error(exponent: float) -> float:
+        gl = np.where(inside, np.exp(exponent * log_cos), 0.0)
+        return float(np.sum(weight * (gl - target) ** 2))
+
+    low, high = 0.0, SHININESS_MAX   # golden-section search; the error is unimodal in e
+    ratio = (math.sqrt(5.0) - 1.0) / 2.0
+    for _ in range(60):
+        a, b = high - ratio * (high - low), low + ratio * (high - low)
+        if error(a) <= error(b):
+            high = b
+        else:
+            low = a
+    return math.degrees(cutoff), (low + high) / 2.0
 
 
 def gl_light_parameters(light) -> dict[str, object]:
@@ -159,8 +181,8 @@ def gl_light_parameters(light) -> dict[str, object]:
         params.update(constant_attenuation=0.0,
                       quadratic_attenuation=per_distance / power if power > 0.0 else 1.0)
         if kind == "SPOT":
-            params.update(spot_cutoff=min(math.degrees(light.spot_size) / 2.0, 90.0),
-                          spot_exponent=spot_exponent_from_blend(light.spot_size, light.spot_blend))
+            cutoff, exponent = spot_cone_from_blend(light.spot_size, light.spot_blend)
+            params.update(spot_cutoff=cutoff, spot_exponent=exponent)
         elif kind == "AREA":  # a Lambertian emitter facing -Z: intensity ∝ cos θ over the hemisphere
             params.update(spot_cutoff=90.0, spot_exponent=1.0)
     params["ambient"] = (0.0, 0.0, 0.0, 1.0)

@@ -118,15 +118,16 @@ def test_the_light_rule():
     spot = bpy.data.lights.new("p", "SPOT")
     spot.energy, spot.spot_size, spot.spot_blend = 100.0, math.radians(60), 0.4
     params = conversions.gl_light_parameters(spot)
-    assert params["positional"] and params["spot_cutoff"] == pytest.approx(30.0)
+    assert params["positional"]
     assert params["quadratic_attenuation"] == pytest.approx(4 * math.pi ** 2 / 100.0)
     assert params["constant_attenuation"] == 0.0
-    # GL's cone falls to one half in the middle of Blender's blend band
+    # the cutoff where Cycles' smoothstep edge is one half; a hard edge is the cone itself
     cos_half = math.cos(math.radians(30))
-    middle = cos_half + 0.4 * (1 - cos_half) / 2
-    assert middle ** params["spot_exponent"] == pytest.approx(0.5)
+    assert math.cos(math.radians(params["spot_cutoff"])) == pytest.approx(cos_half + 0.4 * (1 - cos_half) / 2)
+    assert 0.0 < params["spot_exponent"] < 128.0
     spot.spot_blend = 0.0
-    assert conversions.gl_light_parameters(spot)["spot_exponent"] == 0.0
+    params = conversions.gl_light_parameters(spot)
+    assert (params["spot_exponent"], params["spot_cutoff"]) == (0.0, pytest.approx(30.0))
     area = bpy.data.lights.new("a", "AREA")
     area.energy = 50.0
     params = conversions.gl_light_parameters(area)
@@ -163,6 +164,38 @@ def test_apply_lights_a_blender_scene_as_the_readme_rule_says(scene, tmp_path):
     assert np.abs(moved_lit - _expected_lit(sphere, material, sun, point, camera)).max() <= 1e-5
     moved = _render(scene, tmp_path / "moved.png")
     assert compare.compare_images(first, moved).within_1 < 0.95  # the light moved, the render shows it
+
+
+@pytest.mark.parametrize("lights, mean, within_2", [(("Sun", "Point"), 0.3, 0.99), (("Area",), 0.3, 0.99)])
+def test_apply_renders_what_cycles_renders_with_the_blender_lights(scene, tmp_path, lights, mean, within_2):
+    """The light rule's ground: on a diffuse-only Principled (no specular, Roughness 1) lit by
+    the lights and the world, Cycles' own path-traced render and the GL material's per-pixel
+    render after Apply agree away from silhouettes (measured: 99.8-99.9 % within 2 levels,
+    mean 0.19; the rest is Cycles' noise at 256 samples)."""
+    sphere, material, sun, point, camera = _blender_scene(scene)
+    bsdf = material.node_tree.nodes["Principled BSDF"]
+    bsdf.inputs["Specular IOR Level"].default_value = 0.0
+    bsdf.inputs["Roughness"].default_value = 1.0
+    area = _link(scene, bpy.data.objects.new("Area", bpy.data.lights.new("Area", "AREA")))
+    area.data.energy, area.data.size = 150.0, 0.01
+    area.location, area.rotation_euler = (-2.0, -2.0, -1.0), (math.radians(120), 0.0, math.radians(-45))
+    for light in (sun, point, area):
+        if light.name not in lights:
+            bpy.data.objects.remove(light)
+    from legacy_gl.operators import render_settings
+    render_settings.configure_colour_management(scene)
+    scene.render.engine = "CYCLES"
+    cycles = scene.cycles
+    cycles.samples, cycles.use_denoising, cycles.use_adaptive_sampling, cycles.max_bounces = 256, False, False, 0
+    scene.render.filepath = str(tmp_path / "cycles.png")
+    bpy.ops.render.render(write_still=True)
+    from PIL import Image
+    path_traced = np.asarray(Image.open(tmp_path / "cycles.png").convert("RGB")).astype(float)
+    assert bpy.ops.object.legacy_gl_apply(shading="PHONG") == {"FINISHED"}
+    gl = _render(scene, tmp_path / "gl.png").astype(float)
+    assert gl.std() > 10
+    error = compare.compare_images(gl.astype(np.uint8), path_traced.astype(np.uint8))  # edges left out
+    assert error.mean_abs <= mean and error.within_2 >= within_2, error.summary()
 
 
 def test_apply_then_convert_gives_the_principled_inputs_back(scene):

@@ -82,7 +82,8 @@ def ours(function):
 
 def left_behind():
     found = []
-    for name in ("IMPORT_SCENE_OT_legacy_gl", "IO_FH_legacy_gl", "LegacyGLMaterial", "LegacyGLLight", "LegacyGLScene"):
+    for name in ("IMPORT_SCENE_OT_legacy_gl", "IO_FH_legacy_gl", "LegacyGLMaterial", "LegacyGLLight", "LegacyGLScene",
+                 "OBJECT_OT_legacy_gl_apply", "MATERIAL_OT_legacy_gl_to_principled", "MATERIAL_OT_legacy_gl_restore"):
         if getattr(bpy.types, name, None) is not None:
             found.append(f"class {name}")
     found += [f"panel {name}" for name in dir(bpy.types) if name.startswith(("MATERIAL_PT_legacy", "OBJECT_PT_legacy",
@@ -91,7 +92,8 @@ def left_behind():
                         (bpy.types.Scene, "legacy_gl")):
         if owner.bl_rna.properties.get(prop) is not None:
             found.append(f"property {owner.__name__}.{prop}")
-    for menu in (bpy.types.TOPBAR_MT_file_import, bpy.types.TOPBAR_MT_file_export):
+    for menu in (bpy.types.TOPBAR_MT_file_import, bpy.types.TOPBAR_MT_file_export, bpy.types.VIEW3D_MT_object,
+                 bpy.types.MATERIAL_MT_context_menu):
         found += [f"menu entry {f.__qualname__}" for f in getattr(menu.draw, "_draw_funcs", []) if ours(f)]
     for name in dir(bpy.app.handlers):
         handlers = getattr(bpy.app.handlers, name)
