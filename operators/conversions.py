@@ -32,6 +32,7 @@ APPLIED_GEOMETRY = "legacy_gl_applied_geometry"  # on a mesh: its gl_position / 
 RESTORE_MODE = "legacy_gl_restore_mode"          # on a converted material: the GL shading it had
 RESTORE_METHOD = "legacy_gl_restore_method"
 CONVERTED = "legacy_gl_converted"
+FROM_BLENDER = "legacy_gl_from_blender"           # on a material Apply made GL by the formula
 PRINCIPLED_NAME = "Principled BSDF (from GL)"    # not "GL ...": the GL install leaves it (unlinked)
 SHADING_MODES = [("GOURAUD", "GL-exact (per vertex)", "GL's lighting per vertex, interpolated (Gouraud)"),
                  ("FLAT", "Flat", "one colour per face"),
@@ -288,12 +289,18 @@ def apply_formula(material, lights, scene, mode: str) -> None:
     gl.shade_model = "FLAT" if mode == "FLAT" else "SMOOTH"
     gl.front_face = "CCW"        # Blender's front faces wind counter-clockwise, as GL's default
     gl.material_per_corner = False
-    gl.lights.clear()
-    for obj in lights:
-        gl.lights.add().light = obj
+    _use_lights(material, lights)
+    material[FROM_BLENDER] = True
     if material.node_tree is None:
         material.use_nodes = True
     node_materials.install_shading(material, mode)
+
+
+def _use_lights(material, lights) -> None:
+    gl = material.legacy_gl
+    gl.lights.clear()
+    for obj in lights:
+        gl.lights.add().light = obj
 
 
 def convert_to_principled(material) -> None:
@@ -380,6 +387,8 @@ class OBJECT_OT_legacy_gl_apply(bpy.types.Operator):
         restored = applied = 0
         for material in _materials_of(objects):
             if material.legacy_gl.is_gl:
+                if material.get(FROM_BLENDER):  # made from Blender's scene: its lights as they are now
+                    _use_lights(material, lights)
                 restore_gl(material)
                 restored += 1
             else:

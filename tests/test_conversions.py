@@ -3,6 +3,7 @@ bpy in this process; light.c's restored render against Mesa."""
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import bpy
 import numpy as np
@@ -196,6 +197,51 @@ def test_apply_renders_what_cycles_renders_with_the_blender_lights(scene, tmp_pa
     assert gl.std() > 10
     error = compare.compare_images(gl.astype(np.uint8), path_traced.astype(np.uint8))  # edges left out
     assert error.mean_abs <= mean and error.within_2 >= within_2, error.summary()
+
+
+def test_apply_again_takes_a_new_light_and_keeps_the_material(scene):
+    sphere, material, sun, point, camera = _blender_scene(scene)
+    bpy.ops.object.legacy_gl_apply()
+    before = _gl_values(material.legacy_gl.front)
+    spot = _link(scene, bpy.data.objects.new("Spot", bpy.data.lights.new("Spot", "SPOT")))
+    spot.location = (0.0, -3.0, 3.0)
+    bpy.ops.object.legacy_gl_apply()
+    assert [ref.light.name for ref in material.legacy_gl.lights] == ["Point", "Spot", "Sun"]
+    assert sorted(obj.legacy_gl_light.index for obj in (sun, point, spot)) == [0, 1, 2]
+    assert _gl_values(material.legacy_gl.front) == before
+
+
+class _Layout:
+    def __init__(self):
+        self.drawn = []
+
+    def operator(self, idname, **_):
+        self.drawn.append(idname)
+        return SimpleNamespace()
+
+    def __getattr__(self, name):  # prop, label, row, column, box...: record nothing, chain
+        return lambda *args, **kwargs: self
+
+
+def test_the_buttons_and_menu_entries_are_where_users_look(scene):
+    from legacy_gl.operators import panels
+    sphere, material, *_ = _blender_scene(scene)
+    context = SimpleNamespace(material=material)
+    assert panels.MATERIAL_PT_legacy_gl_apply.poll(context) and not panels.MATERIAL_PT_legacy_gl.poll(context)
+    layout = _Layout()
+    panels.MATERIAL_PT_legacy_gl_apply.draw(SimpleNamespace(layout=layout), context)
+    assert layout.drawn == ["object.legacy_gl_apply"]
+    bpy.ops.object.legacy_gl_apply()
+    for expected in ("material.legacy_gl_to_principled", "material.legacy_gl_restore"):
+        layout = _Layout()
+        panels.MATERIAL_PT_legacy_gl.draw(SimpleNamespace(layout=layout), context)
+        assert layout.drawn == [expected]
+        bpy.ops.material.legacy_gl_to_principled()
+    layout = _Layout()
+    conversions._object_menu(SimpleNamespace(layout=layout), bpy.context)
+    assert layout.drawn == ["object.legacy_gl_apply", "material.legacy_gl_to_principled"]
+    assert conversions._object_menu in bpy.types.VIEW3D_MT_object.draw._draw_funcs
+    assert conversions._material_menu in bpy.types.MATERIAL_MT_context_menu.draw._draw_funcs
 
 
 def test_apply_then_convert_gives_the_principled_inputs_back(scene):
