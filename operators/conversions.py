@@ -34,8 +34,9 @@ RESTORE_METHOD = "legacy_gl_restore_method"
 CONVERTED = "legacy_gl_converted"
 FROM_BLENDER = "legacy_gl_from_blender"           # on a material Apply made GL by the formula
 PRINCIPLED_NAME = "Principled BSDF (from GL)"    # not "GL ...": the GL install leaves it (unlinked)
+# Flat shading is left out: GL's flat colour is its provoking vertex's, which the builder's meshes
+# carry on every corner of a face and a mesh made in Blender does not.
 SHADING_MODES = [("GOURAUD", "GL-exact (per vertex)", "GL's lighting per vertex, interpolated (Gouraud)"),
-                 ("FLAT", "Flat", "one colour per face"),
                  ("PHONG", "Per pixel", "GL's equation per pixel")]
 
 
@@ -286,7 +287,7 @@ def apply_formula(material, lights, scene, mode: str) -> None:
     gl.color_material_face = "NONE"
     gl.normalize = True
     gl.rescale_normal = False
-    gl.shade_model = "FLAT" if mode == "FLAT" else "SMOOTH"
+    gl.shade_model = "SMOOTH"
     gl.front_face = "CCW"        # Blender's front faces wind counter-clockwise, as GL's default
     gl.material_per_corner = False
     _use_lights(material, lights)

@@ -96,7 +96,8 @@ def _expected_lit(sphere, material, sun, point, camera) -> np.ndarray:
     co = np.array([v.co for v in mesh.vertices])
     loops = np.array([loop.vertex_index for loop in mesh.loops])
     positions = co[loops] @ world[:3, :3].T + world[:3, 3]
-    normals = np.array([n.vector for n in mesh.corner_normals])  # rotation-free object: as they are
+    normals = np.array([n.vector for n in mesh.corner_normals]) @ np.linalg.inv(world[:3, :3])
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
     eye_positions = np.concatenate([positions, np.ones((len(positions), 1))], axis=1) @ eye.T
     lit = light_vertices(setup, eye_positions, normals @ eye[:3, :3].T)
     return np.clip(lit.front[:, :3], 0.0, 1.0)
@@ -144,8 +145,12 @@ def test_the_roughness_formula_round_trips():
     assert conversions.shininess_from_roughness(0.1) == 128.0  # smoother than GL's sharpest highlight
 
 
-def test_apply_lights_a_blender_scene_as_the_readme_rule_says(scene, tmp_path):
+@pytest.mark.parametrize("transformed", [False, True])
+def test_apply_lights_a_blender_scene_as_the_readme_rule_says(scene, tmp_path, transformed):
     sphere, material, sun, point, camera = _blender_scene(scene)
+    if transformed:  # the mesh's own space is not the world's: rotated, non-uniformly scaled
+        sphere.rotation_euler, sphere.scale = (0.3, -0.5, 0.9), (1.2, 0.7, 0.9)
+        bpy.context.view_layer.update()
     assert bpy.ops.object.legacy_gl_apply() == {"FINISHED"}
     gl = material.legacy_gl
     assert gl.is_gl and [ref.light.name for ref in gl.lights] == ["Point", "Sun"]
