@@ -308,6 +308,24 @@ def test_gl_to_principled_to_gl_is_bit_exact_on_light_c(scene, tmp_path, mesa_li
     assert error.within_1 >= 0.999 and error.mean_abs <= 0.1, error.summary()
 
 
+def test_convert_then_the_formula_gives_the_gl_values_back_approximately(scene):
+    """The formula alone (what Apply uses on a material that never was GL) inverts Convert to
+    float32 rounding, except ambient, which Principled does not have (Apply takes Base Color)."""
+    assert bpy.ops.import_scene.legacy_gl(filepath=str(LIGHT_C)) == {"FINISHED"}
+    mesh = next(obj for obj in scene.objects if obj.type == "MESH")
+    bpy.context.view_layer.objects.active = mesh
+    mesh.select_set(True)
+    material = mesh.active_material
+    bpy.ops.material.legacy_gl_to_principled()
+    front = material.legacy_gl.front
+    assert front.shininess > 0 and max(front.specular[:3]) > 0  # light.c's highlight
+    values = conversions.gl_face_from_material(material)  # as if it never was GL
+    for name in ("diffuse", "specular", "emission"):
+        assert values[name] == pytest.approx(tuple(getattr(front, name)), abs=1e-6), name
+    assert values["shininess"] == pytest.approx(front.shininess, rel=1e-5)
+    assert values["ambient"] == pytest.approx((*front.diffuse[:3], 1.0))
+
+
 def test_restore_operator_and_clean_removal(scene):
     assert bpy.ops.import_scene.legacy_gl(filepath=str(LIGHT_C)) == {"FINISHED"}
     mesh = next(obj for obj in scene.objects if obj.type == "MESH")
