@@ -30,6 +30,7 @@ from .compile_stmt import StatementCompiler, contains, contains_increment
 from .ctypes_model import (CType, FloatType, FunctionType, INT, IntType, PointerType, StructType, VOID, VoidType)
 from ..runtime.interface import ScriptError, SourcePosition
 from .preprocess import user_file_name
+from .slot_layout import slot_layout
 
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
@@ -416,13 +417,15 @@ class Compiler(ExpressionCompiler, DeclarationCompiler, StatementCompiler):
             self.emit(f"_charge({held_bytes(t)}, {position})")
         constant_entries = all(v.const is not None or v.code == "None" for _, v in entries)
         total = len(pattern) * count
+        layout = slot_layout(t)       # slots of different byte sizes: the block carries where they lie
+        wrap = (lambda code: f"{self.unit.constant(layout)}({code})") if layout else (lambda code: code)
         if entries and constant_entries and total <= 65536:
             full = pattern * count
             for offset, value in entries:
                 full[offset] = value.const if value.const is not None else None
-            self.emit(f"{var.py} = {self.unit.constant(full)}.copy()")
+            self.emit(f"{var.py} = {wrap(f'{self.unit.constant(full)}.copy()')}")
         else:
-            self.emit(f"{var.py} = {self.unit.constant(pattern)} * {count}")
+            self.emit(f"{var.py} = {wrap(f'{self.unit.constant(pattern)} * {count}')}")
             for offset, value in entries:
                 if isinstance(value.type, StructType):
                     self.emit(f"{var.py}[{offset}:{offset + value.type.slots}] = {value.code}")

@@ -7,6 +7,7 @@ declares to a callable the interpreter calls with converted arguments (see
 * implemented: lights, materials, light model, colour material, enables, shade
   model, clear colour, viewport, matrices and display lists (here); glBegin/glEnd
   with every vertex, normal and colour variant, and glRect (``gl_drawing``);
+  vertex arrays, glInterleavedArrays and the client attribute stack (``gl_arrays``);
   glGet*, glIsEnabled, glGetError, glGetString (``gl_queries``); glPushAttrib and
   glPopAttrib (``gl_attrib_stack``). GL errors follow GL (the call is ignored and
   the error recorded, with its source position, in ``state.errors``; the log gets
@@ -34,6 +35,7 @@ from ...gl.enums import (GL_AMBIENT, GL_COLOR_INDEXES, GL_DIFFUSE, GL_INVALID_EN
                          GL_SPOT_DIRECTION)
 from .declarations import declared_functions
 from .display_lists import DisplayLists
+from .gl_arrays import VertexArrays
 from .gl_attrib_stack import AttribStack
 from .gl_drawing import DrawingCalls
 from .gl_entry_points import COSMETIC_CAPABILITIES, GL_DITHER, GL_FILL, refused_capability, unmodelled_entry_point
@@ -62,6 +64,7 @@ class GLLibrary:
         self._warned: set = set()
         self.drawing = DrawingCalls(self)
         self.attrib_stack = AttribStack(self)
+        self.arrays = VertexArrays(self)
         self.queries = GLQueries(self)
         self.functions: dict[str, Callable] = {}
         self._build()
@@ -122,6 +125,7 @@ class GLLibrary:
         table.update(self.drawing.functions())
         table.update(self._list_functions())
         table.update(self.queries.functions())
+        table.update(self.arrays.functions())
         table["glPushAttrib"] = lambda mask: self.emit(self.attrib_stack.push, mask)
         table["glPopAttrib"] = lambda: self.emit(self.attrib_stack.pop)
 

@@ -100,6 +100,9 @@ class GLQueries:
         return c_string(text)
 
     def is_enabled(self, cap: int) -> int:
+        client = self._library.arrays.is_enabled(cap)    # the vertex arrays' client state
+        if client is not None:
+            return int(client)
         if cap in COSMETIC_CAPABILITIES:
             return int(cap in self._library.cosmetic_enabled)
         if cap in TEXTURE_CAPABILITIES or is_clip_plane(cap):
@@ -153,6 +156,9 @@ class GLQueries:
         }
         produce = table.get(pname)
         if produce is None:
+            arrays = library.arrays.query(pname)          # the vertex arrays' client state
+            if arrays is not None:
+                return arrays
             state._error(GL_INVALID_ENUM, function, f"parameter {pname:#x} is not one the importer models")
             return None
         return produce()

@@ -7,6 +7,12 @@ offset, unit)``: ``offset`` counts slots, ``unit`` is the byte size of one slot 
 pointee (for ``memset``/``memcpy`` byte counts). Pointer arithmetic may reach one past
 the end of its block, never further ("pointer arithmetic beyond arrays"); every access
 is bounds-checked, so a script cannot read or write outside its own blocks.
+
+Slots hide C's byte sizes, which only a library reading memory by bytes needs (GL's
+vertex arrays, with strides in bytes). Where every slot of a block has the same size,
+``Ptr.unit`` is that size; a block whose slots differ (a struct mixing chars, floats
+and doubles, or an array of such structs) is a ``LaidOutBlock``, which carries the
+``SlotLayout`` of its element: the byte offset and size of each slot.
 """
 from __future__ import annotations
 
@@ -242,3 +248,44 @@ class MemoryBudget:
 def string_block(text: bytes) -> list:
     """A string literal's block: chars are signed, as on x86."""
     return [b - 256 if b > 127 else b for b in text] + [0]
+
+
+class SlotLayout:
+    """Where the slots of one element (a struct whose scalars differ in size) lie in C's
+    bytes: ``offsets[k]`` and ``sizes[k]`` for slot k, ``size`` the element's sizeof.
+    Called on a list, it makes the list a ``LaidOutBlock`` of such elements."""
+    __slots__ = ("size", "offsets", "sizes", "_slot_at")
+
+    def __init__(self, size: int, offsets: tuple, sizes: tuple):
+        self.size = size
+        self.offsets = tuple(offsets)
+        self.sizes = tuple(sizes)
+        self._slot_at = {offset: k for k, offset in enumerate(self.offsets)}
+
+    def __call__(self, block: list) -> "LaidOutBlock":
+        laid_out = LaidOutBlock(block)
+        laid_out.layout = self
+        return laid_out
+
+    def __repr__(self) -> str:
+        return f"SlotLayout({self.size} bytes: {list(zip(self.offsets, self.sizes))})"
+
+    def byte_of(self, slot: int) -> int:
+        """The byte offset of a slot of the block (one past the end included)."""
+        element, k = divmod(slot, len(self.offsets))
+        return element * self.size + self.offsets[k]
+
+    def slot_at(self, byte: int) -> int | None:
+        """The slot that starts at this byte offset of the block, or None (padding, or
+        the middle of a scalar)."""
+        element, within = divmod(byte, self.size)
+        k = self._slot_at.get(within)
+        return None if k is None else element * len(self.offsets) + k
+
+    def slot_size(self, slot: int) -> int:
+        return self.sizes[slot % len(self.offsets)]
+
+
+class LaidOutBlock(list):
+    """A block whose slots differ in byte size; ``layout`` is its element's ``SlotLayout``."""
+    __slots__ = ("layout",)
