@@ -37,6 +37,7 @@ MODULE_MARKERS = {
     "test_script_language": ("mesa",),  # compiled with gcc, the reference's compiler
     "test_shapes": ("mesa",),
     "test_triangulate": ("mesa",),
+    "test_vertex_arrays": ("mesa",),
     "test_lighting_random": ("mesa",),
 }
 SLOW_TESTS = {

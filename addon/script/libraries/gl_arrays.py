@@ -24,14 +24,18 @@ pins every point):
   so the colour-material-tracked material) as they were; with GL_VERTEX_ARRAY
   disabled they still draw, every vertex at the object-space origin;
 * in a display list they are compiled as the glArrayElement calls (dereferenced at
-  compile time, immediate-mode conversions); executing the list does not change the
-  current colour or normal, but the execution of GL_COMPILE_AND_EXECUTE does; with
-  GL_VERTEX_ARRAY disabled nothing is compiled; their argument errors are compiled
-  too (mode, then count, then type) and raised when the list runs;
+  compile time, immediate-mode conversions): the execution of GL_COMPILE_AND_EXECUTE
+  sets the current colour and normal as those calls would; a run of the list leaves
+  them as they were where Mesa's node of vertex data ends with an array draw (see
+  ``finish_list``), and later vertices of the same node inherit the draw's last
+  attributes; with GL_VERTEX_ARRAY disabled nothing is compiled; their argument
+  errors are compiled too (mode, then count, then type) and raised when the list runs;
 * pointer, client-state and client-attribute calls are never compiled (GL executes
   them at once), and between glBegin and glEnd they are GL_INVALID_OPERATION, as are
   the draws; argument errors (Mesa's order: stride, type, size; count, mode, type)
-  record GL's error and change nothing.
+  record GL's error and change nothing, except that Mesa 22.3 keeps a pointer call's
+  array despite a negative stride (its GL_INVALID_VALUE recorded) when the rest is
+  valid: so does the importer, and a draw from such an array is a ScriptError.
 
 Refused with a ScriptError: the texture formats of glInterleavedArrays and the
 texture-coordinate array (textures are refused), array types Mesa accepts but the
@@ -130,6 +134,10 @@ def _read_components(function: str, what: str, array: ClientArray, indices) -> l
             raise ScriptError(f"{function}: {where} is NULL")
         raise ScriptError(f"{function}: {where} does not point into script memory ({pointer!r})")
     size = array.size
+    if array.stride < 0:
+        raise ScriptError(f"{function}: the {what} array keeps the negative stride {array.stride} of its pointer "
+                          f"call (Mesa records GL_INVALID_VALUE but keeps the array, and then reads memory before "
+                          f"the pointer); the importer does not draw from it")
     stride = array.stride or size * width
     mem = pointer.mem
     layout = getattr(mem, "layout", None)
@@ -295,6 +303,8 @@ class VertexArrays:
         self.arrays = _default_arrays()
         self.other_enabled: set[int] = set()      # index and edge-flag arrays: tracked, no effect
         self._stack: list[tuple[int, dict | None, set | None]] = []
+        self._list_has_draws = False              # the list being compiled holds a compiled draw
+        self._noted: list[tuple] = []             # current values noted before a list's vertex node
 
     def functions(self) -> dict[str, Callable]:
         warn = self.library.warn_once
@@ -341,9 +351,9 @@ class VertexArrays:
         state = self.state
         if not self._outside_begin_end(function):
             return
-        if stride < 0:
-            state._error(GL_INVALID_VALUE, function, f"negative stride {stride}")
-            return
+        if stride < 0:     # Mesa 22.3 records the error, then goes on and keeps the array if all else is valid
+            state._error(GL_INVALID_VALUE, function, f"negative stride {stride} (Mesa keeps the array "
+                                                     f"nevertheless)")
         legal = {"vertex": (GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE),
                  "normal": (GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE)}.get(which, tuple(TYPES))
         if kind in UNMODELLED_TYPES:
@@ -510,7 +520,8 @@ class VertexArrays:
             return
         self._draw_now(function, mode, range(first, first + count))
 
-    def draw_elements(self, function: str, mode: int, count: int, kind: int, indices) -> None:
+    def draw_elements(self, function: str, mode: int, count: int, kind: int, indices,
+                      bounds: tuple[int, int] | None = None) -> None:
         self._mode_refusal(function, mode)
         if self._compiling(function):
             if not GL_POINTS <= mode <= GL_POLYGON:
@@ -520,14 +531,14 @@ class VertexArrays:
             elif kind not in INDEX_TYPES:
                 self._compile_error(GL_INVALID_ENUM, function, f"invalid index type {kind:#x}")
             else:
-                self._compile_draw(function, mode, self._indices(function, count, kind, indices))
+                self._compile_draw(function, mode, self._indices(function, count, kind, indices, bounds))
             return
         if not self._validate_draw(function, mode, count):
             return
         if kind not in INDEX_TYPES:
             self.state._error(GL_INVALID_ENUM, function, f"invalid index type {kind:#x}")
             return
-        self._draw_now(function, mode, self._indices(function, count, kind, indices))
+        self._draw_now(function, mode, self._indices(function, count, kind, indices, bounds))
 
     def draw_range_elements(self, mode: int, start: int, end: int, count: int, kind: int, indices) -> None:
         function = "glDrawRangeElements"
@@ -537,7 +548,7 @@ class VertexArrays:
             elif self._outside_begin_end(function):
                 self.state._error(GL_INVALID_VALUE, function, f"end {end} before start {start}")
             return
-        self.draw_elements(function, mode, count, kind, indices)
+        self.draw_elements(function, mode, count, kind, indices, (start, end))
 
     def _validate_draw(self, function: str, mode: int, count: int) -> bool:
         state = self.state
@@ -557,12 +568,19 @@ class VertexArrays:
                               f"{MAX_DRAW_VERTICES:,}")
         self.context.charge(count)
 
-    def _indices(self, function: str, count: int, kind: int, pointer) -> list[int]:
+    def _indices(self, function: str, count: int, kind: int, pointer, bounds=None) -> list[int]:
         if count == 0:
             return []
         self._check_count(function, count)
         array = ClientArray(1, kind, 0, pointer)
-        return [row[0] for row in _read_components(function, "index", array, range(count))]
+        indices = [row[0] for row in _read_components(function, "index", array, range(count))]
+        if bounds is not None:
+            start, end = bounds
+            outside = next((i for i in indices if not start <= i <= end), None)
+            if outside is not None:
+                raise ScriptError(f"{function}: index {outside} lies outside the range [{start}, {end}] the call "
+                                  f"declares (GL leaves the result undefined; Mesa clamps it)")
+        return indices
 
     def _attributes(self, function: str, indices, immediate: bool) -> tuple:
         """(positions or None, colours or None, normals or None) of the enabled arrays."""
@@ -592,16 +610,71 @@ class VertexArrays:
             return                 # Mesa compiles nothing (and draws nothing)
         positions, colors, normals = self._attributes(function, indices, immediate=True)
         flat = (tuple(v for row in positions for v in row), _flat(colors), _flat(normals))
-        self.lists.record(self._replay, (mode, len(indices), *flat, False))
+        self.lists.record(self._replay, (mode, len(indices), *flat))
+        self._list_has_draws = True
         if self.lists.execute_while_recording:
-            self._replay(mode, len(indices), *flat, True)
+            self._replay(mode, len(indices), *flat)
 
-    def _replay(self, mode: int, count: int, positions: tuple, colors: tuple | None, normals: tuple | None,
-                update_current: bool) -> None:
-        """A compiled draw, run (from the list, or at once for GL_COMPILE_AND_EXECUTE)."""
+    def _replay(self, mode: int, count: int, positions: tuple, colors: tuple | None,
+                normals: tuple | None) -> None:
+        """A compiled draw, run (from the list, or at once for GL_COMPILE_AND_EXECUTE) as the
+        glArrayElement calls it stands for; ``finish_list`` adds what Mesa keeps current."""
         self.context.charge(count)
         rows = lambda flat, n: None if flat is None else [flat[k:k + n] for k in range(0, len(flat), n)]  # noqa: E731
-        self.draw(mode, rows(positions, 4), rows(colors, 4), rows(normals, 3), update_current)
+        self.draw(mode, rows(positions, 4), rows(colors, 4), rows(normals, 3), update_current=True)
+
+    # -- what a list's run leaves current: Mesa's vertex-list nodes ------------------------------
+    def finish_list(self) -> None:
+        """Before glEndList: brackets each run of vertex data ending in a compiled draw.
+
+        Mesa compiles consecutive vertex data (glBegin/glEnd blocks with what lies between
+        them, and array draws, with no other compiled call in between) into one node whose
+        vertices carry the attributes set earlier in it (as immediate mode would), and
+        copies its last attributes to the current ones when the list runs unless the
+        node's last primitive is an array draw. So such a node gets an entry before it that
+        notes the current colour and normal and one after it that puts them back."""
+        lists = self.lists
+        if not self._list_has_draws or lists.recording is None or self.state.inside_begin_end:
+            return
+        self._list_has_draws = False
+        drawing, state = self.library.drawing, self.state
+        begins, ends = (drawing.begin, drawing.rect), drawing.end
+        attributes = (state.color_f32, state.normal_f32)
+        out, node, last, inside = [], [], None, False
+
+        def close():
+            if node and last == "array":
+                out.append((self._note_current, (), node[0][2]))
+                out.extend(node)
+                out.append((self._restore_current, (), node[-1][2]))
+            else:
+                out.extend(node)
+            node.clear()
+
+        for entry in lists.recording:
+            run = entry[0]
+            if run == self._replay:
+                last = "array"
+            elif run in begins:
+                last, inside = "begin", run == drawing.begin
+            elif run == ends:
+                inside = False
+            elif not (run == state.vertex or (inside and run in attributes)):
+                close()
+                last = None
+                out.append(entry)
+                continue
+            node.append(entry)
+        close()
+        lists.recording[:] = out
+
+    def _note_current(self) -> None:
+        self._noted.append((self.state.current_color, self.state.current_normal))
+
+    def _restore_current(self) -> None:
+        color, normal = self._noted.pop()
+        self.state.color_f32(*color)
+        self.state.normal_f32(*normal)
 
     def draw(self, mode: int, positions: list, colors: list | None, normals: list | None,
              update_current: bool) -> None:

@@ -298,13 +298,17 @@ class GLLibrary:
             lists.new_list(name, mode)
             self.drawing.compile_begin_open = False
 
+        def end_list():
+            self.arrays.finish_list()       # Mesa's vertex nodes around compiled array draws
+            lists.end_list()
+
         def call_lists(count, kind, pointer):
             names = self._list_names(count, kind, pointer)
             if names is not None:
                 emit(lists.call_lists, names)
 
         return {
-            "glGenLists": lists.gen_lists, "glNewList": new_list, "glEndList": lists.end_list,
+            "glGenLists": lists.gen_lists, "glNewList": new_list, "glEndList": end_list,
             "glDeleteLists": lists.delete_lists, "glIsList": lambda name: int(lists.is_list(name)),
             "glCallList": lambda name: emit(lists.call_list, name), "glCallLists": call_lists,
             "glListBase": lambda base: emit(lists.list_base, base),
