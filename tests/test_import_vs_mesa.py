@@ -66,6 +66,10 @@ CASES = [
     (SCENES / "localviewer.c", "ls", 0),
     (SCENES / "culling.c", "", 0),
     (SCENES / "culling.c", "t", 0),
+    (SCENES / "arrays_mesh.c", "", 0),
+    (SCENES / "arrays_mesh.c", "fs", 0),
+    (SCENES / "arrays_strips.c", "", 0),
+    (SCENES / "arrays_strips.c", "f", 0),
 ]
 
 

@@ -409,8 +409,8 @@ def test_textures_are_rejected_with_the_reason():
         session.call("glEnable", GL_TEXTURE_2D)
     with pytest.raises(ScriptError, match="selection mode"):
         session.call("glRenderMode", 0x1C02)
-    with pytest.raises(ScriptError, match="vertex arrays"):
-        session.call("glDrawArrays", GL_TRIANGLES, 0, 3)
+    with pytest.raises(ScriptError, match="glTexCoordPointer: textures are outside"):
+        session.call("glTexCoordPointer", 2, 0x1406, 0, None)     # vertex arrays are modelled, not this one
     with pytest.raises(ScriptError, match="glAccum: the accumulation buffer is outside"):
         session.call("glAccum", 0x0100, 1.0)
     with pytest.raises(ScriptError, match="glClipPlane: user clip planes"):
