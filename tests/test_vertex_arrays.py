@@ -914,3 +914,73 @@ def test_mixed_size_structs_carry_their_byte_layout():
     assert layout.offsets == (0, 8, 16, 24, 25, 26, 28, 32, 36, 40)
     assert layout.sizes == (8, 8, 8, 1, 1, 1, 2, 4, 4, 4)
     assert layout.slot_at(48 + 32) == 10 + 7 and layout.slot_at(27) is None and layout.byte_of(17) == 48 + 32
+
+
+# llvmpipe rasterises GL_QUADS from glDrawElements, and from any display list, along the
+# diagonal feedback reports (0, 1, 3), (1, 2, 3); glBegin's and glDrawArrays' quads along 0-2.
+QUAD_SPLIT = r"""
+static const GLfloat pos[] = {0, 0, 0, 1, 0.1f, 0, 1.1f, 1, 0, -0.1f, 0.9f, 0, 0, 2, 0, 1, 2.1f, 0};
+static const GLfloat col[] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 1, 0, 1, 0, 1, 1};
+static const GLubyte quads[] = {0, 1, 2, 3, 3, 2, 5, 4};
+static GLfloat flat_pos[24], flat_col[24];
+
+static void vertex(int i) { glColor3fv(col + 3 * i); glVertex3fv(pos + 3 * i); }
+
+static void display(void)
+{
+    int k, i;
+    for (i = 0; i < 24; i++) {
+        flat_pos[i] = pos[3 * quads[i / 3] + i % 3];
+        flat_col[i] = col[3 * quads[i / 3] + i % 3];
+    }
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    for (k = 0; k < 2; k++) {
+        glShadeModel(k ? GL_FLAT : GL_SMOOTH);
+        glLoadIdentity();
+        glTranslatef(-0.9f + k, -0.9f, 0.0f);
+        glScalef(0.35f, 0.5f, 1.0f);
+        glVertexPointer(3, GL_FLOAT, 0, DRAWS_ELEMENTS ? pos : flat_pos);
+        glColorPointer(3, GL_FLOAT, 0, DRAWS_ELEMENTS ? col : flat_col);
+        DRAW
+    }
+    glFlush();
+}
+"""
+QUAD_DRAWS = {
+    "elements": (1, "glDrawElements(GL_QUADS, 8, GL_UNSIGNED_BYTE, quads);"),
+    "range elements": (1, "glDrawRangeElements(GL_QUADS, 0, 5, 8, GL_UNSIGNED_BYTE, quads);"),
+    "arrays in a list": (0, "glNewList(1, GL_COMPILE); glDrawArrays(GL_QUADS, 0, 8); glEndList(); glCallList(1);"),
+    "elements in a list": (1, "glNewList(1, GL_COMPILE); glDrawElements(GL_QUADS, 8, GL_UNSIGNED_BYTE, quads); "
+                              "glEndList(); glCallList(1);"),
+    "arrays": (0, "glDrawArrays(GL_QUADS, 0, 8);"),
+    "arrays, compile and execute": (0, "glNewList(1, GL_COMPILE_AND_EXECUTE); glDrawArrays(GL_QUADS, 0, 8); "
+                                       "glEndList();"),
+    "triangles 013 123": (1, "glBegin(GL_TRIANGLES); vertex(0); vertex(1); vertex(3); vertex(1); vertex(2); "
+                             "vertex(3); vertex(3); vertex(2); vertex(4); vertex(2); vertex(5); vertex(4); glEnd();"),
+    "glBegin quads": (1, "glBegin(GL_QUADS); for (i = 0; i < 8; i++) vertex(quads[i]); glEnd();"),
+}
+
+
+def test_quads_are_recorded_as_llvmpipe_rasterises_them(tmp_path):
+    from legacy_gl.addon.gl.enums import GL_QUADS, GL_TRIANGLES
+    from legacy_gl.addon.reference.harness import render_reference
+    images, modes = {}, {}
+    for name, (elements, draw) in QUAD_DRAWS.items():
+        scene = tmp_path / f"{name.replace(' ', '_').replace(',', '')}.c"
+        scene.write_text(program(QUAD_SPLIT.replace("DRAWS_ELEMENTS", str(elements)).replace("DRAW", draw),
+                                 size=(200, 120)))
+        images[name] = render_reference(scene).astype(int)
+        frame = import_script(scene).frame
+        modes[name] = [p.mode for p in frame.primitives]
+        if name != "glBegin quads" and not name.startswith("triangles"):
+            check = check_frame(frame, reference_feedback(scene))
+            assert check.passes(TOLERANCE, TOLERANCE), check.summary()
+    assert np.abs(images["triangles 013 123"] - images["glBegin quads"]).max() > 100   # the split shows
+    for name in ("elements", "range elements", "arrays in a list", "elements in a list"):
+        assert np.array_equal(images[name], images["triangles 013 123"]), name
+        assert modes[name] == [GL_TRIANGLES, GL_TRIANGLES], name
+    for name in ("arrays", "arrays, compile and execute"):
+        assert np.array_equal(images[name], images["glBegin quads"]), name
+        assert modes[name] == [GL_QUADS, GL_QUADS], name

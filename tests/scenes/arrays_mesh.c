@@ -1,11 +1,14 @@
 /* arrays_mesh.c: lit meshes drawn from vertex arrays: a torus from an
  * interleaved array of structs with glDrawElements, and a wavy tile whose
- * colours drive the material, from a flat float array.
+ * colours drive the material, from a flat float array, drawn directly and from
+ * a display list.
  *
  * Covers: glInterleavedArrays with GL_N3F_V3F (an array of structs, stride 0)
  * and GL_C4F_N3F_V3F (a plain float array with a spare float per vertex, stride
  * 44 bytes), glDrawElements with GL_UNSIGNED_SHORT triangles and GL_UNSIGNED_INT
- * quads, glColorMaterial(GL_AMBIENT_AND_DIFFUSE) fed by the colour array,
+ * quads (which llvmpipe splits along another diagonal than glBegin's quads),
+ * the same draw compiled into a display list (the arrays read at compile time),
+ * glColorMaterial(GL_AMBIENT_AND_DIFFUSE) fed by the colour array,
  * glDisableClientState afterwards, smooth shading (key 'f' switches to flat),
  * the torus turned by key 's' (40 degrees a press), two lights, GL_NORMALIZE.
  * C: an array of structs holding arrays, nested loops filling the vertices with
@@ -29,6 +32,7 @@ static GLfloat tile[TILE * TILE * 11];     /* r g b a, nx ny nz, x y z, spare */
 static GLuint tile_indices[(TILE - 1) * (TILE - 1) * 4];
 static GLenum shading = GL_SMOOTH;
 static int spin = 20;
+static GLuint tile_list;
 
 static void make_torus(void)
 {
@@ -105,19 +109,27 @@ void display(void)
     glDrawElements(GL_TRIANGLES, RINGS * SIDES * 6, GL_UNSIGNED_SHORT, torus_indices);
     glPopMatrix();
 
-    glPushMatrix();
-    glTranslatef(0.75f, -0.1f, 0.0f);
-    glRotatef(-35.0f, 1.0f, 0.0f, 0.0f);
-    glRotatef(25.0f, 0.0f, 1.0f, 0.0f);
     glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
     glEnable(GL_COLOR_MATERIAL);
+    glPushMatrix();
+    glTranslatef(0.8f, 0.38f, 0.0f);
+    glRotatef(-35.0f, 1.0f, 0.0f, 0.0f);
+    glRotatef(25.0f, 0.0f, 1.0f, 0.0f);
+    glScalef(0.75f, 0.75f, 0.75f);
     glInterleavedArrays(GL_C4F_N3F_V3F, 11 * sizeof(GLfloat), tile);
     glDrawElements(GL_QUADS, (TILE - 1) * (TILE - 1) * 4, GL_UNSIGNED_INT, tile_indices);
-    glDisable(GL_COLOR_MATERIAL);
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
     glPopMatrix();
+    glPushMatrix();
+    glTranslatef(0.8f, -0.45f, 0.0f);
+    glRotatef(40.0f, 1.0f, 0.0f, 0.0f);
+    glRotatef(-20.0f, 0.0f, 1.0f, 0.0f);
+    glScalef(0.75f, 0.75f, 0.75f);
+    glCallList(tile_list);
+    glPopMatrix();
+    glDisable(GL_COLOR_MATERIAL);
     glutSwapBuffers();
 }
 
@@ -137,6 +149,13 @@ void init(void)
     glLightfv(GL_LIGHT1, GL_DIFFUSE, blue);
     make_torus();
     make_tile();
+    tile_list = glGenLists(1);
+    glNewList(tile_list, GL_COMPILE);
+    glInterleavedArrays(GL_C4F_N3F_V3F, 11 * sizeof(GLfloat), tile);     /* executed, not compiled */
+    glDrawElements(GL_QUADS, (TILE - 1) * (TILE - 1) * 4, GL_UNSIGNED_INT, tile_indices);
+    glEndList();
+    for (int i = 0; i < TILE * TILE; i++)
+        tile[11 * i + 9] = 0.0f;            /* flattened after compiling: the list keeps the waves */
 }
 
 void reshape(int w, int h)

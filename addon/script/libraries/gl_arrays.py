@@ -23,6 +23,8 @@ pins every point):
   the top 23 bits for unsigned ints; they leave the current colour and normal (and
   so the colour-material-tracked material) as they were; with GL_VERTEX_ARRAY
   disabled they still draw, every vertex at the object-space origin;
+* GL_QUADS from glDrawElements, and from a display list, are rasterised along
+  another diagonal than glBegin's (see ``draw``);
 * in a display list they are compiled as the glArrayElement calls (dereferenced at
   compile time, immediate-mode conversions): the execution of GL_COMPILE_AND_EXECUTE
   sets the current colour and normal as those calls would; a run of the list leaves
@@ -50,8 +52,8 @@ from typing import Callable
 
 import numpy as np
 
-from ...gl.enums import (GL_INVALID_ENUM, GL_INVALID_VALUE, GL_POINTS, GL_POLYGON,
-                         GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW)
+from ...gl.enums import (GL_INVALID_ENUM, GL_INVALID_VALUE, GL_POINTS, GL_POLYGON, GL_QUADS,
+                         GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW, GL_TRIANGLES)
 from .gl_entry_points import TEXTURES
 from .gl_values import COMPONENT_TO_FLOAT, round3, round4
 from ..runtime.interface import ScriptError
@@ -601,7 +603,8 @@ class VertexArrays:
         positions, colors, normals = self._attributes(function, indices, immediate=False)
         if positions is None:      # Mesa draws every vertex at the origin
             positions = [(0.0, 0.0, 0.0, 1.0)] * len(indices)
-        self.draw(mode, positions, colors, normals, update_current=False)
+        self.draw(mode, positions, colors, normals, update_current=False,
+                  quads_as_triangles=not isinstance(indices, range))
 
     def _compile_draw(self, function: str, mode: int, indices) -> None:
         """A draw compiled into a list: the arrays read now, as glArrayElement reads them."""
@@ -610,18 +613,19 @@ class VertexArrays:
             return                 # Mesa compiles nothing (and draws nothing)
         positions, colors, normals = self._attributes(function, indices, immediate=True)
         flat = (tuple(v for row in positions for v in row), _flat(colors), _flat(normals))
-        self.lists.record(self._replay, (mode, len(indices), *flat))
+        self.lists.record(self._replay, (mode, len(indices), *flat, True))
         self._list_has_draws = True
         if self.lists.execute_while_recording:
-            self._replay(mode, len(indices), *flat)
+            self._replay(mode, len(indices), *flat, False)
 
     def _replay(self, mode: int, count: int, positions: tuple, colors: tuple | None,
-                normals: tuple | None) -> None:
+                normals: tuple | None, from_list: bool) -> None:
         """A compiled draw, run (from the list, or at once for GL_COMPILE_AND_EXECUTE) as the
         glArrayElement calls it stands for; ``finish_list`` adds what Mesa keeps current."""
         self.context.charge(count)
         rows = lambda flat, n: None if flat is None else [flat[k:k + n] for k in range(0, len(flat), n)]  # noqa: E731
-        self.draw(mode, rows(positions, 4), rows(colors, 4), rows(normals, 3), update_current=True)
+        self.draw(mode, rows(positions, 4), rows(colors, 4), rows(normals, 3), update_current=True,
+                  quads_as_triangles=from_list)
 
     # -- what a list's run leaves current: Mesa's vertex-list nodes ------------------------------
     def finish_list(self) -> None:
@@ -677,10 +681,22 @@ class VertexArrays:
         self.state.normal_f32(*normal)
 
     def draw(self, mode: int, positions: list, colors: list | None, normals: list | None,
-             update_current: bool) -> None:
-        """One primitive from per-vertex values (already converted)."""
+             update_current: bool, quads_as_triangles: bool = False) -> None:
+        """One primitive from per-vertex values (already converted).
+
+        ``quads_as_triangles``: llvmpipe rasterises GL_QUADS drawn by glDrawElements, and
+        any drawn from a display list, along the diagonal feedback reports, (0, 1, 3),
+        (1, 2, 3) (glBegin's and glDrawArrays' quads: along 0-2, see ``scene.triangulate``),
+        so such quads are recorded as those triangles: the same feedback, provoking
+        vertex and facing, and the diagonal the frame shows."""
         state = self.state
         saved_color, saved_normal = state.current_color, state.current_normal
+        last = (colors[-1] if colors else None, normals[-1] if normals else None)
+        if quads_as_triangles and mode == GL_QUADS:
+            order = [i + k for i in range(0, len(positions) - 3, 4) for k in (0, 1, 3, 1, 2, 3)]
+            mode, positions = GL_TRIANGLES, [positions[i] for i in order]
+            colors = None if colors is None else [colors[i] for i in order]
+            normals = None if normals is None else [normals[i] for i in order]
         self.library.drawing.begin(mode)     # a list run between glBegin and glEnd: as a compiled glBegin
         vertex, color, normal = state.vertex, state.color_f32, state.normal_f32
         if colors is None and normals is None:
@@ -699,6 +715,11 @@ class VertexArrays:
                 color(*saved_color)
             if normals is not None:
                 normal(*saved_normal)
+        else:          # the last element's values, also where it was left out of a triangle
+            if last[0] is not None:
+                color(*last[0])
+            if last[1] is not None:
+                normal(*last[1])
 
     def array_element(self, index: int) -> None:
         """glArrayElement: the immediate-mode calls for element ``index`` (compiled like them)."""
