@@ -99,6 +99,8 @@ void display(void)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glShadeModel(shading);
     glPushMatrix();
+    glTranslatef(0.0017f, 0.0011f, 0.0f);   /* no facet edge exactly through a pixel centre */
+    glPushMatrix();
     glTranslatef(-0.45f, 0.1f, 0.0f);
     glRotatef((GLfloat) spin, 1.0f, 0.4f, 0.0f);
     glScalef(0.8f, 0.8f, 0.8f);
@@ -130,6 +132,7 @@ void display(void)
     glCallList(tile_list);
     glPopMatrix();
     glDisable(GL_COLOR_MATERIAL);
+    glPopMatrix();
     glutSwapBuffers();
 }
 

@@ -83,7 +83,7 @@ void display(void)
     glEnable(GL_COLOR_MATERIAL);
     for (int k = 0; k < 3; k++) {
         glPushMatrix();
-        glTranslatef(0.0f, 0.75f - 0.45f * k, 0.0f);
+        glTranslatef(0.0013f, 0.75f - 0.45f * k, 0.0f);   /* no strip edge exactly through a pixel centre */
         glRotatef(-20.0f + 20.0f * k, 1.0f, 0.0f, 0.0f);
         glCallList(k == 1 ? quad_list : strip_list);
         glPopMatrix();
@@ -105,6 +105,7 @@ void display(void)
     glNormalPointer(GL_BYTE, 0, fan_normals);
     glPushMatrix();
     glTranslatef(1.05f, -0.6f, 0.1f);
+    glRotatef(10.0f, 0.0f, 0.0f, 1.0f);     /* no spoke exactly through pixel centres */
     glScalef(0.006f, 0.006f, 0.006f);
     glDrawArrays(GL_TRIANGLE_FAN, 0, (GLsizei) (sizeof fan_positions / sizeof fan_positions[0] / 2));
     glPopMatrix();
