@@ -50,6 +50,7 @@ SLOW_TESTS = {
     ("test_script_gl", "test_random_well_typed_calls_never_escape_as_other_exceptions"),
     ("test_hard_cases", "test_all_eight_lights_of_mixed_kinds"),
     ("test_script_hostile", "test_macro_bomb_is_stopped"),
+    ("test_vertex_arrays", "test_quads_are_recorded_as_llvmpipe_rasterises_them"),
 }
 
 

@@ -805,7 +805,7 @@ def _same_primitives(a, b) -> None:
      " glCallList(1);",
      "glBegin(GL_POLYGON); for (i = 0; i < 5; i++) { glColor4ubv(v[i].rgba); glNormal3fv(v[i].normal); "
      "glVertex3fv(v[i].pos); } glEnd();"),
-])
+], ids=["draw arrays", "draw elements", "array element", "draw arrays in a list"])
 def test_array_draws_record_what_immediate_mode_records(tmp_path, arrays, immediate):
     _same_primitives(_frame_of(tmp_path, "arrays", program(EQUIVALENT_ARRAYS.replace("DRAWS", arrays))),
                      _frame_of(tmp_path, "immediate", program(EQUIVALENT_IMMEDIATE.replace("DRAWS", immediate))))
@@ -887,7 +887,7 @@ static void display(void)
      r"index 2 lies outside the range \[0, 1\]"),
     ("glDisableClientState(GL_VERTEX_ARRAY); glDrawArrays(GL_POINTS, 0, 100000000);",
      r"exceed the importer's limit"),
-])
+], ids=lambda value: None if value.startswith("gl") else value[:40])
 def test_what_cannot_be_expressed_is_a_script_error_with_its_position(tmp_path, setup, message):
     source = program(REFUSED.replace("SETUP", setup))
     scene = tmp_path / "refused.c"

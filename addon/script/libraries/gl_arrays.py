@@ -23,8 +23,6 @@ pins every point):
   the top 23 bits for unsigned ints; they leave the current colour and normal (and
   so the colour-material-tracked material) as they were; with GL_VERTEX_ARRAY
   disabled they still draw, every vertex at the object-space origin;
-* GL_QUADS from glDrawElements, and from a display list, are rasterised along
-  another diagonal than glBegin's (see ``draw``);
 * in a display list they are compiled as the glArrayElement calls (dereferenced at
   compile time, immediate-mode conversions): the execution of GL_COMPILE_AND_EXECUTE
   sets the current colour and normal as those calls would; a run of the list leaves
@@ -32,6 +30,8 @@ pins every point):
   ``finish_list``), and later vertices of the same node inherit the draw's last
   attributes; with GL_VERTEX_ARRAY disabled nothing is compiled; their argument
   errors are compiled too (mode, then count, then type) and raised when the list runs;
+* GL_QUADS from glDrawElements, and from any display list, are rasterised along
+  another diagonal than glBegin's and glDrawArrays' (see ``draw``);
 * pointer, client-state and client-attribute calls are never compiled (GL executes
   them at once), and between glBegin and glEnd they are GL_INVALID_OPERATION, as are
   the draws; argument errors (Mesa's order: stride, type, size; count, mode, type)
@@ -42,12 +42,17 @@ pins every point):
 Refused with a ScriptError: the texture formats of glInterleavedArrays and the
 texture-coordinate array (textures are refused), array types Mesa accepts but the
 importer does not model (half floats, packed 2_10_10_10, GL_BGRA colours), the
-geometry-shader primitive modes, and a draw between glBegin and glEnd while a display
-list is compiled (Mesa compiles it as a primitive of its own and the glEnd as an error).
+geometry-shader primitive modes, a draw between glBegin and glEnd while a display
+list is compiled (Mesa compiles it as a primitive of its own and the glEnd as an
+error), glDrawRangeElements' indices outside its range (undefined in GL), and draws
+beyond ``MAX_DRAW_VERTICES``. Ignored with a warning: the colour-index and edge-flag
+arrays (glIndexPointer, glEdgeFlagPointer and their client states), which change
+nothing filled and RGBA.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from operator import itemgetter
 from typing import Callable
 
 import numpy as np
@@ -79,7 +84,7 @@ CLIENT_CAPABILITIES = {GL_VERTEX_ARRAY: "GL_VERTEX_ARRAY", GL_NORMAL_ARRAY: "GL_
                        GL_TEXTURE_COORD_ARRAY: "GL_TEXTURE_COORD_ARRAY", GL_EDGE_FLAG_ARRAY: "GL_EDGE_FLAG_ARRAY"}
 UNMODELLED_CLIENT_CAPABILITIES = {0x845E: "GL_SECONDARY_COLOR_ARRAY", 0x8457: "GL_FOG_COORD_ARRAY"}
 
-# glInterleavedArrays: format -> (colour (size, type) or None, normal?, vertex size,
+# glInterleavedArrays: format -> (name, colour (size, type) or None, normal?, vertex size,
 # colour, normal and vertex byte offsets, element size), GL 1.1 table 2.5.
 INTERLEAVED_FORMATS = {
     0x2A20: ("GL_V2F", None, False, 2, 0, 0, 0, 8),
@@ -125,9 +130,9 @@ def _default_arrays() -> dict[str, ClientArray]:
 
 # ---- reading script memory by bytes ------------------------------------------------------
 
-def _read_components(function: str, what: str, array: ClientArray, indices) -> list[tuple]:
-    """The raw components (ints or floats as C holds them) of the array's elements
-    ``indices`` (a range or a list), reinterpreted as the array's GL type."""
+def _read_components(function: str, what: str, array: ClientArray, indices) -> list[np.ndarray]:
+    """The components of the array's elements ``indices`` (a range or a list), one array
+    per component, as C holds them, reinterpreted as the array's GL type."""
     name, width, kind, _ = TYPES[array.type]
     pointer = array.pointer
     if type(pointer) is not Ptr:
@@ -178,9 +183,9 @@ def _read_components(function: str, what: str, array: ClientArray, indices) -> l
             starts = None
         else:
             step = None
-    rows = _gather(function, what, mem, start, step, size, indices, layout, base if starts is not None else 0,
-                   stride, width, name)
-    return _reinterpret(function, what, rows, kind, width, name)
+    columns = _gather(function, what, mem, start, step, size, indices, layout,
+                      base if starts is not None else 0, stride, width, name)
+    return [_reinterpret(function, what, column, kind, width, name) for column in columns]
 
 
 def _describe(layout) -> str:
@@ -188,25 +193,33 @@ def _describe(layout) -> str:
         + f"}} of {layout.size} bytes"
 
 
+def _take(mem: list, slots: np.ndarray) -> list:
+    """``mem[s]`` for each slot, gathered at C speed."""
+    if len(slots) == 1:
+        return [mem[int(slots[0])]]
+    return list(itemgetter(*slots.tolist())(mem))
+
+
 def _gather(function, what, mem, start, step, size, indices, layout, base, stride, width, name) -> list:
-    """The slots' values, a list of ``size``-tuples per index."""
+    """The slots' values: one list per component, one value per index."""
     length = len(mem)
+    count = len(indices)
+    if count == 0:
+        return [[] for _ in range(size)]
     if step is not None:
-        if isinstance(indices, range) and indices.step == 1 and len(indices):
+        if isinstance(indices, range) and indices.step == 1:
             first = start + indices.start * step
-            last = first + (len(indices) - 1) * step + size - 1
+            last = first + (count - 1) * step + size - 1
             if first < 0 or last >= length:
                 _out_of_bounds(function, what, indices.start if first < 0 else indices[-1], length)
-            columns = [mem[first + c:last + 1:step] for c in range(size)]
-            return list(zip(*columns))
-        rows = []
-        for i in indices:
-            slot = start + i * step
-            if slot < 0 or slot + size > length:
-                _out_of_bounds(function, what, i, length)
-            rows.append(tuple(mem[slot:slot + size]))
-        return rows
-    rows = []       # a stride that is not a whole number of struct elements: each element mapped anew
+            return [mem[first + c:last + 1:step] for c in range(size)]
+        index = np.asarray(indices, dtype=np.int64)
+        slots = start + index * step
+        outside = (slots < 0) | (slots + size > length)
+        if outside.any():
+            _out_of_bounds(function, what, int(index[np.argmax(outside)]), length)
+        return [_take(mem, slots + c) for c in range(size)]
+    firsts = []     # a stride that is not a whole number of struct elements: each element mapped anew
     for i in indices:
         first = layout.slot_at(base + i * stride)
         if first is None or layout.slot_size(first) != width or any(
@@ -216,8 +229,9 @@ def _gather(function, what, mem, start, step, size, indices, layout, base, strid
                               f"{name} needs them (is the stride the struct's size?)")
         if first < 0 or first + size > length:
             _out_of_bounds(function, what, i, length)
-        rows.append(tuple(mem[first:first + size]))
-    return rows
+        firsts.append(first)
+    slots = np.asarray(firsts, dtype=np.int64)
+    return [_take(mem, slots + c) for c in range(size)]
 
 
 def _out_of_bounds(function: str, what: str, index: int, length: int):
@@ -225,27 +239,26 @@ def _out_of_bounds(function: str, what: str, index: int, length: int):
                       f"(an array of {length} elements)")
 
 
-def _reinterpret(function: str, what: str, rows: list, kind: str, width: int, name: str) -> list:
+def _reinterpret(function: str, what: str, column: list, kind: str, width: int, name: str) -> np.ndarray:
+    """A component's values as the GL type reads them: float64, or int64 reinterpreted to
+    the type's width and signedness (C's conversion between integers of one size)."""
+    wanted = float if kind == "f" else int
+    if not set(map(type, column)) <= {wanted}:
+        value = next(v for v in column if type(v) is not wanted)
+        need = "a floating-point value" if kind == "f" else "an integer"
+        raise ScriptError(f"{function}: the {what} array holds {value!r} where {name} needs {need} "
+                          f"(is it an array of the type the call names?)")
     if kind == "f":
-        for row in rows:
-            for value in row:
-                if type(value) is not float:
-                    raise ScriptError(f"{function}: the {what} array holds {value!r} where {name} needs a "
-                                      f"floating-point value (is it an array of the type the call names?)")
-        return rows
-    bits = width * 8
-    mask, sign = (1 << bits) - 1, 1 << (bits - 1)
-    out = []
-    for row in rows:
-        for value in row:
-            if type(value) is not int:
-                raise ScriptError(f"{function}: the {what} array holds {value!r} where {name} needs an integer "
-                                  f"(is it an array of the type the call names?)")
-        if kind == "u":
-            out.append(tuple(value & mask for value in row))
-        else:
-            out.append(tuple(((value & mask) ^ sign) - sign for value in row))
-    return out
+        return np.asarray(column, dtype=np.float64)
+    mask = (1 << (width * 8)) - 1
+    try:
+        values = np.asarray(column, dtype=np.int64) & mask
+    except OverflowError:               # a 64-bit value left in malloc'd memory
+        values = np.asarray([value & mask for value in column], dtype=np.int64)
+    if kind == "s":
+        sign = 1 << (width * 8 - 1)
+        values = (values ^ sign) - sign
+    return values
 
 
 # ---- GL's conversions -----------------------------------------------------------------------
@@ -263,35 +276,36 @@ def _fetch_normalized(values: np.ndarray, gl_type: int) -> np.ndarray:
     return converted.astype(np.float64)
 
 
-def _fetch_floats(rows: list) -> np.ndarray:
-    with np.errstate(over="ignore"):
-        return np.asarray(rows, dtype=np.float64).astype(np.float32).astype(np.float64)
-
-
-def convert_rows(attribute: str, rows: list, gl_type: int, size: int, immediate: bool) -> list[tuple]:
-    """The values each element gives its vertex: positions (x, y, z, w), normals (x, y, z)
-    or colours (r, g, b, a). ``immediate``: as glArrayElement's calls convert them (also
-    in display lists); else as the vertex fetch of glDrawArrays/glDrawElements."""
-    if not rows:
+def convert_columns(attribute: str, columns: list[np.ndarray], gl_type: int, immediate: bool) -> list:
+    """The values each element gives its vertex, one row per element: positions
+    (x, y, z, w), normals (x, y, z) or colours (r, g, b, a). ``immediate``: as
+    glArrayElement's calls convert them (also in display lists); else as the vertex
+    fetch of glDrawArrays/glDrawElements."""
+    count = len(columns[0])
+    if count == 0:
         return []
+    size = len(columns)
     _, _, kind, suffix = TYPES[gl_type]
-    if attribute == "vertex":
-        pad = (0.0, 1.0)[size - 2:] if size < 4 else ()
-        return [tuple(float(v) for v in row) + pad for row in rows]
+    if attribute == "vertex":           # glVertex*v's float(v); glEnd rounds to float32, as the fetch does
+        pad = [[0.0] * count, [1.0] * count][size - 2:] if size < 4 else []
+        return list(zip(*[column.astype(np.float64).tolist() for column in columns], *pad))
     if kind == "f":
-        if immediate:
+        if immediate:                   # glNormal3*v's and glColor*v's float32 rounding
+            rows = zip(*(column.tolist() for column in columns))
             if attribute == "normal":
                 return [round3(*row) for row in rows]
             return [round4(*row) if size == 4 else round4(*row, 1.0) for row in rows]
-        values = _fetch_floats(rows)
+        with np.errstate(over="ignore"):
+            values = [column.astype(np.float32).astype(np.float64) for column in columns]
     elif immediate:
         convert = COMPONENT_TO_FLOAT[suffix]
-        converted = [tuple(convert(v) for v in row) for row in rows]
-        return converted if attribute == "normal" or size == 4 else [row + (1.0,) for row in converted]
+        values = [np.fromiter(map(convert, column.tolist()), dtype=np.float64, count=count) for column in columns]
     else:
-        values = _fetch_normalized(np.asarray(rows, dtype=np.int64), gl_type)
-    result = [tuple(row) for row in values.tolist()]
-    return result if attribute == "normal" or size == 4 else [row + (1.0,) for row in result]
+        values = [_fetch_normalized(column, gl_type) for column in columns]
+    values = [value.tolist() for value in values]
+    if attribute == "color" and size == 3:
+        values.append([1.0] * count)
+    return list(zip(*values))
 
 
 # ---- the entry points ----------------------------------------------------------------------
@@ -575,10 +589,10 @@ class VertexArrays:
             return []
         self._check_count(function, count)
         array = ClientArray(1, kind, 0, pointer)
-        indices = [row[0] for row in _read_components(function, "index", array, range(count))]
+        indices = _read_components(function, "index", array, range(count))[0]
         if bounds is not None:
             start, end = bounds
-            outside = next((i for i in indices if not start <= i <= end), None)
+            outside = next((int(i) for i in indices if not start <= i <= end), None)
             if outside is not None:
                 raise ScriptError(f"{function}: index {outside} lies outside the range [{start}, {end}] the call "
                                   f"declares (GL leaves the result undefined; Mesa clamps it)")
@@ -592,8 +606,8 @@ class VertexArrays:
             if not array.enabled:
                 out.append(None)
                 continue
-            rows = _read_components(function, which, array, indices)
-            out.append(convert_rows(which, rows, array.type, array.size, immediate))
+            columns = _read_components(function, which, array, indices)
+            out.append(convert_columns(which, columns, array.type, immediate))
         return tuple(out)
 
     def _draw_now(self, function: str, mode: int, indices) -> None:
@@ -702,12 +716,18 @@ class VertexArrays:
         if colors is None and normals is None:
             for position in positions:
                 vertex(*position)
+        elif normals is None:
+            for position, rgba in zip(positions, colors):
+                color(*rgba)
+                vertex(*position)
+        elif colors is None:
+            for position, xyz in zip(positions, normals):
+                normal(*xyz)
+                vertex(*position)
         else:
-            for k, position in enumerate(positions):
-                if colors is not None:
-                    color(*colors[k])
-                if normals is not None:
-                    normal(*normals[k])
+            for position, rgba, xyz in zip(positions, colors, normals):
+                color(*rgba)
+                normal(*xyz)
                 vertex(*position)
         self.library.drawing.end()
         if not update_current:
