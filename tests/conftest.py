@@ -42,6 +42,7 @@ MODULE_MARKERS = {
     "test_script_language": ("mesa",),  # compiled with gcc, the reference's compiler
     "test_shapes": ("mesa",),
     "test_triangulate": ("mesa",),
+    "test_vertex_arrays": ("mesa",),
     "test_lighting_random": ("mesa",),
 }
 SLOW_TESTS = {
@@ -58,6 +59,7 @@ SLOW_TESTS = {
     ("test_classification", "test_each_refused_feature_stops_the_import_at_its_position_and_the_harmless_ones_pass"),
     ("test_classification", "test_glenable_accepts_what_mesa_s_accepts"),
     ("test_classification", "test_the_import_command_exits_2_at_a_refused_feature_with_its_position"),
+    ("test_vertex_arrays", "test_quads_are_recorded_as_llvmpipe_rasterises_them"),
 }
 
 

@@ -138,7 +138,7 @@ CASES = (
          "glRenderMode(GL_SELECT)", approximable=False),
     Case("accumulation buffer", "glAccum(GL_LOAD, 1.0f);", None, "glAccum"),
     Case("evaluator", "glEvalCoord1f(0.5f);", None, "glEvalCoord1f"),
-    Case("vertex arrays", "glEnableClientState(GL_VERTEX_ARRAY);", None, "glEnableClientState"),
+    Case("texture coordinate array", "glTexCoordPointer(2, GL_FLOAT, 0, bits);", None, "glTexCoordPointer"),
 )
 # Cases of the double-buffered program with a stencil buffer.
 STENCIL_CASES = (

@@ -86,9 +86,6 @@ ROWS: tuple[Row, ...] = (
         r"glGet(Boolean|Integer|Float|Double)v|glIsEnabled|glGetError|glGetString|gl(Push|Pop)Attrib", (),
         "answered from the modelled state (another parameter is GL_INVALID_ENUM); glPushAttrib saves "
         "the modelled groups and the settings below"),
-    Row("queries and the attribute stack", HARMLESS, r"gl(Push|Pop)ClientAttrib", (),
-        "client state (pixel storage, vertex arrays) is not part of the frame",
-        reason="client state (pixel storage, vertex arrays) is not part of the frame"),
     Row("the frame buffer", MODELLED, r"glClearColor", (), "the world colour the frame is drawn on"),
     Row("the frame buffer", HARMLESS, r"glClear", (),
         "the imported frame starts cleared, to the clear colour of its last glClear(GL_COLOR_BUFFER_BIT); "
@@ -216,15 +213,20 @@ ROWS: tuple[Row, ...] = (
         "refused at the call, which draws", reason="drawing with evaluators is not modelled", refused="call"),
     Row("evaluators", UNMODELLED, r"glGetMap[dfi]v", (), "refused at the call: the program would read it",
         reason="the evaluators' state is not modelled", refused="call", approximable=False),
-    Row("vertex arrays", UNMODELLED,
-        r"gl(Vertex|Normal|Color|Index|TexCoord|EdgeFlag)Pointer|glArrayElement|glDraw(Range)?(Arrays|Elements)|"
-        r"glInterleavedArrays|gl(Enable|Disable)ClientState",
-        ("GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY", "GL_INDEX_ARRAY", "GL_TEXTURE_COORD_ARRAY",
-         "GL_EDGE_FLAG_ARRAY"),
-        "refused at the call (draw with glBegin/glEnd); Mesa's glEnable also takes the client arrays",
-        reason="drawing with vertex arrays is not modelled", refused="call"),
-    Row("vertex arrays", UNMODELLED, r"glGetPointerv", (), "refused at the call: the program would read it",
-        reason="the vertex arrays' state is not modelled", refused="call", approximable=False),
+    Row("vertex arrays", MODELLED,
+        r"gl(Vertex|Normal|Color)Pointer|glArrayElement|glDraw(Range)?(Arrays|Elements)|glInterleavedArrays|"
+        r"gl(Enable|Disable)ClientState|glGetPointerv|gl(Push|Pop)ClientAttrib",
+        ("GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY"),
+        "drawn as the glBegin/glEnd calls they stand for, with Mesa's fetch conversions and current values, "
+        "in and out of display lists (a list captures the values when compiled); glInterleavedArrays in the "
+        "formats without textures; strides in bytes over arrays and structs; Mesa's glEnable also takes the "
+        "client arrays"),
+    Row("vertex arrays", HARMLESS, r"gl(Index|EdgeFlag)Pointer", ("GL_INDEX_ARRAY", "GL_EDGE_FLAG_ARRAY"),
+        "colour indices and edge flags change neither lighting nor filled geometry",
+        reason="that array changes neither lighting nor filled geometry"),
+    Row("vertex arrays", UNMODELLED, r"glTexCoordPointer", ("GL_TEXTURE_COORD_ARRAY",),
+        "refused at the call, as textures are (the textured glInterleavedArrays formats too)",
+        reason=TEXTURES, refused="call"),
     Row("imaging subset", HARMLESS,
         r"glColorTable|glColorSubTable|glColorTableParameter[fi]v|glCopyColor(Sub)?Table|glHistogram|"
         r"glResetHistogram|glMinmax|glResetMinmax|glConvolutionFilter[12]D|glConvolutionParameter[fi]v?|"

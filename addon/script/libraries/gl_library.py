@@ -7,6 +7,7 @@ declares to a callable the interpreter calls with converted arguments (see
 * implemented: lights, materials, light model, colour material, enables, shade
   model, clear colour, viewport, matrices and display lists (here); glBegin/glEnd
   with every vertex, normal and colour variant, and glRect (``gl_drawing``);
+  vertex arrays, glInterleavedArrays and the client attribute stack (``gl_arrays``);
   glGet*, glIsEnabled, glGetError, glGetString (``gl_queries``); glPushAttrib and
   glPopAttrib (``gl_attrib_stack``). GL errors follow GL (the call is ignored and
   the error recorded, with its source position, in ``state.errors``; the log gets
@@ -40,6 +41,7 @@ from ...gl.enums import (GL_AMBIENT, GL_COLOR_INDEXES, GL_DIFFUSE, GL_INVALID_EN
                          GL_SPOT_DIRECTION)
 from .declarations import declared_functions
 from .display_lists import DisplayLists
+from .gl_arrays import VertexArrays
 from .gl_attrib_stack import AttribStack
 from .gl_drawing import DrawingCalls
 from .gl_classification import classify_capability
@@ -75,6 +77,7 @@ class GLLibrary:
         self.state.draw_check = self.unmodelled.check_draw
         self.drawing = DrawingCalls(self)
         self.attrib_stack = AttribStack(self)
+        self.arrays = VertexArrays(self)
         self.queries = GLQueries(self)
         self.functions: dict[str, Callable] = {}
         self._build()
@@ -150,6 +153,7 @@ class GLLibrary:
         table.update(self._list_functions())
         table.update(self.queries.functions())
         table.update(self.unmodelled.functions())
+        table.update(self.arrays.functions())
         table["glPushAttrib"] = lambda mask: self.emit(self.attrib_stack.push, mask)
         table["glPopAttrib"] = lambda: self.emit(self.attrib_stack.pop)
 
@@ -234,6 +238,9 @@ class GLLibrary:
 
     def _set_enabled(self, cap: int, on: bool) -> None:
         state = self.state
+        if self.arrays.is_enabled(cap) is not None:  # a client array: Mesa's glEnable takes them too
+            self.arrays.client_state("glEnable" if on else "glDisable", cap, on)
+            return
         if capability_kind(cap) == "tracked":
             if state._outside_begin_end("glEnable" if on else "glDisable") and (cap in self.unmodelled.enabled) != on:
                 state.flush_vertices()   # Mesa's FLUSH_VERTICES, before a state change
@@ -327,13 +334,17 @@ class GLLibrary:
             lists.new_list(name, mode)
             self.drawing.compile_begin_open = False
 
+        def end_list():
+            self.arrays.finish_list()       # Mesa's vertex nodes around compiled array draws
+            lists.end_list()
+
         def call_lists(count, kind, pointer):
             names = self._list_names(count, kind, pointer)
             if names is not None:
                 emit(lists.call_lists, names)
 
         return {
-            "glGenLists": lists.gen_lists, "glNewList": new_list, "glEndList": lists.end_list,
+            "glGenLists": lists.gen_lists, "glNewList": new_list, "glEndList": end_list,
             "glDeleteLists": lists.delete_lists, "glIsList": lambda name: int(lists.is_list(name)),
             "glCallList": lambda name: emit(lists.call_list, name), "glCallLists": call_lists,
             "glListBase": lambda base: emit(lists.list_base, base),
