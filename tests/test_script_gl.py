@@ -334,6 +334,221 @@ def test_attribute_stack_restores_lighting_enables_and_transform_state(tmp_path)
     check_against_mesa(tmp_path, display)
 
 
+# ---- user clip planes against Mesa --------------------------------------------------------
+
+GL_CLIP_PLANE0, GL_LINE_STRIP, GL_LINE_LOOP, GL_POLYGON, GL_TRIANGLE_FAN = 0x3000, 0x0003, 0x0002, 0x0009, 0x0006
+GL_QUAD_STRIP, GL_LINES, GL_CULL_FACE = 0x0008, 0x0001, 0x0B44
+
+
+def plane(*coefficients) -> Arr:
+    return Arr("GLdouble", list(coefficients))
+
+
+def lit_grid(kind: int = GL_QUAD_STRIP, rows: int = 3, z: float = 0.0) -> list:
+    """A smooth-lit strip of quads (normals tilting across it) covering [-0.75, 0.75]²."""
+    calls = [("glBegin", kind)]
+    for i in range(rows + 1):
+        x = -0.75 + 1.5 * i / rows
+        calls += [("glNormal3f", x / 2, 0.0, 1.0), ("glVertex3f", x, -0.75, z),
+                  ("glNormal3f", x / 2, 0.25, 1.0), ("glVertex3f", x, 0.75, z)]
+    return calls + [("glEnd",)]
+
+
+def test_clip_planes_cut_lit_triangles_as_mesa_does(tmp_path):
+    """One plane, smooth lighting: every filled primitive type, clipped triangle by triangle;
+    the new vertices' colours are the interpolated lit colours (to 1e-5, positions too)."""
+    display = [*LIGHT_SETUP, ("glEnable", GL_NORMALIZE),
+               ("glClipPlane", GL_CLIP_PLANE0, plane(1.0, 0.25, 0.0, 0.1875)), ("glEnable", GL_CLIP_PLANE0),
+               *lit_grid(GL_QUAD_STRIP), *lit_grid(GL_TRIANGLE_STRIP, 2, 0.25),
+               ("glBegin", GL_QUADS), ("glNormal3f", 0.0, 0.5, 1.0), ("glVertex2f", -0.5, -0.5),
+               ("glNormal3f", 0.5, 0.0, 1.0), ("glVertex2f", 0.25, -0.5), ("glVertex2f", 0.25, 0.25),
+               ("glNormal3f", -0.5, 0.0, 1.0), ("glVertex2f", -0.5, 0.25), ("glEnd",),
+               ("glBegin", GL_POLYGON), ("glVertex2f", -0.75, 0.0), ("glVertex2f", 0.0, -0.75),
+               ("glNormal3f", 0.0, 0.0, 1.0), ("glVertex2f", 0.75, 0.0), ("glVertex2f", 0.0, 0.75),
+               ("glVertex2f", -0.5, 0.5), ("glEnd",),
+               ("glBegin", GL_TRIANGLE_FAN), ("glVertex2f", 0.0, 0.0), ("glVertex2f", -0.75, -0.25),
+               ("glVertex2f", -0.25, -0.75), ("glVertex2f", 0.5, -0.5), ("glEnd",),
+               ("glBegin", GL_TRIANGLES), *triangle(size=0.5, x=-0.5), ("glEnd",)]
+    check_against_mesa(tmp_path, display)
+
+
+def test_several_planes_in_eye_space_two_sided_and_culled(tmp_path):
+    """Planes set under different modelviews (eye space: the inverse modelview at the call),
+    planes 0, 2 and 7 together, back faces lit two-sided, culling, a plane switched off."""
+    back = Arr("GLfloat", [0.25, 0.5, 1.0, 1.0])
+    display = [*LIGHT_SETUP, ("glLightModeli", GL_LIGHT_MODEL_TWO_SIDE, 1),
+               ("glMaterialfv", GL_BACK, GL_DIFFUSE, back),
+               ("glPushMatrix",), ("glRotatef", 30.0, 0.0, 0.0, 1.0), ("glTranslatef", 0.125, 0.0, 0.0),
+               ("glClipPlane", GL_CLIP_PLANE0, plane(1.0, 0.0, 0.0, 0.0)), ("glPopMatrix",),
+               ("glPushMatrix",), ("glScalef", 2.0, 0.5, 1.0),
+               ("glClipPlane", GL_CLIP_PLANE0 + 2, plane(0.0, -1.0, 0.0, 1.0)), ("glPopMatrix",),
+               ("glClipPlane", GL_CLIP_PLANE0 + 7, plane(0.5, 0.5, 0.0, 0.5)),
+               ("glEnable", GL_CLIP_PLANE0), ("glEnable", GL_CLIP_PLANE0 + 2), ("glEnable", GL_CLIP_PLANE0 + 7),
+               ("glPushMatrix",), ("glRotatef", 150.0, 0.0, 1.0, 0.0), *lit_grid(GL_QUAD_STRIP, 4),
+               ("glPopMatrix",),
+               ("glEnable", GL_CULL_FACE), ("glFrontFace", GL_CW), *lit_grid(GL_TRIANGLE_STRIP, 3, 0.5),
+               ("glDisable", GL_CULL_FACE), ("glFrontFace", 0x0901), ("glDisable", GL_CLIP_PLANE0 + 2),
+               ("glBegin", GL_TRIANGLES), *triangle(size=0.625, z=-0.25), ("glEnd",)]
+    check_against_mesa(tmp_path, display)
+
+
+def test_flat_shading_keeps_the_provoking_colour_and_lines_and_points_clip(tmp_path):
+    """Flat shading: the fan's first vertex takes the provoking colour (feedback shows it);
+    lines keep their inside segment (flat: the provoking colour at a new end); points outside
+    are dropped; perspective and a w != 1 vertex; colour material, glMaterial between vertices."""
+    reshape = [("glViewport", 0, 0, 64, 64), ("glMatrixMode", GL_PROJECTION), ("glLoadIdentity",),
+               ("glFrustum", -0.5, 0.5, -0.5, 0.5, 1.0, 10.0), ("glMatrixMode", GL_MODELVIEW),
+               ("glLoadIdentity",), ("glTranslatef", 0.0, 0.0, -3.0)]
+    display = [*LIGHT_SETUP, ("glClipPlane", GL_CLIP_PLANE0, plane(-1.0, 0.5, 0.0, 0.25)),
+               ("glClipPlane", GL_CLIP_PLANE0 + 1, plane(0.0, 1.0, 0.25, 0.375)),
+               ("glEnable", GL_CLIP_PLANE0), ("glEnable", GL_CLIP_PLANE0 + 1),
+               ("glShadeModel", GL_FLAT), *lit_grid(GL_QUAD_STRIP, 3), *lit_grid(GL_TRIANGLE_STRIP, 2, 0.5),
+               ("glBegin", GL_POLYGON), ("glVertex2f", -0.75, 0.0), ("glVertex2f", 0.0, -0.75),
+               ("glVertex2f", 0.75, 0.0), ("glVertex4f", 0.0, 1.5, 0.0, 2.0), ("glEnd",),
+               ("glColorMaterial", GL_FRONT, GL_DIFFUSE), ("glEnable", GL_COLOR_MATERIAL),
+               ("glBegin", GL_TRIANGLES), ("glColor3f", 1.0, 0.0, 0.0), ("glVertex2f", -0.75, -0.5),
+               ("glColor3f", 0.0, 1.0, 0.0), ("glVertex2f", 0.5, -0.25),
+               ("glColor3f", 0.0, 0.0, 1.0), ("glVertex2f", 0.25, 0.5), ("glEnd",),
+               ("glDisable", GL_COLOR_MATERIAL),
+               ("glBegin", GL_LINE_STRIP), ("glColor3f", 1.0, 0.5, 0.0), ("glVertex2f", -0.75, -0.75),
+               ("glVertex2f", 0.75, -0.5), ("glVertex2f", 0.75, 0.75), ("glVertex2f", -0.75, 0.5), ("glEnd",),
+               ("glShadeModel", GL_SMOOTH),
+               ("glBegin", GL_TRIANGLES), ("glNormal3f", 0.0, 0.0, 1.0), ("glVertex2f", -0.5, -0.75),
+               ("glMaterialfv", GL_FRONT, GL_DIFFUSE, Arr("GLfloat", [1.0, 0.25, 0.0, 1.0])),
+               ("glVertex2f", 0.75, 0.0), ("glNormal3f", 0.5, 0.5, 1.0), ("glVertex2f", -0.25, 0.75), ("glEnd",),
+               ("glDisable", GL_LIGHTING),
+               ("glBegin", GL_LINE_LOOP), ("glColor3f", 0.0, 1.0, 1.0), ("glVertex2f", -0.875, 0.0),
+               ("glColor3f", 1.0, 0.0, 1.0), ("glVertex2f", 0.0, -0.875), ("glVertex2f", 0.875, 0.25), ("glEnd",),
+               ("glBegin", GL_LINES), ("glVertex2f", 0.5, -0.875), ("glColor3f", 1.0, 1.0, 0.0),
+               ("glVertex2f", 0.875, -0.625), ("glEnd",),
+               ("glBegin", GL_POINTS), ("glVertex2f", -0.625, 0.25), ("glVertex2f", 0.625, 0.25),
+               ("glVertex2f", 0.0, -0.75), ("glVertex2f", 0.0, 0.0), ("glEnd",)]
+    check_against_mesa(tmp_path, display, reshape_calls=reshape)
+
+
+def test_clip_planes_in_lists_and_the_attribute_stack(tmp_path):
+    """glClipPlane compiled into a list takes the modelview at its execution; glPushAttrib's
+    transform bit saves the planes and their enables, its enable bit the enables."""
+    init = [*LIGHT_SETUP, ("glNewList", 1, GL_COMPILE), ("glClipPlane", GL_CLIP_PLANE0, plane(1.0, -1.0, 0.0, 0.0)),
+            ("glEnable", GL_CLIP_PLANE0), ("glEndList",)]
+    # (Plane 0 is off when glPopAttrib restores it: see test_mesa_keeps_clipping_by_a_plane_pop_attrib_restored.)
+    display = [("glPushMatrix",), ("glTranslatef", 0.25, 0.0, 0.0), ("glCallList", 1), ("glPopMatrix",),
+               ("glPushAttrib", 0x1000), ("glClipPlane", GL_CLIP_PLANE0, plane(-1.0, 0.0, 0.0, 0.0)),
+               ("glEnable", GL_CLIP_PLANE0 + 1), ("glClipPlane", GL_CLIP_PLANE0 + 1, plane(0.0, 1.0, 0.0, 0.5)),
+               *lit_grid(GL_QUAD_STRIP, 2), ("glDisable", GL_CLIP_PLANE0), ("glPopAttrib",),
+               *lit_grid(GL_TRIANGLE_STRIP, 2, 0.25),
+               ("glPushAttrib", 0x2000), ("glDisable", GL_CLIP_PLANE0), ("glPopAttrib",),
+               ("glBegin", GL_TRIANGLES), *triangle(size=0.5, z=0.5), ("glEnd",),
+               ("glDisable", GL_CLIP_PLANE0), ("glBegin", GL_TRIANGLES), *triangle(size=0.25, z=-0.5), ("glEnd",)]
+    check_against_mesa(tmp_path, display, init)
+
+
+def test_mesa_keeps_clipping_by_a_plane_pop_attrib_restored(tmp_path):
+    """Where Mesa departs from GL: glPopAttrib(GL_TRANSFORM_BIT) restores a plane's equation
+    (glGetClipPlane answers it), but when something was drawn since the plane was changed and it
+    stays enabled, Mesa 22.3 goes on clipping by the plane as it was drawn with (measured; without
+    that draw it clips by the restored one). The import restores the plane as GL specifies, and warns."""
+    display = [*LIGHT_SETUP, ("glClipPlane", GL_CLIP_PLANE0, plane(1.0, 0.0, 0.0, 0.0)), ("glEnable", GL_CLIP_PLANE0),
+               ("glPushAttrib", 0x1000), ("glClipPlane", GL_CLIP_PLANE0, plane(-1.0, 0.0, 0.0, 0.0)),
+               ("glBegin", GL_TRIANGLES), *triangle(size=0.25), ("glEnd",),
+               ("glPopAttrib",), *lit_grid(GL_QUAD_STRIP, 2)]
+    scene = tmp_path / "scene.c"
+    scene.write_text(c_program(display))
+    session = Session()
+    frame = session.frames(display)[-1]
+    assert any("glPopAttrib" in entry.text and "clip plane" in entry.text for entry in session.context.log)
+    mesa = reference_feedback(scene)
+    restored = predict_feedback(frame)
+    assert not compare_feedback(restored, mesa, frame.viewport).passes()
+    frame.primitives[-1].clip_planes = np.array([[-1.0, 0.0, 0.0, 0.0]])
+    stale = compare_feedback(predict_feedback(frame), mesa, frame.viewport)
+    assert stale.passes(1e-5, 1e-5), stale.summary()
+
+
+CLIP_QUERIES = [  # (modelview calls before glClipPlane, the equation)
+    ([], (1.0, 0.5, 0.25, 0.125)),
+    ([("glTranslatef", 0.25, -0.5, 2.0)], (0.0, 0.0, 1.0, 0.5)),
+    ([("glRotatef", 30.0, 1.0, 2.0, 3.0), ("glTranslatef", 0.3125, -0.1875, 0.6875)], (1.0, 0.5, 0.25, 0.1)),
+    ([("glRotatef", 30.0, 1.0, 2.0, 3.0), ("glTranslatef", 0.3125, -0.1875, 0.6875), ("glScalef", 1.5, 0.5, 2.0)],
+     (1.0, 0.5, 0.25, 0.1)),
+    ([("glScalef", 3.0, 3.0, 3.0), ("glRotatef", 75.0, 0.0, 1.0, 0.0)], (-0.7, 0.2, 0.9, -1.3)),
+    ([("gluLookAt", 0.5, 1.0, 4.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)], (0.0, 1.0, 0.0, 0.0)),
+    ([("glScalef", 0.0, 1.0, 1.0)], (1.0, 2.0, 3.0, 4.0)),   # singular: kept as given
+]
+
+
+def test_get_clip_plane_answers_as_mesa_does(tmp_path):
+    """glGetClipPlane gives the eye-space plane (float32, as doubles) Mesa gives, for
+    modelviews of every kind; planes 6 and 7 exist (llvmpipe has 8), 8 is GL_INVALID_ENUM."""
+    answers = tmp_path / "answers.txt"
+    body = []
+    for index, (transform, equation) in enumerate(CLIP_QUERIES):
+        plane_enum = GL_CLIP_PLANE0 + index % 8
+        body += ["    glLoadIdentity();", *(_c_call(name, args) for name, *args in transform),
+                 _c_call("glClipPlane", (plane_enum, Arr("GLdouble", list(equation)))),
+                 f"    glGetClipPlane({plane_enum:#x}, got);",
+                 '    fprintf(out, "%a %a %a %a\\n", got[0], got[1], got[2], got[3]);']
+    body += ["    glGetError(); glGetClipPlane(0x3008, got);", '    fprintf(out, "%x\\n", glGetError());',
+             "    glGetIntegerv(GL_MAX_CLIP_PLANES, &count);", '    fprintf(out, "%d\\n", count);']
+    scene = tmp_path / "queries.c"
+    scene.write_text("#include <GL/glut.h>\n#include <stdio.h>\nstatic void display(void)\n{\n"
+                     f'    FILE *out = fopen("{answers}", "w");\n    GLdouble got[4];\n    GLint count;\n'
+                     + "\n".join(body) + "\n    fclose(out);\n    glFlush();\n}\n"
+                     "int main(int argc, char **argv)\n{\n    glutInit(&argc, argv);\n"
+                     '    glutCreateWindow("queries");\n    glutDisplayFunc(display);\n    glutMainLoop();\n'
+                     "    return 0;\n}\n")
+    from legacy_gl.addon.reference.harness import render_reference
+    render_reference(scene)
+    lines = answers.read_text().split("\n")
+    mesa = np.array([[float.fromhex(v) for v in line.split()] for line in lines[:len(CLIP_QUERIES)]])
+    session = Session()
+    ours = []
+    for index, (transform, equation) in enumerate(CLIP_QUERIES):
+        session.call("glLoadIdentity")
+        session.run(transform)
+        session.call("glClipPlane", GL_CLIP_PLANE0 + index % 8, plane(*equation))
+        got = ArrayPointer([0.0] * 4)
+        session.functions["glGetClipPlane"](GL_CLIP_PLANE0 + index % 8, got)
+        ours.append(got.values)
+    ours = np.array(ours)
+    # Mesa inverts the modelview in float32 (by its matrix type), the importer in float64: the two
+    # round alike but for a few units in the last place of float32.
+    # Measured in units of the last place of each plane's largest coefficient.
+    scale = np.spacing(np.abs(mesa).max(axis=1).astype(np.float32)).astype(np.float64)[:, None]
+    ulps = np.abs(ours - mesa) / scale
+    print("largest difference from Mesa:", ulps.max(), "units in the last place (float32)")
+    assert np.all(ulps <= 8), (ours, mesa, ulps)
+    assert np.array_equal(ours[0], mesa[0]) and np.array_equal(ours[-1], mesa[-1])
+    assert all(np.float32(v) == v for v in ours.ravel())
+    assert int(lines[len(CLIP_QUERIES)], 16) == GL_INVALID_ENUM
+    session.functions["glGetClipPlane"](0x3008, ArrayPointer([0.0] * 4))
+    assert session.gl.state.errors[-1].code == GL_INVALID_ENUM
+    count = ArrayPointer([0])
+    session.functions["glGetIntegerv"](0x0D32, count)
+    assert count.values[0] == int(lines[len(CLIP_QUERIES) + 1]) == 8
+
+
+def test_clip_plane_enables_queries_and_errors():
+    session = Session()
+    for index in range(8):
+        session.call("glEnable", GL_CLIP_PLANE0 + index)
+        assert session.call("glIsEnabled", GL_CLIP_PLANE0 + index) == 1
+    assert not session.gl.state.errors
+    session.call("glEnable", GL_CLIP_PLANE0 + 8)
+    assert session.gl.state.errors[-1].code == GL_INVALID_ENUM
+    flag = ArrayPointer([0])
+    session.functions["glGetBooleanv"](GL_CLIP_PLANE0 + 3, flag)
+    assert flag.values == [1]
+    session.call("glClipPlane", GL_CLIP_PLANE0 + 8, plane(1.0, 0.0, 0.0, 0.0))
+    assert session.gl.state.errors[-1].code == GL_INVALID_ENUM
+    session.call("glBegin", GL_TRIANGLES)
+    session.call("glClipPlane", GL_CLIP_PLANE0, plane(1.0, 0.0, 0.0, 0.0))
+    assert session.gl.state.errors[-1].code == GL_INVALID_OPERATION
+    session.call("glEnd")
+    with pytest.raises(ScriptError, match="NaN"):
+        session.call("glClipPlane", GL_CLIP_PLANE0, plane(float("nan"), 0.0, 0.0, 0.0))
+
+
 # ---- GL semantics without Mesa -------------------------------------------------------------
 
 def _recorded(primitives) -> list:
@@ -413,8 +628,6 @@ def test_textures_are_rejected_with_the_reason():
         session.call("glDrawArrays", GL_TRIANGLES, 0, 3)
     with pytest.raises(ScriptError, match="glAccum: the accumulation buffer is outside"):
         session.call("glAccum", 0x0100, 1.0)
-    with pytest.raises(ScriptError, match="glClipPlane: user clip planes"):
-        session.call("glClipPlane", 0x3000, Arr("GLdouble", [0.0, 0.0, 1.0, 0.0]))
     assert session.call("glGetString", 0x1F02).load_string() == "1.3 Legacy GL Lighting"
 
 

@@ -133,7 +133,6 @@ CASES = (
     Case("stroke text", "glPushMatrix(); glScalef(0.01f, 0.01f, 1.0f); glutStrokeCharacter(GLUT_STROKE_ROMAN, 'W'); "
          "glPopMatrix();", "differs", "glutStrokeCharacter"),
     Case("texture", "glEnable(GL_TEXTURE_2D);", None, "glEnable(GL_TEXTURE_2D)"),
-    Case("clip plane", "glClipPlane(GL_CLIP_PLANE0, plane); glEnable(GL_CLIP_PLANE0);", "differs", "glClipPlane"),
     Case("selection mode", "glSelectBuffer(4, names); glRenderMode(GL_SELECT);", "differs",
          "glRenderMode(GL_SELECT)", approximable=False),
     Case("accumulation buffer", "glAccum(GL_LOAD, 1.0f);", None, "glAccum"),
@@ -158,7 +157,6 @@ static GLubyte holes[128], solid[128];
 static const GLubyte bits[8] = {0xFF, 0x81, 0x81, 0x81, 0x81, 0x81, 0x81, 0xFF};
 static GLubyte image[48];
 static const GLfloat red[4] = {1.0f, 0.0f, 0.0f, 1.0f};
-static const GLdouble plane[4] = {1.0, 0.0, 0.0, 0.0};
 static GLuint names[4];
 static void keyboard(unsigned char key, int x, int y)
 {

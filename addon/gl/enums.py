@@ -38,6 +38,10 @@ GL_RESCALE_NORMAL = 0x803A
 # Lights
 GL_LIGHT0 = 0x4000
 MAX_LIGHTS = 8
+
+# User clip planes (Mesa's llvmpipe has 8: GL_MAX_CLIP_PLANES; gl.h names the first 6)
+GL_CLIP_PLANE0 = 0x3000
+MAX_CLIP_PLANES = 8
 GL_AMBIENT = 0x1200
 GL_DIFFUSE = 0x1201
 GL_SPECULAR = 0x1202

@@ -127,6 +127,17 @@ def normal_matrix(modelview: np.ndarray) -> np.ndarray:
         return np.eye(3)
 
 
+def inverse_or_identity(matrix: np.ndarray) -> np.ndarray:
+    """The 4×4 inverse; identity for a singular matrix (Mesa's fallback, so glClipPlane then
+    keeps the equation as given)."""
+    try:
+        with np.errstate(all="ignore"):
+            inverse = np.linalg.inv(matrix)
+    except np.linalg.LinAlgError:
+        return np.eye(4)
+    return inverse if np.isfinite(inverse).all() else np.eye(4)
+
+
 def rescale_factor(modelview: np.ndarray) -> float:
     """GL_RESCALE_NORMAL's factor: 1/|third row of the inverse upper-left 3×3| (GL 1.2, 2.11.3)."""
     inverse = normal_matrix(modelview).T

@@ -24,6 +24,7 @@ from .enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_CCW, GL_COLO
                     GL_SHININESS, GL_SINGLE_COLOR, GL_SMOOTH, GL_SPECULAR, GL_SPOT_CUTOFF, GL_SPOT_DIRECTION,
                     GL_SPOT_EXPONENT, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW, GL_TEXTURE, GL_TRIANGLES, GL_TRIANGLE_FAN,
                     GL_TRIANGLE_STRIP, MAX_LIGHTS, MODELVIEW_STACK_DEPTH, PROJECTION_STACK_DEPTH, TEXTURE_STACK_DEPTH)
+from .enums import GL_CLIP_PLANE0, MAX_CLIP_PLANES
 
 Vec4 = tuple[float, float, float, float]
 Vec3 = tuple[float, float, float]
@@ -156,6 +157,8 @@ class Primitive:
     cull_face: int | None        # the culled face while GL_CULL_FACE is on
     position: tuple | None       # where glBegin was called
     depth_test: bool = False     # GL_DEPTH_TEST enabled at glEnd
+    # (P, 4) the eye-space user clip planes enabled at glEnd, in plane order; None: none enabled
+    clip_planes: np.ndarray | None = None
 
 
 _LIGHT_VECTOR_PARAMS = {GL_AMBIENT: "ambient", GL_DIFFUSE: "diffuse", GL_SPECULAR: "specular"}
@@ -172,6 +175,7 @@ TRACKED_PROPERTIES = {GL_AMBIENT: ("ambient",), GL_DIFFUSE: ("diffuse",), GL_SPE
                       GL_EMISSION: ("emission",), GL_AMBIENT_AND_DIFFUSE: ("ambient", "diffuse")}
 _CAPABILITIES = {GL_LIGHTING, GL_COLOR_MATERIAL, GL_NORMALIZE, GL_RESCALE_NORMAL,
                  GL_CULL_FACE, GL_DEPTH_TEST}
+_CLIP_PLANES = frozenset(range(GL_CLIP_PLANE0, GL_CLIP_PLANE0 + MAX_CLIP_PLANES))
 _PRIMITIVES = {GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES,
                GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON}
 _STACK_DEPTHS = {GL_MODELVIEW: MODELVIEW_STACK_DEPTH, GL_PROJECTION: PROJECTION_STACK_DEPTH,
@@ -212,6 +216,8 @@ class GLState:
         self.primitives: list[Primitive] = []
         self._open: _OpenPrimitive | None = None
         self._setup_cache: LightingSetup | None = None
+        # glClipPlane's equations in eye coordinates (float32), GL's default (0, 0, 0, 0)
+        self.clip_plane_equations: list[Vec4] = [(0.0, 0.0, 0.0, 0.0)] * MAX_CLIP_PLANES
 
     # -- errors ---------------------------------------------------------------------------
     def _error(self, code: int, function: str, message: str) -> None:
@@ -243,6 +249,9 @@ class GLState:
         index = self._light_index(cap)
         if index is not None:
             self.lights[index] = replace(self.lights[index], enabled=on)
+        elif cap in _CLIP_PLANES:
+            (self.enabled.add if on else self.enabled.discard)(cap)
+            return  # clip planes are not part of the lighting setup
         elif cap in _CAPABILITIES:
             was_on = cap in self.enabled
             (self.enabled.add if on else self.enabled.discard)(cap)
@@ -609,6 +618,37 @@ class GLState:
             cull_face=self.cull_face_mode if GL_CULL_FACE in self.enabled else None,
             position=primitive.position,
             depth_test=GL_DEPTH_TEST in self.enabled))
+        self.primitives[-1].clip_planes = self.enabled_clip_planes()
+
+    # -- user clip planes -------------------------------------------------------------------
+    def glClipPlane(self, plane: int, equation) -> None:
+        """Stores the plane in eye coordinates: the equation (as float32, as Mesa keeps it) times
+        the inverse of the modelview in force (a point is kept where plane · eye >= 0). A singular
+        modelview leaves the equation as given, as Mesa's inverse then falls back to identity."""
+        if not self._outside_begin_end("glClipPlane"):
+            return
+        index = plane - GL_CLIP_PLANE0
+        if not 0 <= index < MAX_CLIP_PLANES:
+            self._error(GL_INVALID_ENUM, "glClipPlane", f"unknown clip plane {plane:#x}")
+            return
+        values = np.asarray(f32_tuple(equation, 4), dtype=np.float64)
+        with _overflow_is_a_result():
+            self.clip_plane_equations[index] = f32_tuple(values @ matrices.inverse_or_identity(self.modelview), 4)
+
+    def glGetClipPlane(self, plane: int) -> Vec4 | None:
+        """The plane's eye-space equation; None (and GL_INVALID_ENUM) for an unknown plane."""
+        if not self._outside_begin_end("glGetClipPlane"):
+            return None
+        index = plane - GL_CLIP_PLANE0
+        if not 0 <= index < MAX_CLIP_PLANES:
+            self._error(GL_INVALID_ENUM, "glGetClipPlane", f"unknown clip plane {plane:#x}")
+            return None
+        return self.clip_plane_equations[index]
+
+    def enabled_clip_planes(self) -> np.ndarray | None:
+        """(P, 4) the enabled planes' eye-space equations in plane order, or None when none is on."""
+        planes = [self.clip_plane_equations[cap - GL_CLIP_PLANE0] for cap in sorted(self.enabled & _CLIP_PLANES)]
+        return np.asarray(planes, dtype=np.float64).reshape(-1, 4) if planes else None
 
     @property
     def inside_begin_end(self) -> bool:

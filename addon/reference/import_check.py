@@ -22,7 +22,15 @@ How Mesa 22.3 reports primitives in feedback (measured with llvmpipe; the tests 
 * flat shading does not change the reported colours: each vertex keeps its own
   (the provoking vertex is chosen by the rasterizer, after feedback);
 * points and lines are lit like any vertex when lighting is on, and report the front
-  colour; a line loop's and strip's segments are LINE or LINE_RESET tokens.
+  colour; a line loop's and strip's segments are LINE or LINE_RESET tokens;
+* with user clip planes (``scene.clipping``, which follows Mesa's clipper) a clipped triangle
+  arrives as the triangles of its clipped polygon's fan, each faced (and culled) by its own
+  area; a new vertex reports the interpolation of its edge's colours, except under flat
+  shading: there the fan's first vertex (every triangle's third) reports the provoking
+  vertex's colour, and the other new vertices whatever Mesa's clipper last left in its
+  scratch vertex (it interpolates only what is not flat; GL leaves these colours undefined:
+  predicted as NaN, which the comparison skips); a clipped line reports its kept segment, a new end under flat shading with the
+  provoking (second) vertex's colour; a point outside a plane is not reported.
 
 Positions are compared in normalised device coordinates (window x, y scaled by the
 viewport's half size, z by 2), so that a tolerance means the same in any window:
@@ -35,8 +43,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..gl.enums import GL_CCW, GL_FRONT, GL_FRONT_AND_BACK, GL_POINTS
+from ..gl.enums import GL_CCW, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK, GL_POINTS
 from ..lighting.equation import eye_positions, light_vertices, shade_primitive
+from ..scene.clipping import clip_segments, clip_triangles, lerp, mix, points_kept
 from ..scene.description import Batch, Frame, describe
 from ..scene.triangulate import line_segments, triangulate
 from ..scene.window import window_coordinates
@@ -50,7 +59,7 @@ class PredictedItem:
     """One feedback item as Mesa should report it."""
     kind: str                    # POLYGON, LINE or POINT
     window: np.ndarray           # (N, 3) window coordinates
-    colors: np.ndarray           # (N, 4) reported (clamped primary) colours
+    colors: np.ndarray           # (N, 4) reported (clamped primary) colours; NaN: not defined by GL
     source: tuple | None         # where its glBegin was called
     clipped: bool = False        # some vertex lies outside the view volume
 
@@ -127,31 +136,80 @@ def predict_feedback(frame: Frame) -> list[PredictedItem]:
         if count == 0:
             continue
         eye = eye_positions(primitive.modelview, primitive.positions)
-        window = window_coordinates(eye, primitive.projection, frame.viewport)
-        outside = _outside_view_volume(eye, primitive.projection)
         lit = shade_primitive(primitive)
         front = np.asarray(lit.front, dtype=np.float64)
         back = front if lit.back is None else np.asarray(lit.back, dtype=np.float64)
+        planes = primitive.clip_planes
+        flat = primitive.shade_model == GL_FLAT
         source = primitive.position
 
-        def item(kind: str, indices, colors: np.ndarray) -> PredictedItem:
-            indices = list(indices)
-            return PredictedItem(kind, window[indices], colors[indices], source,
-                                 clipped=bool(outside[indices].any()))
+        def corners_of(corner_eye: np.ndarray):
+            """Window coordinates and whether each is outside the view volume."""
+            return (window_coordinates(corner_eye, primitive.projection, frame.viewport),
+                    _outside_view_volume(corner_eye, primitive.projection))
 
+        def item(kind: str, window: np.ndarray, outside: np.ndarray, colors: np.ndarray) -> PredictedItem:
+            return PredictedItem(kind, window, colors, source, clipped=bool(outside.any()))
+
+        window, outside = corners_of(eye)
         if primitive.mode == GL_POINTS:
-            items += [item("POINT", [i], front) for i in range(count)]
+            kept = np.ones(count, dtype=bool) if planes is None else points_kept(eye, planes)
+            items += [item("POINT", window[[i]], outside[[i]], front[[i]]) for i in np.flatnonzero(kept)]
             continue
         segments = line_segments(primitive.mode, count)
         if len(segments):
-            items += [item("LINE", segment, front) for segment in segments]
+            if planes is None:
+                items += [item("LINE", window[segment], outside[segment], front[segment]) for segment in segments]
+                continue
+            cut = clip_segments(eye, segments, planes)
+            reversed_pairs = cut.pairs[:, ::-1]
+            # Each end: the original where it was not cut, else interpolated (flat: the provoking colour).
+            start_colours = front[cut.pairs[:, 1]] if flat else lerp(front, cut.pairs, cut.t0)
+            end_colours = front[cut.pairs[:, 1]] if flat else lerp(front, reversed_pairs, cut.t1)
+            start_colours[cut.t0 == 0] = front[cut.pairs[cut.t0 == 0, 0]]
+            end_colours[cut.t1 == 0] = front[cut.pairs[cut.t1 == 0, 1]]
+            ends = np.stack([lerp(eye, cut.pairs, cut.t0), lerp(eye, reversed_pairs, cut.t1)], axis=1)
+            end_window, end_outside = corners_of(ends.reshape(-1, 4))
+            for k in range(len(cut.pairs)):
+                items.append(item("LINE", end_window[2 * k:2 * k + 2], end_outside[2 * k:2 * k + 2],
+                                  np.stack([start_colours[k], end_colours[k]])))
             continue
-        triangles, _ = triangulate(primitive.mode, count)
-        for triangle in triangles:
+        triangles, provoking = triangulate(primitive.mode, count)
+        clipped = None
+        corners_eye, corners_front, corners_back = eye, front, back
+        if planes is not None:
+            clipped = clip_triangles(eye, triangles, provoking, planes)
+            triangles, provoking = clipped.triangles, clipped.provoking
+            corners_eye = np.concatenate([eye, clipped.eye])
+            corners_front = np.concatenate([front, mix(front, clipped.sources, clipped.weights)])
+            corners_back = np.concatenate([back, mix(back, clipped.sources, clipped.weights)])
+        if clipped is not None:
+            window, outside = corners_of(corners_eye)
+        for index, triangle in enumerate(triangles):
             face = _visible_face(window[triangle], primitive.front_face, primitive.cull_face)
-            if face is not None:
-                items.append(item("POLYGON", triangle, front if face == "front" else back))
+            if face is None:
+                continue
+            colours = (corners_front if face == "front" else corners_back)[triangle]
+            if flat and clipped is not None and clipped.clipped[index]:
+                colours = _flat_fan_colours(colours, triangle >= count,
+                                            (front if face == "front" else back)[provoking[index]])
+            items.append(item("POLYGON", window[triangle], outside[triangle], colours))
     return items
+
+
+def _flat_fan_colours(colours: np.ndarray, new: np.ndarray, provoking_colour: np.ndarray) -> np.ndarray:
+    """A flat-shaded clipped triangle's reported colours: the third corner (the fan's first
+    vertex) the provoking colour, the other new vertices undefined (NaN)."""
+    colours = colours.copy()
+    colours[new] = np.nan
+    colours[2] = provoking_colour
+    return colours
+
+
+def _colour_error(reported: np.ndarray, expected: np.ndarray) -> float:
+    """The largest colour difference, over the components GL defines (``expected`` not NaN)."""
+    difference = np.abs(reported - expected)
+    return float(np.max(np.where(np.isnan(expected), 0.0, difference), initial=0.0))
 
 
 def _batch_colours(batch: Batch) -> tuple[np.ndarray, np.ndarray]:
@@ -170,6 +228,10 @@ def _batch_colours(batch: Batch) -> tuple[np.ndarray, np.ndarray]:
         lit = light_vertices(setup, batch.eye_positions[rows], batch.eye_normals[rows], batch.colors[rows])
         front[rows] = lit.front
         back[rows] = lit.front if lit.back is None else lit.back
+    new = batch.clipped_vertices
+    if new.any():  # a vertex made by clipping reports the interpolation of its sources' colours
+        front[new] = mix(front, batch.clip_sources[new], batch.clip_weights[new])
+        back[new] = mix(back, batch.clip_sources[new], batch.clip_weights[new])
     return front, back
 
 
@@ -183,12 +245,19 @@ def predict_description_triangles(frame: Frame) -> list[PredictedItem]:
         outside = _outside_view_volume(batch.eye_positions, batch.projection)
         front, back = _batch_colours(batch)
         source = batch.sources[0] if batch.sources else None
-        for triangle in batch.triangles:
+        # Under flat shading the third corner of a clipped triangle (its fan's first vertex)
+        # reports the provoking vertex's colour; every triangle of a fan has a new vertex.
+        flat_fans = batch.clipped_vertices[batch.triangles].any(axis=1) if batch.shade_model == GL_FLAT \
+            else np.zeros(len(batch.triangles), dtype=bool)
+        for index, triangle in enumerate(batch.triangles):
             face = _visible_face(window[triangle], batch.front_face, batch.cull_face)
             if face is None:
                 continue
-            colours = front if face == "front" else back
-            items.append(PredictedItem("POLYGON", window[triangle], colours[triangle], source,
+            colours = (front if face == "front" else back)[triangle]
+            if flat_fans[index]:
+                colours = _flat_fan_colours(colours, batch.clipped_vertices[triangle],
+                                            (front if face == "front" else back)[batch.provoking[index]])
+            items.append(PredictedItem("POLYGON", window[triangle], colours, source,
                                        clipped=bool(outside[triangle].any())))
     return items
 
@@ -235,7 +304,7 @@ def check_description(frame: Frame, mesa: list[FeedbackItem]) -> FeedbackCheck:
             continue
         actual = reported[partner].vertices
         position_error = float(np.max(np.abs(predicted_corners[index] - reported_corners[partner])))
-        color_error = float(np.max(np.abs(actual[:, 3:7] - expected.colors)))
+        color_error = _colour_error(actual[:, 3:7], expected.colors)
         if position_error >= check.max_position_error:
             check.max_position_error, check.worst_position_source = position_error, expected.source
         if color_error >= check.max_color_error:
@@ -283,7 +352,7 @@ def compare_feedback(predicted: list[PredictedItem], mesa: list[FeedbackItem],
                                     f"{actual.kind} of {len(actual.vertices)}")
             break
         position_error = float(np.max(np.abs(actual.vertices[:, :3] - expected.window) * scale))
-        color_error = float(np.max(np.abs(actual.vertices[:, 3:7] - expected.colors)))
+        color_error = _colour_error(actual.vertices[:, 3:7], expected.colors)
         if not np.isfinite(position_error):
             position_error = float("inf")
         if position_error > check.max_position_error or check.worst_position_source is None:

@@ -20,6 +20,7 @@ import numpy as np
 
 from ..gl.state import LightingSetup, Primitive
 from ..lighting.equation import eye_normals, eye_positions
+from .clipping import clip_triangles, mix
 from .triangulate import rasterised_triangles
 
 
@@ -54,6 +55,18 @@ class Batch:
     # (V,) the setup of the first vertex of each vertex's glBegin/glEnd block: what a per-fragment
     # program sees as its material uniform (Phong mode); empty when not recorded.
     block_setups: list[LightingSetup] = field(default_factory=list)
+    # User clip planes (clipping.py): vertices made on the planes' edges interpolate three original
+    # vertices of the batch. (V, 3) the vertices each vertex interpolates (itself three times when it
+    # is original) and (V, 3) their weights; None when nothing in the batch was clipped.
+    clip_sources: np.ndarray | None = None
+    clip_weights: np.ndarray | None = None
+
+    @property
+    def clipped_vertices(self) -> np.ndarray:
+        """(V,) bool: the vertices made by clipping."""
+        if self.clip_sources is None:
+            return np.zeros(len(self.eye_positions), dtype=bool)
+        return self.clip_weights[:, 0] != 1.0
 
 
 @dataclass
@@ -113,8 +126,6 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
                 unlit_order.append(drawn)
                 drawn += 1
             continue
-        order = np.arange(drawn, drawn + len(triangles))
-        drawn += len(triangles)
         projection = primitive.projection
         eye = eye_positions(primitive.modelview, primitive.positions)
         normals = np.empty((count, 3))
@@ -122,6 +133,23 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             rows = primitive.setup_index == index
             normals[rows] = eye_normals(setup, primitive.modelview, primitive.normals[rows])
         vertex_setups = [primitive.setups[i] for i in primitive.setup_index]
+        colors = primitive.colors
+        sources = weights = None
+        if primitive.clip_planes is not None:
+            clipped = clip_triangles(eye, triangles, provoking, primitive.clip_planes)
+            triangles, provoking = clipped.triangles, clipped.provoking
+            # New vertices carry the interpolated position, normal and colour (what per-fragment
+            # shading interpolates); their lit colour is the mix of their sources' (corner_data).
+            eye = np.concatenate([eye, clipped.eye])
+            normals = np.concatenate([normals, mix(normals, clipped.sources, clipped.weights)])
+            colors = np.concatenate([colors, mix(colors, clipped.sources, clipped.weights)])
+            # A new vertex takes the setup of its triangle's provoking vertex (the triangle's batch).
+            vertex_setups += [vertex_setups[v] for v in clipped.new_provoking]
+            sources = np.concatenate([np.repeat(np.arange(count)[:, None], 3, axis=1), clipped.sources])
+            weights = np.concatenate([np.tile([1.0, 0.0, 0.0], (count, 1)), clipped.weights])
+            count = len(eye)
+        order = np.arange(drawn, drawn + len(triangles))
+        drawn += len(triangles)
         # A triangle belongs to the batch of its provoking vertex's setup.
         for setup_index, setup in enumerate(primitive.setups):
             chosen = primitive.setup_index[provoking] == setup_index
@@ -131,11 +159,16 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             parts = grouped.setdefault(key, {"primitive": primitive, "setup": setup, "eye": [],
                                              "normals": [], "colors": [], "setups": [],
                                              "triangles": [], "provoking": [], "sources": [],
-                                             "order": [], "count": 0, "block_setups": []})
+                                             "order": [], "count": 0, "block_setups": [],
+                                             "clip_sources": [], "clip_weights": [], "clipped": False})
             offset = parts["count"]
             parts["eye"].append(eye)
             parts["normals"].append(normals)
-            parts["colors"].append(primitive.colors)
+            parts["colors"].append(colors)
+            identity = np.repeat(np.arange(count)[:, None], 3, axis=1)
+            parts["clip_sources"].append((identity if sources is None else sources) + offset)
+            parts["clip_weights"].append(np.tile([1.0, 0.0, 0.0], (count, 1)) if weights is None else weights)
+            parts["clipped"] |= sources is not None
             parts["setups"] += vertex_setups
             parts["block_setups"] += [vertex_setups[0]] * count
             parts["triangles"].append(triangles[chosen] + offset)
@@ -154,7 +187,9 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             block_setups=parts["block_setups"],
             triangles=np.concatenate(parts["triangles"]), provoking=np.concatenate(parts["provoking"]),
             sources=parts["sources"], depth_test=primitive.depth_test,
-            draw_order=np.concatenate(parts["order"])))
+            draw_order=np.concatenate(parts["order"]),
+            clip_sources=np.concatenate(parts["clip_sources"]) if parts["clipped"] else None,
+            clip_weights=np.concatenate(parts["clip_weights"]) if parts["clipped"] else None))
     return SceneDescription(window_size=frame.window_size, viewport=frame.viewport,
                             clear_color=frame.clear_color, projection=projection, view=view,
                             batches=batches, unlit_primitives=unlit, unlit_draw_order=unlit_order,

@@ -1,7 +1,7 @@
 """glPushAttrib / glPopAttrib for the state the importer models (GL 1.5 table 6.x, by group).
 
 The groups holding modelled state are saved and restored: current (colour and
-normal), enable, lighting, polygon, transform, viewport, and the colour and depth
+normal), enable, lighting, polygon, transform (with the clip planes), viewport, and the colour and depth
 buffers' enables; and, by the same groups, the unmodelled settings and capabilities
 ``gl_unmodelled`` keeps (so that state a program restores no longer counts at a draw);
 16 deep, as Mesa. Each group restores the enable flags of its own capabilities, as GL does.
@@ -10,9 +10,9 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ...gl.enums import (GL_COLOR_MATERIAL, GL_CULL_FACE, GL_DEPTH_TEST, GL_LIGHTING, GL_NORMALIZE,
+from ...gl.enums import (GL_CLIP_PLANE0, GL_COLOR_MATERIAL, GL_CULL_FACE, GL_DEPTH_TEST, GL_LIGHTING, GL_NORMALIZE,
                          GL_RESCALE_NORMAL, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW)
-from .gl_entry_points import STATE_CAPABILITIES
+from .gl_entry_points import CLIP_PLANE_CAPABILITIES, STATE_CAPABILITIES
 
 GL_CURRENT_BIT, GL_POLYGON_BIT, GL_LIGHTING_BIT, GL_DEPTH_BUFFER_BIT = 0x1, 0x8, 0x40, 0x100
 GL_VIEWPORT_BIT, GL_TRANSFORM_BIT, GL_ENABLE_BIT, GL_COLOR_BUFFER_BIT = 0x800, 0x1000, 0x2000, 0x4000
@@ -46,7 +46,7 @@ class AttribStack:
         if mask & GL_POLYGON_BIT:
             saved["polygon"] = (state.cull_face_mode, state.front_face)
         if mask & GL_TRANSFORM_BIT:
-            saved["transform"] = state.matrix_mode
+            saved["transform"] = (state.matrix_mode, list(state.clip_plane_equations))
         if mask & GL_VIEWPORT_BIT:
             saved["viewport"] = library.viewport
         if mask & GL_COLOR_BUFFER_BIT:
@@ -73,7 +73,14 @@ class AttribStack:
         if "polygon" in saved:
             state.cull_face_mode, state.front_face = saved["polygon"]
         if "transform" in saved:
-            state.matrix_mode = saved["transform"]
+            state.matrix_mode, equations = saved["transform"]
+            for index, (now, restored) in enumerate(zip(state.clip_plane_equations, equations)):
+                cap = GL_CLIP_PLANE0 + index
+                if now != restored and cap in state.enabled and cap in saved["enabled"]:
+                    library.warn_once(f"glPopAttrib restores clip plane {index} while it stays enabled: the "
+                                      f"import clips by the restored plane, as GL specifies; Mesa 22.3 goes on "
+                                      f"clipping by the plane as it was when something was drawn with it")
+            state.clip_plane_equations = list(equations)
         if "viewport" in saved:
             library.viewport = saved["viewport"]
         if "color_buffer" in saved:
@@ -98,7 +105,7 @@ def _restored_enables(mask: int) -> set[int]:
     if mask & GL_POLYGON_BIT:
         restored |= {GL_CULL_FACE}
     if mask & GL_TRANSFORM_BIT:
-        restored |= {GL_NORMALIZE, GL_RESCALE_NORMAL}
+        restored |= {GL_NORMALIZE, GL_RESCALE_NORMAL, *CLIP_PLANE_CAPABILITIES}
     if mask & GL_DEPTH_BUFFER_BIT:
         restored |= {GL_DEPTH_TEST}
     return restored

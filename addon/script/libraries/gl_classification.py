@@ -55,7 +55,6 @@ _MAPS = tuple(f"GL_MAP{d}_{n}" for d in (1, 2) for n in ("COLOR_4", "INDEX", "NO
                                                              "TEXTURE_COORD_2", "TEXTURE_COORD_3",
                                                              "TEXTURE_COORD_4", "VERTEX_3", "VERTEX_4"))
 TEXTURES = "textures are outside what Legacy GL Lighting imports; texturing is not modelled"
-CLIP_PLANES = "user clip planes are outside what Legacy GL Lighting imports; clipping by them is not modelled"
 NO_FRAME = "it does not change the frame"
 
 ROWS: tuple[Row, ...] = (
@@ -191,10 +190,12 @@ ROWS: tuple[Row, ...] = (
         approximable=False),
     Row("textures", HARMLESS, r"glTexCoord[1234][sifd]v?|glMultiTexCoord[1234][sifd]v?", (),
         "texture coordinates change nothing without a texture", reason="there is no texture to apply"),
-    Row("clip planes", UNMODELLED, r"glClipPlane", tuple(f"GL_CLIP_PLANE{i}" for i in range(6)),
-        "refused at the call", reason=CLIP_PLANES, refused="call"),
-    Row("clip planes", UNMODELLED, r"glGetClipPlane", (), "refused at the call: the program would read it",
-        reason=CLIP_PLANES, refused="call", approximable=False),
+    Row("clip planes", MODELLED, r"glClipPlane|glGetClipPlane", tuple(f"GL_CLIP_PLANE{i}" for i in range(6)),
+        "in eye space, as GL defines them (the plane times the inverse of the modelview at the call; "
+        "kept where plane · eye >= 0), all 8 of llvmpipe's (GL_MAX_CLIP_PLANES); primitives are clipped "
+        "at import as llvmpipe clips them: each triangle, as it is rasterised, against each enabled "
+        "plane in turn (Sutherland–Hodgman), lines to their kept segment, points dropped; a new "
+        "vertex's colour interpolates its edge's lit colours (the provoking vertex's under flat shading)"),
     # -- other modes -------------------------------------------------------------------------
     Row("selection and feedback", UNMODELLED, r"glRenderMode", (),
         "GL_RENDER, the mode the frame is drawn in, passes (and answers 0); GL_SELECT and GL_FEEDBACK "

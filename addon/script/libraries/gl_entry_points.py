@@ -9,25 +9,25 @@ position), one refused at the call raises ``NotModelledError`` naming it and why
 not know is a ScriptError that says so (the tests keep the table complete).
 
 Capabilities likewise (``capability_kind``): GLState's own (lights and
-``STATE_CAPABILITIES``); ``"refused"`` (textures, clip planes, the client arrays);
+``STATE_CAPABILITIES``); ``"refused"`` (textures, the client arrays);
 ``"tracked"`` (the rest: kept by ``gl_unmodelled``, harmless or checked at each draw).
 """
 from __future__ import annotations
 
 from typing import Callable
 
-from ...gl.enums import (GL_COLOR_MATERIAL, GL_CULL_FACE, GL_DEPTH_TEST, GL_LIGHT0, GL_LIGHTING, GL_NORMALIZE,
-                         GL_RESCALE_NORMAL, MAX_LIGHTS)
-from .gl_classification import CLIP_PLANES, HARMLESS, MODELLED, TEXTURES, UNMODELLED, classify, classify_capability
+from ...gl.enums import (GL_CLIP_PLANE0, GL_COLOR_MATERIAL, GL_CULL_FACE, GL_DEPTH_TEST, GL_LIGHT0, GL_LIGHTING,
+                         GL_NORMALIZE, GL_RESCALE_NORMAL, MAX_CLIP_PLANES, MAX_LIGHTS)
+from .gl_classification import HARMLESS, MODELLED, TEXTURES, UNMODELLED, classify, classify_capability
 from ..runtime.interface import ScriptError
 
-__all__ = ["TEXTURES", "CLIP_PLANES", "STATE_CAPABILITIES", "capability_kind", "is_light", "is_clip_plane",
-           "unmodelled_entry_point"]
+__all__ = ["TEXTURES", "STATE_CAPABILITIES", "CLIP_PLANE_CAPABILITIES", "capability_kind", "is_light",
+           "is_clip_plane", "unmodelled_entry_point"]
 
-GL_CLIP_PLANE0 = 0x3000
-CLIP_PLANE_COUNT = 6
+# GL_CLIP_PLANE0..7: Mesa's llvmpipe has 8 (gl.h names the first 6, but glEnable takes all 8).
+CLIP_PLANE_CAPABILITIES = frozenset(range(GL_CLIP_PLANE0, GL_CLIP_PLANE0 + MAX_CLIP_PLANES))
 STATE_CAPABILITIES = {GL_LIGHTING, GL_COLOR_MATERIAL, GL_NORMALIZE, GL_RESCALE_NORMAL,
-                      GL_CULL_FACE, GL_DEPTH_TEST}
+                      GL_CULL_FACE, GL_DEPTH_TEST, *CLIP_PLANE_CAPABILITIES}
 
 
 def is_light(cap: int) -> bool:
@@ -36,7 +36,7 @@ def is_light(cap: int) -> bool:
 
 
 def is_clip_plane(cap: int) -> bool:
-    return 0 <= cap - GL_CLIP_PLANE0 < CLIP_PLANE_COUNT
+    return cap in CLIP_PLANE_CAPABILITIES
 
 
 def capability_kind(cap: int) -> str:

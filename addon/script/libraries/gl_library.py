@@ -217,7 +217,16 @@ class GLLibrary:
             "glEnable": enable, "glDisable": disable,
             "glClearColor": clear_color,
             "glViewport": lambda x, y, w, h: emit(self._set_viewport, x, y, w, h),
+            "glClipPlane": lambda plane, pointer: emit(state.glClipPlane, plane,
+                                                       load_finite("glClipPlane", pointer, 4)),
+            "glGetClipPlane": self._get_clip_plane,
         }
+
+    def _get_clip_plane(self, plane: int, pointer) -> None:
+        """glGetClipPlane: executed at once (never compiled), the eye-space equation as doubles."""
+        values = self.state.glGetClipPlane(plane)
+        if values is not None:
+            self.store("glGetClipPlane", pointer, [float(v) for v in values])
 
     def _capability(self, cap: int, on: bool, function: str) -> None:
         kind = capability_kind(cap)

@@ -13,7 +13,7 @@ from ...gl.enums import (GL_AMBIENT, GL_BACK, GL_CONSTANT_ATTENUATION, GL_DIFFUS
                          GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE,
                          GL_LINEAR_ATTENUATION, GL_MODELVIEW, GL_POSITION, GL_PROJECTION, GL_QUADRATIC_ATTENUATION,
                          GL_SEPARATE_SPECULAR_COLOR, GL_SHADE_MODEL, GL_SHININESS, GL_SINGLE_COLOR, GL_SPECULAR,
-                         GL_SPOT_CUTOFF, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_TEXTURE, MAX_LIGHTS,
+                         GL_SPOT_CUTOFF, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_TEXTURE, MAX_CLIP_PLANES, MAX_LIGHTS,
                          MODELVIEW_STACK_DEPTH, PROJECTION_STACK_DEPTH)
 from .display_lists import MAX_LIST_NESTING
 from .gl_entry_points import STATE_CAPABILITIES, capability_kind, is_light
@@ -136,6 +136,7 @@ class GLQueries:
             0x0B46: lambda: [(state.front_face, "int")],                    # GL_FRONT_FACE
             0x0B45: lambda: [(state.cull_face_mode, "int")],                # GL_CULL_FACE_MODE
             0x0D31: lambda: [(MAX_LIGHTS, "int")],                          # GL_MAX_LIGHTS
+            0x0D32: lambda: [(MAX_CLIP_PLANES, "int")],                     # GL_MAX_CLIP_PLANES
             0x0BA3: lambda: [(len(state.stacks[GL_MODELVIEW]), "int")],     # GL_MODELVIEW_STACK_DEPTH
             0x0BA4: lambda: [(len(state.stacks[GL_PROJECTION]), "int")],    # GL_PROJECTION_STACK_DEPTH
             0x0D36: lambda: [(MODELVIEW_STACK_DEPTH, "int")],               # GL_MAX_MODELVIEW_STACK_DEPTH

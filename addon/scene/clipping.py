@@ -1,0 +1,232 @@
+"""User clip planes (glClipPlane) as llvmpipe applies them: Mesa's draw module's clip stage
+(``draw_pipe_clip.c``), in eye space.
+
+GL keeps a point where plane · eye >= 0 for every enabled plane (the planes are already in
+eye coordinates, see ``GLState.glClipPlane``). Mesa clips primitives after they are split
+into triangles, one triangle at a time:
+
+* a triangle none of whose vertices is outside a plane passes whole, one with all three
+  outside the same plane is dropped; any other is clipped against each plane some vertex is
+  outside of, in plane order, by Sutherland–Hodgman: walking the polygon's edges from its
+  first vertex, an inside vertex is kept and an edge crossing the plane gets a new vertex,
+  interpolated from the vertex nearer the plane (``t`` the share of the way, computed from
+  the two distances). The polygon left is emitted as the fan (v[i-1], v[i], v[0]): v[0] last,
+  where GL's provoking vertex is; under flat shading v[0] carries the original triangle's
+  provoking colour, which is then the colour of every triangle of the fan;
+* a line segment keeps the part inside every plane (``t0`` cut from its start, ``t1`` from
+  its end; nothing when they meet); under flat shading a new end keeps the segment's
+  provoking (second) vertex's colour;
+* a point outside a plane is dropped.
+
+A new vertex interpolates everything a vertex carries (clip position, lit colours, the
+varyings) linearly in ``t`` in clip space, which is linear in eye space too. Its colour is
+so the interpolation of the lit colours, never the lighting of the interpolated position and
+normal. Rather than chains of ``t`` (a vertex cut by a second plane interpolates vertices the
+first plane made), each new vertex is given as weights over its original triangle's three
+vertices (barycentric in clip space): the same interpolation, composed, and what the Blender
+side needs to mix the three lit colours (``corner_data``).
+
+Distances are computed in float64 in eye space (Mesa computes them in float32 in clip space,
+with the plane taken there through the inverse projection); the two differ by rounding only.
+The view volume's own planes are not applied: Blender's camera clips (and GL's guard band
+makes x and y clipping invisible); a primitive reaching outside the view volume is reported
+by ``reference.import_check``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class ClippedTriangles:
+    """Triangles after clipping. Vertex indices below V (the original count) are original
+    vertices; index V + i is the new vertex ``i``."""
+    triangles: np.ndarray   # (T', 3) vertex indices, GL's winding
+    provoking: np.ndarray   # (T',) the original triangle's provoking vertex (an original index)
+    origin: np.ndarray      # (T',) index of the original triangle each came from
+    clipped: np.ndarray     # (T',) bool: part of a clipped triangle's fan (its third corner is the fan's v[0])
+    eye: np.ndarray         # (N, 4) the new vertices' eye positions (homogeneous, w not divided)
+    sources: np.ndarray     # (N, 3) the original vertices each new vertex interpolates (its triangle's)
+    weights: np.ndarray     # (N, 3) their weights (summing to 1)
+    new_provoking: np.ndarray  # (N,) the provoking vertex of each new vertex's original triangle
+
+    @property
+    def count(self) -> int:
+        return len(self.eye)
+
+
+def distances(eye: np.ndarray, planes: np.ndarray) -> np.ndarray:
+    """(V, P) plane · eye for every vertex and plane."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        return np.asarray(eye, dtype=np.float64) @ np.asarray(planes, dtype=np.float64).T
+
+
+def _finite(value: float) -> bool:
+    return value == value and abs(value) != float("inf")
+
+
+def clip_triangles(eye: np.ndarray, triangles: np.ndarray, provoking: np.ndarray,
+                   planes: np.ndarray) -> ClippedTriangles:
+    """Clips (T, 3) triangles of (V, 4) eye positions against (P, 4) eye-space planes."""
+    eye = np.asarray(eye, dtype=np.float64)
+    triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
+    provoking = np.asarray(provoking, dtype=np.int64)
+    vertex_count = len(eye)
+    d = distances(eye, planes)
+    outside = d < 0.0
+    if len(triangles):
+        corner_outside = outside[triangles]                 # (T, 3, P)
+        dropped = corner_outside.all(axis=1).any(axis=1)    # all three outside one plane
+        touched = corner_outside.any(axis=1)                # (T, P): planes to clip against
+        whole = ~touched.any(axis=1)
+    else:
+        dropped = whole = np.zeros(0, dtype=bool)
+        touched = np.zeros((0, len(planes)), dtype=bool)
+    out_triangles: list = []
+    out_provoking: list = []
+    out_origin: list = []
+    out_clipped: list = []
+    new_eye: list = []
+    new_sources: list = []
+    new_weights: list = []
+    new_provoking: list = []
+    for index in range(len(triangles)):
+        triangle = triangles[index]
+        if whole[index]:
+            out_triangles.append(triangle)
+            out_provoking.append(provoking[index])
+            out_origin.append(index)
+            out_clipped.append(False)
+            continue
+        if dropped[index]:
+            continue
+        # A polygon vertex: (eye position, weights over the triangle's corners, vertex index or None).
+        polygon = [(eye[v], np.eye(3)[k], int(v)) for k, v in enumerate(triangle)]
+        for plane_index in np.flatnonzero(touched[index]):
+            plane = np.asarray(planes[plane_index], dtype=np.float64)
+            polygon = _clip_polygon(polygon, plane)
+            if polygon is None or len(polygon) < 3:
+                polygon = None
+                break
+        if polygon is None:
+            continue
+        ids = []
+        for position, weights, vertex in polygon:
+            if vertex is None:
+                vertex = vertex_count + len(new_eye)
+                new_eye.append(position)
+                new_sources.append(triangle)
+                new_weights.append(weights)
+                new_provoking.append(provoking[index])
+            ids.append(vertex)
+        for i in range(2, len(ids)):
+            out_triangles.append((ids[i - 1], ids[i], ids[0]))
+            out_provoking.append(provoking[index])
+            out_origin.append(index)
+            out_clipped.append(True)
+    return ClippedTriangles(
+        triangles=np.asarray(out_triangles, dtype=np.int64).reshape(-1, 3),
+        provoking=np.asarray(out_provoking, dtype=np.int64),
+        origin=np.asarray(out_origin, dtype=np.int64),
+        clipped=np.asarray(out_clipped, dtype=bool),
+        eye=np.asarray(new_eye, dtype=np.float64).reshape(-1, 4),
+        sources=np.asarray(new_sources, dtype=np.int64).reshape(-1, 3),
+        weights=np.asarray(new_weights, dtype=np.float64).reshape(-1, 3),
+        new_provoking=np.asarray(new_provoking, dtype=np.int64))
+
+
+def _interpolate(t: float, out, into):
+    """Mesa's interp(): out + t (in - out), for the position and every attribute."""
+    (out_eye, out_weights, _), (in_eye, in_weights, _) = out, into
+    return out_eye + t * (in_eye - out_eye), out_weights + t * (in_weights - out_weights), None
+
+
+def _clip_polygon(polygon: list, plane: np.ndarray) -> list | None:
+    """One plane's Sutherland–Hodgman pass, as do_clip_tri makes it; None: a NaN or infinite
+    distance (Mesa then discards the triangle)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        dist = [float(vertex[0] @ plane) for vertex in polygon]
+    if not all(_finite(value) for value in dist):
+        return None
+    result = []
+    count = len(polygon)
+    for i in range(1, count + 1):
+        previous, current = polygon[i - 1], polygon[i % count]
+        dp_prev, dp = dist[i - 1], dist[i % count]
+        if dp_prev >= 0.0:
+            result.append(previous)
+            different_sign = dp < 0.0
+        else:
+            different_sign = not dp < 0.0
+        if not different_sign:
+            continue
+        denominator = dp - dp_prev
+        if dp < 0.0:  # going out
+            if -dp < dp_prev:
+                result.append(_interpolate(dp / denominator, current, previous))
+            else:
+                result.append(_interpolate(-dp_prev / denominator, previous, current))
+        else:         # coming back in
+            if -dp_prev < dp:
+                result.append(_interpolate(-dp_prev / denominator, previous, current))
+            else:
+                result.append(_interpolate(dp / denominator, current, previous))
+    return result
+
+
+@dataclass
+class ClippedSegments:
+    """Line segments after clipping: each kept segment's ends as interpolations of its two
+    original ends (``start`` = a + t0 (b - a), ``end`` = b + t1 (a - b))."""
+    pairs: np.ndarray       # (S', 2) the original (a, b) vertex indices of the kept segments
+    t0: np.ndarray          # (S',) cut from the start (0: the start is kept)
+    t1: np.ndarray          # (S',) cut from the end
+    kept: np.ndarray        # (S,) bool over the original segments
+
+
+def clip_segments(eye: np.ndarray, pairs: np.ndarray, planes: np.ndarray) -> ClippedSegments:
+    """Clips (S, 2) segments of (V, 4) eye positions against (P, 4) eye-space planes
+    (do_clip_line)."""
+    pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+    d = distances(eye, planes)
+    t0 = np.zeros(len(pairs))
+    t1 = np.zeros(len(pairs))
+    kept = np.ones(len(pairs), dtype=bool)
+    for index, (a, b) in enumerate(pairs):
+        out_a, out_b = d[a] < 0.0, d[b] < 0.0
+        if (out_a & out_b).any():
+            kept[index] = False
+            continue
+        for plane in np.flatnonzero(out_a | out_b):
+            dp0, dp1 = float(d[a, plane]), float(d[b, plane])
+            if not (_finite(dp0) and _finite(dp1)):
+                kept[index] = False
+                break
+            if dp1 < 0.0:
+                t1[index] = max(t1[index], dp1 / (dp1 - dp0))
+            if dp0 < 0.0:
+                t0[index] = max(t0[index], dp0 / (dp0 - dp1))
+            if t0[index] + t1[index] >= 1.0:
+                kept[index] = False
+                break
+    return ClippedSegments(pairs=pairs[kept], t0=t0[kept], t1=t1[kept], kept=kept)
+
+
+def points_kept(eye: np.ndarray, planes: np.ndarray) -> np.ndarray:
+    """(V,) bool: the points inside every plane (a point is not split: outside one, it is dropped)."""
+    return ~(distances(eye, planes) < 0.0).any(axis=1)
+
+
+def mix(values: np.ndarray, sources: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """(N, k) Σ weights · values[sources]: new vertices' values from their original vertices'."""
+    values = np.asarray(values, dtype=np.float64)
+    return np.einsum("nj,nj...->n...", weights, values[sources])
+
+
+def lerp(values: np.ndarray, pairs: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """(S, k) values[a] + t (values[b] - values[a]) for (S, 2) index pairs (a, b)."""
+    values = np.asarray(values, dtype=np.float64)
+    start, end = values[pairs[:, 0]], values[pairs[:, 1]]
+    return start + np.asarray(t, dtype=np.float64).reshape((-1,) + (1,) * (values.ndim - 1)) * (end - start)
