@@ -19,6 +19,10 @@ INVERSE_W_ATTRIBUTE = "gl_inverse_w"  # 1 / eye w, where a vertex had w != 1
 OVER_W_SUFFIX = "_over_w"             # a colour attribute premultiplied by gl_inverse_w
 LIT_ATTRIBUTES = (LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
                   LIT_ATTRIBUTE + OVER_W_SUFFIX, LIT_BACK_ATTRIBUTE + OVER_W_SUFFIX)
+# Clipped geometry (user clip planes) lit per vertex: a corner's lit colour is the mix of three
+# corners' lighting (addon/scene/corner_data.py): their indices (INT) and weights (FLOAT_VECTOR).
+CLIP_SOURCE_ATTRIBUTES = ("gl_clip_source_0", "gl_clip_source_1", "gl_clip_source_2")
+CLIP_WEIGHTS_ATTRIBUTE = "gl_clip_weights"
 
 MATERIAL_SIDES = ("front", "back")
 

@@ -9,19 +9,20 @@ from __future__ import annotations
 
 import bpy
 
-from ..addon.blender_contract import (COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
-                                      NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE,
-                                      corner_material_attribute)
+from ..addon.blender_contract import (CLIP_SOURCE_ATTRIBUTES, CLIP_WEIGHTS_ATTRIBUTE, COLOR_ATTRIBUTE,
+                                      INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, NORMAL_ATTRIBUTE,
+                                      OVER_W_SUFFIX, POSITION_ATTRIBUTE, corner_material_attribute)
 from ..addon.lighting.key import LightingKey
 from . import group_inputs as inputs
 from .equation_emitter import PER_CORNER_SUFFIX, EquationEmitter, GeometrySources
-from .graph import Graph
+from .graph import Graph, is_const
 
 
 # -- the two kinds of group -----------------------------------------------------------------
 SHADER_PREFIX = "GL lighting"
 VERTEX_PREFIX = "GL vertex lighting"
 RATIONAL_SUFFIX = " | over w"
+CLIPPED_SUFFIX = " | clipped"
 
 
 def group_name(prefix: str, key: LightingKey) -> str:
@@ -74,20 +75,26 @@ def shader_group(key: LightingKey, per_corner: bool = False) -> bpy.types.Shader
     return group
 
 
-def vertex_group(key: LightingKey, per_corner: bool = False, rational: bool = False) -> bpy.types.GeometryNodeTree:
+def vertex_group(key: LightingKey, per_corner: bool = False, rational: bool = False,
+                 clipped: bool = False) -> bpy.types.GeometryNodeTree:
     """The per-vertex geometry-nodes group of a key: stores gl_lit (and gl_lit_back) on corners.
 
     Flat shading reads the provoking vertex's position from a ``gl_position`` corner
     attribute where the mesh has one (its normal and colour are already copied).
     ``per_corner``: each corner's material from its ``gl_front_*`` / ``gl_back_*`` attributes.
     Where the mesh has ``gl_inverse_w`` (vertices with w != 1), the colours are also stored
-    premultiplied by it (``gl_lit_over_w``...), for GL's interpolation (``rational``)."""
-    key_text = group_key_text(key, per_corner) + (RATIONAL_SUFFIX if rational else "")
+    premultiplied by it (``gl_lit_over_w``...), for GL's interpolation (``rational``).
+    ``clipped``: the mesh holds corners made by user clip planes, whose colour is the mix of
+    three corners' lighting (``gl_clip_source_0..2`` and ``gl_clip_weights``, see
+    addon/scene/corner_data.py); the group lights every corner, then mixes."""
+    key_text = (group_key_text(key, per_corner) + (RATIONAL_SUFFIX if rational else "")
+                + (CLIPPED_SUFFIX if clipped else ""))
     group = _existing(key_text, "GeometryNodeTree")
     if group is not None:
         return group
     group = bpy.data.node_groups.new(group_name(VERTEX_PREFIX, key) + ("*" if per_corner else "")
-                                     + ("/w" if rational else ""), "GeometryNodeTree")
+                                     + ("/w" if rational else "") + (" clipped" if clipped else ""),
+                                     "GeometryNodeTree")
     group["legacy_gl_key"] = key_text
     graph = Graph(group)
     geometry = graph.input_of(inputs.flag(inputs.GEOMETRY))
@@ -131,6 +138,9 @@ def vertex_group(key: LightingKey, per_corner: bool = False, rational: bool = Fa
     stored = [(LIT_ATTRIBUTE, outputs["Color"], outputs["Alpha"])]
     if "Back Color" in outputs:
         stored.append((LIT_BACK_ATTRIBUTE, outputs["Back Color"], outputs["Back Alpha"]))
+    if clipped:
+        mix = _clip_mixer(graph, named)
+        stored = [(attribute, mix(color, "FLOAT_VECTOR"), mix(alpha, "FLOAT")) for attribute, color, alpha in stored]
     if rational:
         inverse_w = named(INVERSE_W_ATTRIBUTE, "FLOAT").outputs["Attribute"]
         stored += [(attribute + OVER_W_SUFFIX, graph.scale(color, inverse_w), graph.mul(alpha, inverse_w))
@@ -150,3 +160,28 @@ def vertex_group(key: LightingKey, per_corner: bool = False, rational: bool = Fa
         geometry = store.outputs["Geometry"]
     graph.output("Geometry", geometry, "GEOMETRY")
     return group
+
+
+def _clip_mixer(graph: Graph, named):
+    """value ↦ Σ_k w_k · value at corner s_k: the lit colour of a corner made by clipping, as GL
+    interpolates it from the lit colours of the vertices it was made from (a corner not made by
+    clipping names itself with weight 1: exactly its own value)."""
+    weights = graph.node("ShaderNodeSeparateXYZ")
+    graph.feed(weights.inputs[0], named(CLIP_WEIGHTS_ATTRIBUTE, "FLOAT_VECTOR").outputs["Attribute"])
+    indices = [named(name, "INT").outputs["Attribute"] for name in CLIP_SOURCE_ATTRIBUTES]
+
+    def mix(value, data_type: str):
+        if is_const(value):
+            return value  # the same at every corner, so its mix (the weights sum to 1)
+        total = None
+        for index, axis in zip(indices, ("X", "Y", "Z")):
+            at = graph.node("GeometryNodeFieldAtIndex", data_type=data_type, domain="CORNER")
+            graph.feed(at.inputs["Index"], index)
+            graph.feed(at.inputs["Value"], value)
+            weight = weights.outputs[axis]
+            term = (graph.vmath("SCALE", at.outputs["Value"], weight) if data_type == "FLOAT_VECTOR"
+                    else graph.math("MULTIPLY", at.outputs["Value"], weight))
+            total = term if total is None else (graph.vmath("ADD", total, term) if data_type == "FLOAT_VECTOR"
+                                                else graph.math("ADD", total, term))
+        return total
+    return mix

@@ -21,8 +21,8 @@ from __future__ import annotations
 
 import bpy
 
-from ..addon.blender_contract import (COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
-                                      NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE)
+from ..addon.blender_contract import (CLIP_WEIGHTS_ATTRIBUTE, COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE,
+                                      LIT_BACK_ATTRIBUTE, NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE)
 from ..addon.lighting.key import LightingKey, all_on_key
 from . import drivers
 from .blender_setup import material_key
@@ -202,7 +202,9 @@ def remove_vertex_modifier(obj: bpy.types.Object, material: bpy.types.Material) 
 def install_vertex_modifier(obj: bpy.types.Object, material, key: LightingKey, lights) -> bpy.types.Modifier:
     """A geometry-nodes modifier lighting ``material``'s corners of ``obj`` with the key's group."""
     remove_vertex_modifier(obj, material)
-    group = vertex_group(key, _per_corner(material), INVERSE_W_ATTRIBUTE in obj.data.attributes)
+    attributes = obj.data.attributes
+    group = vertex_group(key, _per_corner(material), INVERSE_W_ATTRIBUTE in attributes,
+                         clipped=CLIP_WEIGHTS_ATTRIBUTE in attributes)
     name = _modifier_name(material)
     modifier = obj.modifiers.new(name, "NODES")
     modifier.node_group = group

@@ -9,7 +9,8 @@ GL's sum of the interpolated colours, and the output clamps it.
 
 The mesh is in world space (its object's transform is identity), as the scene builder
 writes it. Flat shading reads the provoking vertex's position from a ``gl_position``
-corner attribute where the mesh has one.
+corner attribute where the mesh has one. Corners made by user clip planes mix the lit
+colours of the corners ``gl_clip_source_0..2`` by ``gl_clip_weights`` (corner_data.py).
 """
 from __future__ import annotations
 
@@ -19,9 +20,9 @@ from types import SimpleNamespace
 import bpy
 import numpy as np
 
-from ..addon.blender_contract import (COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
-                                      MATERIAL_SIDES, NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE,
-                                      corner_material_attribute)
+from ..addon.blender_contract import (CLIP_SOURCE_ATTRIBUTES, CLIP_WEIGHTS_ATTRIBUTE, COLOR_ATTRIBUTE,
+                                      INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, MATERIAL_SIDES,
+                                      NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE, corner_material_attribute)
 from ..addon.gl.state import Material
 from ..addon.lighting.equation import light_vertices
 from ..addon.scene.corner_data import with_secondary
@@ -159,7 +160,34 @@ def corner_colors(obj: bpy.types.Object, material: bpy.types.Material, camera: b
                  per_corner=material.legacy_gl.material_per_corner)
     front = with_secondary(lit.front, lit.front_secondary)
     back = None if lit.back is None else with_secondary(lit.back, lit.back_secondary)
+    mixing = _clip_mixing(mesh)
+    if mixing is not None:
+        front = _mixed(front, mask, *mixing)
+        back = None if back is None else _mixed(back, mask, *mixing)
     return front, back, mask
+
+
+def _clip_mixing(mesh: bpy.types.Mesh) -> tuple[np.ndarray, np.ndarray] | None:
+    """(C, 3) source corners and (C, 3) weights of a mesh holding clipped corners, or None."""
+    weights = _corner_attribute(mesh, CLIP_WEIGHTS_ATTRIBUTE, 3, "vector")
+    if weights is None:
+        return None
+    sources = np.empty((len(mesh.loops), 3), dtype=np.int32)
+    for k, name in enumerate(CLIP_SOURCE_ATTRIBUTES):
+        attribute = mesh.attributes.get(name)
+        if attribute is None or attribute.domain != "CORNER":
+            raise MeshAttributeError(f"mesh {mesh.name!r}: no {name!r} corner attribute for its clipped corners")
+        column = np.empty(len(mesh.loops), dtype=np.int32)
+        attribute.data.foreach_get("value", column)
+        sources[:, k] = column
+    return sources, weights
+
+
+def _mixed(values: np.ndarray, mask: np.ndarray, sources: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """The masked corners' colours mixed from their source corners' (sources among the masked)."""
+    full = np.zeros((len(mask), values.shape[1]))
+    full[mask] = values
+    return np.einsum("cj,cjk->ck", weights[mask], full[sources[mask]])
 
 
 def write_corner_colors(obj: bpy.types.Object, material: bpy.types.Material, camera: bpy.types.Object) -> None:

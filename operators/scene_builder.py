@@ -15,9 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..addon.blender_contract import (CLEAR_COLOR_PROPERTY, COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE,
-                                      LIT_BACK_ATTRIBUTE, NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE,
-                                      SHADING_ITEMS)
+from ..addon.blender_contract import (CLEAR_COLOR_PROPERTY, CLIP_SOURCE_ATTRIBUTES, CLIP_WEIGHTS_ATTRIBUTE,
+                                      COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
+                                      NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE, SHADING_ITEMS)
 from ..addon.gl.enums import GL_FLAT
 from ..addon.scene.corner_data import CornerData, corner_data
 from ..addon.scene.description import Batch, SceneDescription, describe
@@ -117,6 +117,12 @@ def _write_mesh(mesh, corners: CornerData) -> None:
         vector = values.ndim == 2
         mesh.attributes.new(name, "FLOAT_VECTOR" if vector else "FLOAT", "CORNER").data.foreach_set(
             "vector" if vector else "value", values.astype(np.float32).ravel())
+    if corners.clip_sources is not None:  # clipped corners mix the lighting of these corners
+        for k, name in enumerate(CLIP_SOURCE_ATTRIBUTES):
+            mesh.attributes.new(name, "INT", "CORNER").data.foreach_set(
+                "value", corners.clip_sources[:, k].astype(np.int32))
+        mesh.attributes.new(CLIP_WEIGHTS_ATTRIBUTE, "FLOAT_VECTOR", "CORNER").data.foreach_set(
+            "vector", corners.clip_weights.astype(np.float32).ravel())
     mesh.validate(clean_customdata=False)
 
 

@@ -179,13 +179,22 @@ def calibration_renders(tmp_path_factory):
     return _render_jobs(folder, jobs)
 
 
+def _selected_cases(request) -> set[str]:
+    """The names of the cases the session's (selected) tests render: ``-k`` renders only those."""
+    return {item.callspec.params["case"].name for item in request.session.items
+            if isinstance(getattr(getattr(item, "callspec", None), "params", {}).get("case"), Case)}
+
+
 @pytest.fixture(scope="module")
-def renders(tmp_path_factory):
+def renders(tmp_path_factory, request):
     """The scripts, imported and rendered in GL-exact mode (node groups, and baked colours)
-    and in Phong mode."""
+    and in Phong mode (the cases the selected tests need)."""
     folder = tmp_path_factory.mktemp("scripts")
     jobs = []
+    selected = _selected_cases(request)
     for case in GL_EXACT_CASES:
+        if case.name not in selected:
+            continue
         for kind, shading, use_nodes in (("gl-exact", "AUTO", None), ("gl-exact-baked", "AUTO", False),
                                          ("phong", "PHONG", None)):
             jobs.append(({"script": str(case.script), "keys": case.keys, "clicks": case.clicks,

@@ -14,6 +14,7 @@ import pytest
 
 from legacy_gl.addon.blender_contract import INVERSE_W_ATTRIBUTE
 from legacy_gl.addon.gl import matrices
+from legacy_gl.addon.gl.enums import GL_CLIP_PLANE0, GL_QUAD_STRIP
 from legacy_gl.addon.gl.enums import (GL_BACK, GL_COLOR_MATERIAL, GL_CULL_FACE, GL_CW, GL_DEPTH_TEST, GL_DIFFUSE, GL_FLAT,
                                       GL_FRONT, GL_LIGHT0, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHTING,
                                       GL_MODELVIEW, GL_POSITION, GL_PROJECTION, GL_QUADS, GL_SHININESS,
@@ -514,3 +515,100 @@ def test_front_face_is_a_material_property(scene):
     (material,) = built.materials
     assert material.legacy_gl.front_face == "CW" and "gl_front_face" not in material
     assert not any(node.name.startswith(gl_materials.BAKED_PREFIX) for node in material.node_tree.nodes)
+
+
+# -- user clip planes -----------------------------------------------------------------------
+def _clipped_strip(gl, shade_model=GL_SMOOTH):
+    """A lit, two-sided quad strip with colour material and a glMaterial between vertices, cut
+    by two planes (one vertex is cut by both, so it mixes all three of its triangle's vertices)."""
+    gl.glShadeModel(shade_model)
+    gl.glEnable(GL_LIGHTING)
+    gl.glEnable(GL_LIGHT0)
+    gl.glLightModelfv(GL_LIGHT_MODEL_TWO_SIDE, (1.0,))
+    gl.glMaterialfv(GL_FRONT, GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    gl.glMaterialfv(GL_FRONT, GL_SHININESS, (20.0,))
+    gl.glLightfv(GL_LIGHT0, GL_POSITION, (1.0, 2.0, 3.0, 0.0))
+    gl.glColorMaterial(GL_FRONT, GL_DIFFUSE)
+    gl.glEnable(GL_COLOR_MATERIAL)
+    gl.glClipPlane(GL_CLIP_PLANE0, (1.0, 0.3, 0.0, 0.2))
+    gl.glEnable(GL_CLIP_PLANE0)
+    gl.glClipPlane(GL_CLIP_PLANE0 + 1, (-0.2, 1.0, 0.0, 0.5))
+    gl.glEnable(GL_CLIP_PLANE0 + 1)
+    gl.glBegin(GL_QUAD_STRIP)
+    for i in range(5):
+        x = -1.5 + 3 * i / 4
+        if i == 3:
+            gl.glMaterialfv(GL_BACK, GL_DIFFUSE, (0.2, 0.4, 0.9, 1.0))
+        gl.glColor4f(0.5 + 0.1 * i, 0.3, 0.8 - 0.1 * i, 1.0)
+        gl.glNormal3f(0.4 * x, 0.1, 1.0)
+        gl.glVertex3f(x, -1.0, -5.0)
+        gl.glNormal3f(0.4 * x, 0.5, 1.0)
+        gl.glVertex3f(x, 1.0, -5.0 + 0.2 * x)
+    gl.glEnd()
+
+
+def test_clipped_corners_mix_their_source_vertices_lighting_live(scene):
+    """Per vertex, a corner user clip planes made is coloured by the mix of the lit colours of
+    the vertices it was made from (as GL interpolates them), never by its own lighting: baked at
+    import, by the geometry-nodes group and by the numpy method alike, and still after a light
+    changes (the live path). Source vertices the cut removed live on as degenerate triangles
+    (no area, so no engine draws them); flat and Phong meshes need none of it."""
+    from legacy_gl.addon.blender_contract import CLIP_SOURCE_ATTRIBUTES, CLIP_WEIGHTS_ATTRIBUTE
+    from legacy_gl.addon.scene.clipping import mix
+    from legacy_gl.addon.scene.corner_data import lit_vertex_colors
+    from legacy_gl.nodes import materials, vertex_colors
+
+    description = describe(_frame(_clipped_strip))
+    three_way = False
+    for batch in description.batches:
+        new = batch.clipped_vertices
+        assert new.any()
+        three_way |= bool((np.count_nonzero(batch.clip_weights[new] > 0, axis=1) == 3).any())
+        # The colours the corners are given: the sources' own lit colours (each with its own
+        # material), mixed; lighting the new vertices themselves would be visibly wrong.
+        own = np.zeros((len(new), 4))
+        for index, setup in enumerate(batch.vertex_setups):
+            own[index] = np.clip(light_vertices(setup, batch.eye_positions[[index]], batch.eye_normals[[index]],
+                                                batch.colors[[index]]).front, 0, 1)
+        front, _ = lit_vertex_colors(batch)
+        expected = mix(own, batch.clip_sources[new], batch.clip_weights[new])
+        np.testing.assert_allclose(front[new], expected, atol=1e-12)
+        assert np.abs(expected - own[new]).max() > 0.01
+    assert three_way  # a vertex cut by both planes mixes all three of its triangle's vertices
+
+    built = build_scene(scene, description, "clipped.c", use_nodes=True)
+    lit_objects = [o for o in built.objects if o.modifiers]
+    assert lit_objects
+    bpy.context.evaluated_depsgraph_get()
+    baked = {}
+    for obj in lit_objects:
+        mesh = obj.data
+        assert all(name in mesh.attributes for name in (*CLIP_SOURCE_ATTRIBUTES, CLIP_WEIGHTS_ATTRIBUTE))
+        assert obj.modifiers[0].node_group.name.endswith("clipped")
+        for name in ("gl_lit", "gl_lit_back"):
+            np.testing.assert_allclose(_evaluated_corner_colours(obj, name), _baked_corner_colours(obj, name),
+                                       atol=2e-5)
+        baked[obj.name] = _baked_corner_colours(obj, "gl_lit")
+    areas = np.array([p.area for obj in lit_objects for p in obj.data.polygons])
+    assert 0 < np.count_nonzero(areas == 0.0) < len(areas) // 2  # the cut-away sources, drawn by no engine
+
+    # Live: a changed light relights the sources; the clipped corners follow, by both methods.
+    light = built.lights[0]
+    light.legacy_gl_light.diffuse = (0.3, 0.9, 0.2, 1.0)
+    light.update_tag()
+    bpy.context.view_layer.update()
+    for obj in lit_objects:
+        material = obj.material_slots[0].material
+        nodes_front = _evaluated_corner_colours(obj, "gl_lit")
+        assert np.abs(nodes_front - baked[obj.name]).max() > 0.05
+        numpy_front, numpy_back, mask = vertex_colors.corner_colors(obj, material, built.camera)
+        np.testing.assert_allclose(nodes_front[mask], numpy_front, atol=2e-5)
+        np.testing.assert_allclose(_evaluated_corner_colours(obj, "gl_lit_back")[mask], numpy_back, atol=2e-5)
+        materials.install_shading(material, "GOURAUD", "NUMPY")
+        np.testing.assert_allclose(_baked_corner_colours(obj, "gl_lit")[mask], numpy_front, atol=2e-6)
+
+    for shading in ("FLAT", "PHONG"):
+        other = build_scene(scene, description, f"clipped-{shading}.c", shading=shading, use_nodes=True)
+        for mesh_object in other.objects:
+            assert CLIP_WEIGHTS_ATTRIBUTE not in mesh_object.data.attributes
+            assert all(polygon.area > 0 for polygon in mesh_object.data.polygons)

@@ -66,7 +66,13 @@ CASES = [
     (SCENES / "localviewer.c", "ls", 0),
     (SCENES / "culling.c", "", 0),
     (SCENES / "culling.c", "t", 0),
+    (SCENES / "clipsphere.c", "", 0),
+    (SCENES / "clipsphere.c", "p", 0),
+    (SCENES / "clipteapot.c", "", 0),
+    (SCENES / "clipteapot.c", "s", 0),
+    (SCENES / "clipteapot.c", "sc", 0),
 ]
+CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 
 
 def _case_id(case) -> str:
@@ -100,6 +106,7 @@ def test_imported_frame_matches_mesa_feedback(case):
     assert not check.clipped_sources, check.summary()
     assert check.max_position_error <= TOLERANCE, check.summary()
     assert check.max_color_error <= TOLERANCE, check.summary()
+    assert (check.cut_vertices > 100) == (script.name in CLIPPED_SCENES), check.summary()
 
 
 @pytest.mark.parametrize("case", CASES, ids=_case_id)
@@ -126,6 +133,26 @@ def _with_light_moved(frame: Frame) -> Frame:
     for primitive in frame.primitives:
         primitives.append(dataclasses.replace(primitive, setups=[moved(s) for s in primitive.setups]))
     return dataclasses.replace(frame, primitives=primitives)
+
+
+def test_relit_or_misplaced_cuts_fail_the_check(monkeypatch):
+    """The vertices user clip planes make take the interpolation of their edge's lit colours:
+    lighting them at their own (interpolated) position and normal instead is measurably not
+    what Mesa draws, and neither is a plane moved by 1e-4."""
+    case = (SCENES / "clipsphere.c", "", 0)
+    frame = imported_frame(*case)
+    feedback = list(mesa_feedback(*case))
+    assert check_description(frame, feedback).passes()
+    primitives = [dataclasses.replace(p, clip_planes=None if p.clip_planes is None
+                                      else p.clip_planes + (0.0, 0.0, 0.0, 1e-4)) for p in frame.primitives]
+    moved = check_frame(dataclasses.replace(frame, primitives=primitives), feedback)
+    print(f"plane moved by 1e-4: {moved.summary()}")
+    assert not moved.passes()
+    from legacy_gl.addon.scene.description import Batch
+    monkeypatch.setattr(Batch, "clipped_vertices", property(lambda batch: np.zeros(len(batch.eye_positions), bool)))
+    relit = check_description(frame, feedback)
+    print(f"new vertices relit: {relit.summary()}")
+    assert relit.counts_match and relit.max_color_error > 1e-3
 
 
 def test_a_moved_light_fails_the_check():

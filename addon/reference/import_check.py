@@ -29,8 +29,12 @@ How Mesa 22.3 reports primitives in feedback (measured with llvmpipe; the tests 
   shading: there the fan's first vertex (every triangle's third) reports the provoking
   vertex's colour, and the other new vertices whatever Mesa's clipper last left in its
   scratch vertex (it interpolates only what is not flat; GL leaves these colours undefined:
-  predicted as NaN, which the comparison skips); a clipped line reports its kept segment, a new end under flat shading with the
-  provoking (second) vertex's colour; a point outside a plane is not reported.
+  predicted as NaN, which the comparison skips); a clipped line reports its kept segment, a
+  new end under flat shading with the provoking (second) vertex's colour; a point outside a
+  plane is not reported. Where an edge grazes a plane, the cut's place along it is
+  ill-conditioned, and Mesa computes it in float32: a vertex made by clipping is allowed, on
+  top of the tolerance, the first-order bound of that rounding (``clipping.ROUNDING``), and the
+  check reports the raw largest difference beside it.
 
 Positions are compared in normalised device coordinates (window x, y scaled by the
 viewport's half size, z by 2), so that a tolerance means the same in any window:
@@ -45,7 +49,7 @@ import numpy as np
 
 from ..gl.enums import GL_CCW, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK, GL_POINTS
 from ..lighting.equation import eye_positions, light_vertices, shade_primitive
-from ..scene.clipping import clip_segments, clip_triangles, lerp, mix, points_kept
+from ..scene.clipping import clip_segments, clip_triangles, lerp, mix, points_kept, weight_slack_of
 from ..scene.description import Batch, Frame, describe
 from ..scene.triangulate import line_segments, triangulate
 from ..scene.window import window_coordinates
@@ -62,6 +66,13 @@ class PredictedItem:
     colors: np.ndarray           # (N, 4) reported (clamped primary) colours; NaN: not defined by GL
     source: tuple | None         # where its glBegin was called
     clipped: bool = False        # some vertex lies outside the view volume
+    # Vertices made by user clip planes: (N, 4) and (N, 3) bounds on float32 rounding's move of
+    # their colour and window position (0 elsewhere), allowed on top of the tolerance.
+    color_slack: np.ndarray | None = None
+    position_slack: np.ndarray | None = None
+    # A triangle whose facing rounding decides (_facing_is_rounding): the other face's colours,
+    # which are accepted as well.
+    other_face_colors: np.ndarray | None = None
 
 
 @dataclass
@@ -76,6 +87,11 @@ class FeedbackCheck:
     worst_color_source: tuple | None
     first_mismatch: str | None = None         # the first item whose kind or size differs
     clipped_sources: list = field(default_factory=list)
+    # Vertices made by user clip planes: how many were compared, and the largest raw colour and
+    # position differences (the errors above are what exceeds their rounding bound).
+    cut_vertices: int = 0
+    max_raw_cut_color_error: float = 0.0
+    max_raw_cut_position_error: float = 0.0
 
     @property
     def counts_match(self) -> bool:
@@ -91,6 +107,10 @@ class FeedbackCheck:
                  f"compared {self.compared}",
                  f"max position error {self.max_position_error:.3g} (NDC) at {_where(self.worst_position_source)}",
                  f"max colour error {self.max_color_error:.3g} at {_where(self.worst_color_source)}"]
+        if self.cut_vertices:
+            parts.append(f"{self.cut_vertices} vertices made by clip planes, raw colour difference up to "
+                         f"{self.max_raw_cut_color_error:.3g}, position {self.max_raw_cut_position_error:.3g} "
+                         f"(the errors above: beyond their cuts' float32 bound)")
         if self.first_mismatch:
             parts.append(f"first mismatch: {self.first_mismatch}")
         if self.clipped_sources:
@@ -112,8 +132,10 @@ def _outside_view_volume(eye: np.ndarray, projection: np.ndarray) -> np.ndarray:
 
 
 def _signed_area(corners: np.ndarray) -> float:
-    x, y = corners[:, 0], corners[:, 1]
-    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+    """Twice the signed window-space area (counter-clockwise positive), formed as Mesa's cull
+    stage forms its determinant, (v0 - v2) × (v1 - v2): exactly 0 where two corners coincide."""
+    (x0, y0), (x1, y1), (x2, y2) = corners[0, :2], corners[1, :2], corners[2, :2]
+    return float((x0 - x2) * (y1 - y2) - (y0 - y2) * (x1 - x2))
 
 
 def _visible_face(corners: np.ndarray, front_face: int, cull_face: int | None) -> str | None:
@@ -126,6 +148,19 @@ def _visible_face(corners: np.ndarray, front_face: int, cull_face: int | None) -
     if cull_face == GL_FRONT_AND_BACK or (cull_face is not None and (cull_face == GL_FRONT) == (face == "front")):
         return None
     return face
+
+
+def _facing_is_rounding(corners: np.ndarray, slack: np.ndarray | None = None) -> bool:
+    """Whether a triangle's facing is below what rounding decides: Mesa forms the determinant
+    from float32 window coordinates (flipped to its own y axis), so a sliver or a triangle
+    with two corners a rounding apart may face either way; then either face's colours are
+    accepted. ``slack``: (3, 3) the corners' own position bounds (clipping)."""
+    (x0, y0), (x1, y1), (x2, y2) = corners[0, :2], corners[1, :2], corners[2, :2]
+    spread = abs(x0 - x2) + abs(y0 - y2) + abs(x1 - x2) + abs(y1 - y2)
+    uncertainty = 4.0 * 2.0 ** -23 * float(np.abs(corners[:, :2]).max(initial=1.0))
+    if slack is not None:
+        uncertainty += float(slack[:, :2].max(initial=0.0)) * 2.0
+    return abs(_signed_area(corners)) <= spread * uncertainty
 
 
 def predict_feedback(frame: Frame) -> list[PredictedItem]:
@@ -148,8 +183,10 @@ def predict_feedback(frame: Frame) -> list[PredictedItem]:
             return (window_coordinates(corner_eye, primitive.projection, frame.viewport),
                     _outside_view_volume(corner_eye, primitive.projection))
 
-        def item(kind: str, window: np.ndarray, outside: np.ndarray, colors: np.ndarray) -> PredictedItem:
-            return PredictedItem(kind, window, colors, source, clipped=bool(outside.any()))
+        def item(kind: str, window: np.ndarray, outside: np.ndarray, colors: np.ndarray,
+                 color_slack=None, position_slack=None) -> PredictedItem:
+            return PredictedItem(kind, window, colors, source, clipped=bool(outside.any()),
+                                 color_slack=color_slack, position_slack=position_slack)
 
         window, outside = corners_of(eye)
         if primitive.mode == GL_POINTS:
@@ -161,7 +198,7 @@ def predict_feedback(frame: Frame) -> list[PredictedItem]:
             if planes is None:
                 items += [item("LINE", window[segment], outside[segment], front[segment]) for segment in segments]
                 continue
-            cut = clip_segments(eye, segments, planes)
+            cut = clip_segments(eye, segments, planes, primitive.projection)
             reversed_pairs = cut.pairs[:, ::-1]
             # Each end: the original where it was not cut, else interpolated (flat: the provoking colour).
             start_colours = front[cut.pairs[:, 1]] if flat else lerp(front, cut.pairs, cut.t0)
@@ -170,30 +207,53 @@ def predict_feedback(frame: Frame) -> list[PredictedItem]:
             end_colours[cut.t1 == 0] = front[cut.pairs[cut.t1 == 0, 1]]
             ends = np.stack([lerp(eye, cut.pairs, cut.t0), lerp(eye, reversed_pairs, cut.t1)], axis=1)
             end_window, end_outside = corners_of(ends.reshape(-1, 4))
+            # A cut end's bound: its t's rounding times the segment's change (flat: the colour is exact).
+            t_slack = np.stack([cut.t0_slack, cut.t1_slack], axis=1)[:, :, None]
+            colour_change = np.abs(front[cut.pairs[:, 1]] - front[cut.pairs[:, 0]])[:, None, :]
+            window_change = np.abs(window[cut.pairs[:, 1]] - window[cut.pairs[:, 0]])[:, None, :]
+            colour_slack = np.zeros((len(cut.pairs), 2, 4)) if flat else t_slack * colour_change
             for k in range(len(cut.pairs)):
                 items.append(item("LINE", end_window[2 * k:2 * k + 2], end_outside[2 * k:2 * k + 2],
-                                  np.stack([start_colours[k], end_colours[k]])))
+                                  np.stack([start_colours[k], end_colours[k]]), colour_slack[k],
+                                  t_slack[k] * window_change[k]))
             continue
         triangles, provoking = triangulate(primitive.mode, count)
         clipped = None
         corners_eye, corners_front, corners_back = eye, front, back
+        slacks = None
         if planes is not None:
-            clipped = clip_triangles(eye, triangles, provoking, planes)
+            clipped = clip_triangles(eye, triangles, provoking, planes, primitive.projection)
             triangles, provoking = clipped.triangles, clipped.provoking
             corners_eye = np.concatenate([eye, clipped.eye])
             corners_front = np.concatenate([front, mix(front, clipped.sources, clipped.weights)])
             corners_back = np.concatenate([back, mix(back, clipped.sources, clipped.weights)])
-        if clipped is not None:
             window, outside = corners_of(corners_eye)
+            sources = np.concatenate([np.repeat(np.arange(count)[:, None], 3, axis=1), clipped.sources])
+            slack = np.concatenate([np.zeros((count, 3)), clipped.weight_slack])
+            slacks = {"front": weight_slack_of(corners_front, sources, slack),
+                      "back": weight_slack_of(corners_back, sources, slack),
+                      "window": weight_slack_of(window, sources, slack)}
         for index, triangle in enumerate(triangles):
             face = _visible_face(window[triangle], primitive.front_face, primitive.cull_face)
             if face is None:
                 continue
             colours = (corners_front if face == "front" else corners_back)[triangle]
+            colour_slack = position_slack = None
+            if slacks is not None:
+                colour_slack, position_slack = slacks[face][triangle], slacks["window"][triangle]
+            other = None
+            if lit.back is not None and _facing_is_rounding(window[triangle], position_slack):
+                other = (corners_back if face == "front" else corners_front)[triangle]
             if flat and clipped is not None and clipped.clipped[index]:
                 colours = _flat_fan_colours(colours, triangle >= count,
                                             (front if face == "front" else back)[provoking[index]])
-            items.append(item("POLYGON", window[triangle], outside[triangle], colours))
+                if other is not None:
+                    other = _flat_fan_colours(other, triangle >= count,
+                                              (back if face == "front" else front)[provoking[index]])
+                colour_slack = np.zeros((3, 4))
+            items.append(item("POLYGON", window[triangle], outside[triangle], colours, colour_slack,
+                              position_slack))
+            items[-1].other_face_colors = other
     return items
 
 
@@ -206,10 +266,43 @@ def _flat_fan_colours(colours: np.ndarray, new: np.ndarray, provoking_colour: np
     return colours
 
 
-def _colour_error(reported: np.ndarray, expected: np.ndarray) -> float:
-    """The largest colour difference, over the components GL defines (``expected`` not NaN)."""
-    difference = np.abs(reported - expected)
-    return float(np.max(np.where(np.isnan(expected), 0.0, difference), initial=0.0))
+def _colour_error(reported: np.ndarray, expected: np.ndarray, slack: np.ndarray | None = None) -> float:
+    """The largest colour difference beyond ``slack``, over the components GL defines
+    (``expected`` not NaN)."""
+    difference = np.abs(reported - expected) - (0.0 if slack is None else slack)
+    return float(np.max(np.where(np.isnan(expected), 0.0, np.maximum(difference, 0.0)), initial=0.0))
+
+
+def _item_colour_error(reported: np.ndarray, expected: "PredictedItem") -> float:
+    """The item's colour error; for a triangle rounding faces, the smaller of its two faces'."""
+    error = _colour_error(reported, expected.colors, expected.color_slack)
+    if expected.other_face_colors is not None:
+        error = min(error, _colour_error(reported, expected.other_face_colors, expected.color_slack))
+    return error
+
+
+def _note_cut_vertices(check: "FeedbackCheck", expected: "PredictedItem", reported: np.ndarray,
+                       scale: np.ndarray) -> None:
+    """Counts the vertices made by clipping in a compared item and their raw differences."""
+    if expected.position_slack is None:
+        return
+    cut = np.any(expected.position_slack > 0, axis=1)
+    if not cut.any():
+        return
+    check.cut_vertices += int(cut.sum())
+    raw = min(_colour_error(reported[cut, 3:7], colours[cut])
+              for colours in (expected.colors, expected.other_face_colors) if colours is not None)
+    check.max_raw_cut_color_error = max(check.max_raw_cut_color_error, raw)
+    positions = np.abs(reported[cut, :3] - expected.window[cut]) * scale
+    check.max_raw_cut_position_error = max(check.max_raw_cut_position_error, float(positions.max(initial=0.0)))
+
+
+def _position_error(reported: np.ndarray, expected: PredictedItem, scale: np.ndarray) -> float:
+    """The largest window-position difference beyond the item's slack, in NDC units."""
+    difference = np.abs(reported - expected.window)
+    if expected.position_slack is not None:
+        difference = np.maximum(difference - expected.position_slack, 0.0)
+    return float(np.max(difference * scale))
 
 
 def _batch_colours(batch: Batch) -> tuple[np.ndarray, np.ndarray]:
@@ -245,6 +338,11 @@ def predict_description_triangles(frame: Frame) -> list[PredictedItem]:
         outside = _outside_view_volume(batch.eye_positions, batch.projection)
         front, back = _batch_colours(batch)
         source = batch.sources[0] if batch.sources else None
+        slacks = None
+        if batch.clip_sources is not None:
+            slacks = {"front": weight_slack_of(front, batch.clip_sources, batch.clip_weight_slack),
+                      "back": weight_slack_of(back, batch.clip_sources, batch.clip_weight_slack),
+                      "window": weight_slack_of(window, batch.clip_sources, batch.clip_weight_slack)}
         # Under flat shading the third corner of a clipped triangle (its fan's first vertex)
         # reports the provoking vertex's colour; every triangle of a fan has a new vertex.
         flat_fans = batch.clipped_vertices[batch.triangles].any(axis=1) if batch.shade_model == GL_FLAT \
@@ -254,11 +352,22 @@ def predict_description_triangles(frame: Frame) -> list[PredictedItem]:
             if face is None:
                 continue
             colours = (front if face == "front" else back)[triangle]
+            colour_slack = position_slack = None
+            if slacks is not None:
+                colour_slack, position_slack = slacks[face][triangle], slacks["window"][triangle]
+            other = None
+            if _facing_is_rounding(window[triangle], position_slack):
+                other = (back if face == "front" else front)[triangle]
             if flat_fans[index]:
                 colours = _flat_fan_colours(colours, batch.clipped_vertices[triangle],
                                             (front if face == "front" else back)[batch.provoking[index]])
+                if other is not None:
+                    other = _flat_fan_colours(other, batch.clipped_vertices[triangle],
+                                              (back if face == "front" else front)[batch.provoking[index]])
+                colour_slack = np.zeros((3, 4))
             items.append(PredictedItem("POLYGON", window[triangle], colours, source,
-                                       clipped=bool(outside[triangle].any())))
+                                       clipped=bool(outside[triangle].any()), color_slack=colour_slack,
+                                       position_slack=position_slack, other_face_colors=other))
     return items
 
 
@@ -303,8 +412,9 @@ def check_description(frame: Frame, mesa: list[FeedbackItem]) -> FeedbackCheck:
                 check.first_mismatch = f"a triangle from {_where(expected.source)} has no partner in Mesa's feedback"
             continue
         actual = reported[partner].vertices
-        position_error = float(np.max(np.abs(predicted_corners[index] - reported_corners[partner])))
-        color_error = _colour_error(actual[:, 3:7], expected.colors)
+        position_error = _position_error(actual[:, :3], expected, scale[:3])
+        color_error = _item_colour_error(actual[:, 3:7], expected)
+        _note_cut_vertices(check, expected, actual, scale[:3])
         if position_error >= check.max_position_error:
             check.max_position_error, check.worst_position_source = position_error, expected.source
         if color_error >= check.max_color_error:
@@ -351,8 +461,9 @@ def compare_feedback(predicted: list[PredictedItem], mesa: list[FeedbackItem],
                                     f"vertices from {_where(expected.source)}, Mesa reports "
                                     f"{actual.kind} of {len(actual.vertices)}")
             break
-        position_error = float(np.max(np.abs(actual.vertices[:, :3] - expected.window) * scale))
-        color_error = _colour_error(actual.vertices[:, 3:7], expected.colors)
+        position_error = _position_error(actual.vertices[:, :3], expected, scale)
+        color_error = _item_colour_error(actual.vertices[:, 3:7], expected)
+        _note_cut_vertices(check, expected, actual.vertices, scale)
         if not np.isfinite(position_error):
             position_error = float("inf")
         if position_error > check.max_position_error or check.worst_position_source is None:

@@ -10,7 +10,11 @@
  *   values, renormalising the normal only under GL_NORMALIZE; with two-sided
  *   lighting a back-facing fragment takes the back material and the negated
  *   normal; primary and secondary colours are clamped as GL clamps them and
- *   added; the shade model is ignored.  Lighting off: the interpolated colour.
+ *   added; the shade model is ignored.  Lighting off: the interpolated colour;
+ * - user clip planes (glClipPlane) clip as fixed function does: the vertex stage
+ *   writes gl_ClipVertex, the eye-space position GL's planes are compared with
+ *   (GLSL leaves user clipping undefined without it; measured, Mesa then drops
+ *   the whole cut sphere of tests/scenes/clipsphere.c).
  * The equation follows the lighting core (addon/lighting/equation.py): the
  * specular term needs n·VP > 0; shininess 0 makes its factor 1; directional
  * lights are not attenuated; the spot test is strict against the cutoff's
@@ -56,6 +60,7 @@ static const char *VERTEX_SHADER =
     "    v_color = gl_Color;\n"
     "    gl_FrontColor = gl_Color;\n"
     "    gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;\n"
+    "    gl_ClipVertex = eye;\n"  /* user clip planes clip in eye space, as fixed function does */
     "}\n";
 
 static const char *FRAGMENT_SHADER =

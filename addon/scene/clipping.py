@@ -27,7 +27,12 @@ vertices (barycentric in clip space): the same interpolation, composed, and what
 side needs to mix the three lit colours (``corner_data``).
 
 Distances are computed in float64 in eye space (Mesa computes them in float32 in clip space,
-with the plane taken there through the inverse projection); the two differ by rounding only.
+with the plane taken there through the inverse projection); the two differ by rounding only,
+but where an edge grazes a plane the cut's place along it is ill-conditioned: each new vertex
+also carries a first-order bound on how far Mesa's float32 distances can move its weights
+(``weight_slack``: 2^-22 times the sum of the distances' terms' magnitudes in clip space over
+the difference of the two distances, carried through later cuts), which ``reference.import_check``
+allows on top of its tolerance.
 The view volume's own planes are not applied: Blender's camera clips (and GL's guard band
 makes x and y clipping invisible); a primitive reaching outside the view volume is reported
 by ``reference.import_check``.
@@ -51,6 +56,7 @@ class ClippedTriangles:
     sources: np.ndarray     # (N, 3) the original vertices each new vertex interpolates (its triangle's)
     weights: np.ndarray     # (N, 3) their weights (summing to 1)
     new_provoking: np.ndarray  # (N,) the provoking vertex of each new vertex's original triangle
+    weight_slack: np.ndarray   # (N, 3) bound on float32 rounding's move of ``weights`` (see above)
 
     @property
     def count(self) -> int:
@@ -67,9 +73,27 @@ def _finite(value: float) -> bool:
     return value == value and abs(value) != float("inf")
 
 
+ROUNDING = 2.0 ** -22  # four float32 roundings: a distance's terms, the plane and the position in clip space
+
+
+def _magnitudes(eye: np.ndarray, planes: np.ndarray, projection: np.ndarray | None) -> np.ndarray:
+    """(V, P) the sum of |terms| of each distance as Mesa forms it (in clip space, the plane
+    through the inverse projection): the scale of its float32 rounding."""
+    eye = np.asarray(eye, dtype=np.float64)
+    planes = np.asarray(planes, dtype=np.float64)
+    if projection is not None:
+        try:
+            planes, eye = planes @ np.linalg.inv(projection), eye @ np.asarray(projection, dtype=np.float64).T
+        except np.linalg.LinAlgError:
+            pass
+    with np.errstate(over="ignore", invalid="ignore"):
+        return np.abs(eye[:, None, :] * planes[None, :, :]).sum(axis=2)
+
+
 def clip_triangles(eye: np.ndarray, triangles: np.ndarray, provoking: np.ndarray,
-                   planes: np.ndarray) -> ClippedTriangles:
-    """Clips (T, 3) triangles of (V, 4) eye positions against (P, 4) eye-space planes."""
+                   planes: np.ndarray, projection: np.ndarray | None = None) -> ClippedTriangles:
+    """Clips (T, 3) triangles of (V, 4) eye positions against (P, 4) eye-space planes
+    (``projection``: for the rounding bound only)."""
     eye = np.asarray(eye, dtype=np.float64)
     triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
     provoking = np.asarray(provoking, dtype=np.int64)
@@ -92,6 +116,7 @@ def clip_triangles(eye: np.ndarray, triangles: np.ndarray, provoking: np.ndarray
     new_sources: list = []
     new_weights: list = []
     new_provoking: list = []
+    new_slack: list = []
     for index in range(len(triangles)):
         triangle = triangles[index]
         if whole[index]:
@@ -102,24 +127,27 @@ def clip_triangles(eye: np.ndarray, triangles: np.ndarray, provoking: np.ndarray
             continue
         if dropped[index]:
             continue
-        # A polygon vertex: (eye position, weights over the triangle's corners, vertex index or None).
-        polygon = [(eye[v], np.eye(3)[k], int(v)) for k, v in enumerate(triangle)]
+        # A polygon vertex: (eye position, weights over the triangle's corners, vertex index or
+        # None, the weights' rounding slack).
+        polygon = [(eye[v], np.eye(3)[k], int(v), np.zeros(3)) for k, v in enumerate(triangle)]
         for plane_index in np.flatnonzero(touched[index]):
             plane = np.asarray(planes[plane_index], dtype=np.float64)
-            polygon = _clip_polygon(polygon, plane)
+            polygon = _clip_polygon(polygon, plane, lambda position: float(
+                _magnitudes(position[None, :], plane[None, :], projection)[0, 0]))
             if polygon is None or len(polygon) < 3:
                 polygon = None
                 break
         if polygon is None:
             continue
         ids = []
-        for position, weights, vertex in polygon:
+        for position, weights, vertex, slack in polygon:
             if vertex is None:
                 vertex = vertex_count + len(new_eye)
                 new_eye.append(position)
                 new_sources.append(triangle)
                 new_weights.append(weights)
                 new_provoking.append(provoking[index])
+                new_slack.append(slack)
             ids.append(vertex)
         for i in range(2, len(ids)):
             out_triangles.append((ids[i - 1], ids[i], ids[0]))
@@ -134,18 +162,22 @@ def clip_triangles(eye: np.ndarray, triangles: np.ndarray, provoking: np.ndarray
         eye=np.asarray(new_eye, dtype=np.float64).reshape(-1, 4),
         sources=np.asarray(new_sources, dtype=np.int64).reshape(-1, 3),
         weights=np.asarray(new_weights, dtype=np.float64).reshape(-1, 3),
-        new_provoking=np.asarray(new_provoking, dtype=np.int64))
+        new_provoking=np.asarray(new_provoking, dtype=np.int64),
+        weight_slack=np.asarray(new_slack, dtype=np.float64).reshape(-1, 3))
 
 
-def _interpolate(t: float, out, into):
-    """Mesa's interp(): out + t (in - out), for the position and every attribute."""
-    (out_eye, out_weights, _), (in_eye, in_weights, _) = out, into
-    return out_eye + t * (in_eye - out_eye), out_weights + t * (in_weights - out_weights), None
+def _interpolate(t: float, out, into, t_slack: float):
+    """Mesa's interp(): out + t (in - out), for the position and every attribute; ``t_slack``
+    bounds the rounding of ``t``, which moves the weights by it times their difference."""
+    (out_eye, out_weights, _, out_slack), (in_eye, in_weights, _, in_slack) = out, into
+    slack = t_slack * np.abs(in_weights - out_weights) + (1.0 - t) * out_slack + t * in_slack
+    return out_eye + t * (in_eye - out_eye), out_weights + t * (in_weights - out_weights), None, slack
 
 
-def _clip_polygon(polygon: list, plane: np.ndarray) -> list | None:
+def _clip_polygon(polygon: list, plane: np.ndarray, magnitude) -> list | None:
     """One plane's Sutherland–Hodgman pass, as do_clip_tri makes it; None: a NaN or infinite
-    distance (Mesa then discards the triangle)."""
+    distance (Mesa then discards the triangle). ``magnitude(position)``: the scale of a
+    distance's float32 rounding."""
     with np.errstate(over="ignore", invalid="ignore"):
         dist = [float(vertex[0] @ plane) for vertex in polygon]
     if not all(_finite(value) for value in dist):
@@ -163,16 +195,17 @@ def _clip_polygon(polygon: list, plane: np.ndarray) -> list | None:
         if not different_sign:
             continue
         denominator = dp - dp_prev
+        t_slack = ROUNDING * (magnitude(previous[0]) + magnitude(current[0])) / abs(denominator)
         if dp < 0.0:  # going out
             if -dp < dp_prev:
-                result.append(_interpolate(dp / denominator, current, previous))
+                result.append(_interpolate(dp / denominator, current, previous, t_slack))
             else:
-                result.append(_interpolate(-dp_prev / denominator, previous, current))
+                result.append(_interpolate(-dp_prev / denominator, previous, current, t_slack))
         else:         # coming back in
             if -dp_prev < dp:
-                result.append(_interpolate(-dp_prev / denominator, previous, current))
+                result.append(_interpolate(-dp_prev / denominator, previous, current, t_slack))
             else:
-                result.append(_interpolate(dp / denominator, current, previous))
+                result.append(_interpolate(dp / denominator, current, previous, t_slack))
     return result
 
 
@@ -184,15 +217,20 @@ class ClippedSegments:
     t0: np.ndarray          # (S',) cut from the start (0: the start is kept)
     t1: np.ndarray          # (S',) cut from the end
     kept: np.ndarray        # (S,) bool over the original segments
+    t0_slack: np.ndarray    # (S',) bounds on float32 rounding's move of t0 and t1 (see clip_triangles)
+    t1_slack: np.ndarray
 
 
-def clip_segments(eye: np.ndarray, pairs: np.ndarray, planes: np.ndarray) -> ClippedSegments:
+def clip_segments(eye: np.ndarray, pairs: np.ndarray, planes: np.ndarray,
+                  projection: np.ndarray | None = None) -> ClippedSegments:
     """Clips (S, 2) segments of (V, 4) eye positions against (P, 4) eye-space planes
-    (do_clip_line)."""
+    (do_clip_line; ``projection``: for the rounding bound only)."""
     pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
     d = distances(eye, planes)
+    magnitudes = _magnitudes(eye, planes, projection)
     t0 = np.zeros(len(pairs))
     t1 = np.zeros(len(pairs))
+    slack = np.zeros((len(pairs), 2))
     kept = np.ones(len(pairs), dtype=bool)
     for index, (a, b) in enumerate(pairs):
         out_a, out_b = d[a] < 0.0, d[b] < 0.0
@@ -204,14 +242,16 @@ def clip_segments(eye: np.ndarray, pairs: np.ndarray, planes: np.ndarray) -> Cli
             if not (_finite(dp0) and _finite(dp1)):
                 kept[index] = False
                 break
-            if dp1 < 0.0:
-                t1[index] = max(t1[index], dp1 / (dp1 - dp0))
-            if dp0 < 0.0:
-                t0[index] = max(t0[index], dp0 / (dp0 - dp1))
+            t_slack = ROUNDING * (magnitudes[a, plane] + magnitudes[b, plane]) / abs(dp1 - dp0)
+            if dp1 < 0.0 and dp1 / (dp1 - dp0) >= t1[index]:
+                t1[index], slack[index, 1] = dp1 / (dp1 - dp0), t_slack
+            if dp0 < 0.0 and dp0 / (dp0 - dp1) >= t0[index]:
+                t0[index], slack[index, 0] = dp0 / (dp0 - dp1), t_slack
             if t0[index] + t1[index] >= 1.0:
                 kept[index] = False
                 break
-    return ClippedSegments(pairs=pairs[kept], t0=t0[kept], t1=t1[kept], kept=kept)
+    return ClippedSegments(pairs=pairs[kept], t0=t0[kept], t1=t1[kept], kept=kept,
+                           t0_slack=slack[kept, 0], t1_slack=slack[kept, 1])
 
 
 def points_kept(eye: np.ndarray, planes: np.ndarray) -> np.ndarray:
@@ -223,6 +263,15 @@ def mix(values: np.ndarray, sources: np.ndarray, weights: np.ndarray) -> np.ndar
     """(N, k) Σ weights · values[sources]: new vertices' values from their original vertices'."""
     values = np.asarray(values, dtype=np.float64)
     return np.einsum("nj,nj...->n...", weights, values[sources])
+
+
+def weight_slack_of(values: np.ndarray, sources: np.ndarray, weight_slack: np.ndarray) -> np.ndarray:
+    """(V, k) the bound on how far rounding moves each vertex's value: Σ slack_k |value_k − value|
+    over its sources (the weights sum to 1, so their moves sum to 0); 0 for original vertices."""
+    values = np.asarray(values, dtype=np.float64)
+    with np.errstate(invalid="ignore"):
+        spread = np.abs(values[sources] - values[:, None, :])
+    return np.einsum("vj,vjk->vk", weight_slack, np.nan_to_num(spread))
 
 
 def lerp(values: np.ndarray, pairs: np.ndarray, t: np.ndarray) -> np.ndarray:

@@ -6,6 +6,18 @@ GL culls (GL_CULL_FACE, facing from the window-space signed area and
 glFrontFace) are left out, since the camera is GL's. ``lit`` / ``lit_back`` are
 the numpy core's colours (primary + secondary, unclamped sum: GL adds them per
 fragment and the framebuffer clamps).
+
+Clipped geometry (user clip planes, ``clipping.py``): a vertex made on a plane has as its
+lit colour the mix of its original triangle's three lit colours, never its own lighting.
+Per vertex (Gouraud) the corner data say how, so that the live path stays exact when lights
+or materials change: each corner names three corners of the mesh and their weights
+(``clip_sources`` / ``clip_weights``: itself with weight 1 for a corner that was not made by
+clipping), and the lighting of those corners, mixed, is its colour. A source vertex that no
+kept triangle has any more (cut away) is written as a corner of a degenerate triangle (three
+corners at one point: no area, so no engine draws it) carrying that vertex's position, normal,
+colour and material. Flat shading needs none of this (every corner is lit as the provoking
+vertex, an original one), nor does Phong (it interpolates position and normal, which the new
+vertices carry interpolated).
 """
 from __future__ import annotations
 
@@ -16,6 +28,7 @@ import numpy as np
 from ..gl.enums import GL_BACK, GL_CW, GL_FRONT, GL_FRONT_AND_BACK
 from ..lighting.equation import light_vertices
 from .camera_plan import renderable_projection
+from .clipping import mix
 from .corner_materials import corner_materials, materials_vary
 from .description import Batch, SceneDescription
 from .window import window_coordinates
@@ -42,6 +55,10 @@ class CornerData:
     inverse_w: np.ndarray | None = None
     # Each corner's own material (corner_materials), where glMaterial changed it between vertices.
     materials: dict[str, np.ndarray] | None = None
+    # Clipped geometry lit per vertex (see above): (3T, 3) the corners whose lighting each corner
+    # mixes, and (3T, 3) the weights; None when no corner was made by clipping.
+    clip_sources: np.ndarray | None = None
+    clip_weights: np.ndarray | None = None
 
 
 def front_facing(batch: Batch, description: SceneDescription) -> np.ndarray:
@@ -145,7 +162,34 @@ def lit_vertex_colors(batch: Batch) -> tuple[np.ndarray, np.ndarray | None]:
         for key, indices in groups.items():
             two_sided[indices] = setups[key].lighting and setups[key].model.two_side
         back[~two_sided] = front[~two_sided]
+    new = batch.clipped_vertices
+    if new.any():  # GL interpolates the lit colours of the vertices a clipped one was made from
+        front[new] = mix(front, batch.clip_sources[new], batch.clip_weights[new])
+        if back is not None:
+            back[new] = mix(back, batch.clip_sources[new], batch.clip_weights[new])
     return front, back
+
+
+def _clip_mixing(batch: Batch, corners: np.ndarray):
+    """For per-vertex lighting of clipped geometry: (E,) the source vertices no kept corner has
+    (padded to whole triangles), and (C + E, 3) source corners and weights for every corner
+    (the kept ones, then the E added). None when no kept corner was made by clipping."""
+    new = batch.clipped_vertices[corners]
+    if not new.any():
+        return None
+    vertex_sources = batch.clip_sources[corners[new]]
+    kept_vertices, first = np.unique(corners[~new], return_index=True)
+    corner_of = dict(zip(kept_vertices.tolist(), np.flatnonzero(~new)[first].tolist()))
+    extra = [v for v in np.unique(vertex_sources).tolist() if v not in corner_of]
+    extra += extra[-1:] * (-len(extra) % 3)
+    for index, vertex in enumerate(extra):
+        corner_of.setdefault(vertex, len(corners) + index)
+    total = len(corners) + len(extra)
+    sources = np.repeat(np.arange(total)[:, None], 3, axis=1)
+    weights = np.tile([1.0, 0.0, 0.0], (total, 1))
+    sources[np.flatnonzero(new)] = np.vectorize(corner_of.__getitem__, otypes=[np.int64])(vertex_sources)
+    weights[np.flatnonzero(new)] = batch.clip_weights[corners[new]]
+    return np.asarray(extra, dtype=np.int64), sources, weights
 
 
 def corner_data(batch: Batch, description: SceneDescription, flat: bool,
@@ -159,11 +203,20 @@ def corner_data(batch: Batch, description: SceneDescription, flat: bool,
     corner_depths = None if triangle_depths is None else np.repeat(np.asarray(triangle_depths)[kept], 3)
     # What each corner's lighting comes from: its own vertex, or the provoking one.
     source = np.repeat(provoking, 3) if flat else corners
+    mixing = None if flat or per_fragment or batch.clip_sources is None else _clip_mixing(batch, corners)
     # GL lights a vertex at its eye position's x, y, z, not divided by w (glVertex4).
     eye_xyz = np.asarray(batch.eye_positions, dtype=np.float64)[:, :3]
     world = (np.c_[eye_xyz, np.ones(len(eye_xyz))] @ description.eye_to_world.T)[:, :3]
     eye = corner_eye_positions(batch, corners, description, corner_depths)
     mesh_world = np.c_[eye, np.ones(len(eye))] @ description.eye_to_world.T
+    triangle_count = len(triangles)
+    if mixing is not None and len(mixing[0]):
+        # The cut-away source vertices, as corners of degenerate triangles (at one kept corner's point).
+        extra = mixing[0]
+        source = np.concatenate([source, extra])
+        mesh_world = np.concatenate([mesh_world, np.repeat(mesh_world[:1], len(extra), axis=0)])
+        corners = np.concatenate([corners, extra])
+        triangle_count += len(extra) // 3
     normals = description.world_normals(batch)
     front, back = lit_vertex_colors(batch)
     w = np.asarray(batch.eye_positions, dtype=np.float64)[corners, 3]
@@ -174,5 +227,7 @@ def corner_data(batch: Batch, description: SceneDescription, flat: bool,
         materials = corner_materials(setups, source)
     return CornerData(positions=mesh_world[:, :3], lit_positions=world[source], normals=normals[source],
                       colors=batch.colors[source], lit=front[source],
-                      lit_back=None if back is None else back[source], triangle_count=len(triangles),
-                      inverse_w=inverse_w, materials=materials)
+                      lit_back=None if back is None else back[source], triangle_count=triangle_count,
+                      inverse_w=inverse_w, materials=materials,
+                      clip_sources=None if mixing is None else mixing[1],
+                      clip_weights=None if mixing is None else mixing[2])

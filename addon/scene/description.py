@@ -60,6 +60,7 @@ class Batch:
     # is original) and (V, 3) their weights; None when nothing in the batch was clipped.
     clip_sources: np.ndarray | None = None
     clip_weights: np.ndarray | None = None
+    clip_weight_slack: np.ndarray | None = None  # (V, 3) float32 rounding's bound on the weights (clipping.py)
 
     @property
     def clipped_vertices(self) -> np.ndarray:
@@ -134,9 +135,9 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             normals[rows] = eye_normals(setup, primitive.modelview, primitive.normals[rows])
         vertex_setups = [primitive.setups[i] for i in primitive.setup_index]
         colors = primitive.colors
-        sources = weights = None
+        sources = weights = slack = None
         if primitive.clip_planes is not None:
-            clipped = clip_triangles(eye, triangles, provoking, primitive.clip_planes)
+            clipped = clip_triangles(eye, triangles, provoking, primitive.clip_planes, primitive.projection)
             triangles, provoking = clipped.triangles, clipped.provoking
             # New vertices carry the interpolated position, normal and colour (what per-fragment
             # shading interpolates); their lit colour is the mix of their sources' (corner_data).
@@ -147,6 +148,7 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             vertex_setups += [vertex_setups[v] for v in clipped.new_provoking]
             sources = np.concatenate([np.repeat(np.arange(count)[:, None], 3, axis=1), clipped.sources])
             weights = np.concatenate([np.tile([1.0, 0.0, 0.0], (count, 1)), clipped.weights])
+            slack = np.concatenate([np.zeros((count, 3)), clipped.weight_slack])
             count = len(eye)
         order = np.arange(drawn, drawn + len(triangles))
         drawn += len(triangles)
@@ -160,7 +162,8 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
                                              "normals": [], "colors": [], "setups": [],
                                              "triangles": [], "provoking": [], "sources": [],
                                              "order": [], "count": 0, "block_setups": [],
-                                             "clip_sources": [], "clip_weights": [], "clipped": False})
+                                             "clip_sources": [], "clip_weights": [], "clip_slack": [],
+                                             "clipped": False})
             offset = parts["count"]
             parts["eye"].append(eye)
             parts["normals"].append(normals)
@@ -168,6 +171,7 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             identity = np.repeat(np.arange(count)[:, None], 3, axis=1)
             parts["clip_sources"].append((identity if sources is None else sources) + offset)
             parts["clip_weights"].append(np.tile([1.0, 0.0, 0.0], (count, 1)) if weights is None else weights)
+            parts["clip_slack"].append(np.zeros((count, 3)) if slack is None else slack)
             parts["clipped"] |= sources is not None
             parts["setups"] += vertex_setups
             parts["block_setups"] += [vertex_setups[0]] * count
@@ -189,7 +193,8 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             sources=parts["sources"], depth_test=primitive.depth_test,
             draw_order=np.concatenate(parts["order"]),
             clip_sources=np.concatenate(parts["clip_sources"]) if parts["clipped"] else None,
-            clip_weights=np.concatenate(parts["clip_weights"]) if parts["clipped"] else None))
+            clip_weights=np.concatenate(parts["clip_weights"]) if parts["clipped"] else None,
+            clip_weight_slack=np.concatenate(parts["clip_slack"]) if parts["clipped"] else None))
     return SceneDescription(window_size=frame.window_size, viewport=frame.viewport,
                             clear_color=frame.clear_color, projection=projection, view=view,
                             batches=batches, unlit_primitives=unlit, unlit_draw_order=unlit_order,

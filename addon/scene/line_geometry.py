@@ -6,7 +6,9 @@ pixel centres GL's diamond-exit rule picks; a size-1 point becomes a one-pixel
 square around it. The quads are built in window coordinates and taken back to
 world space at each end's depth, so the depth test against the surfaces holds.
 Colours are lit (or not) as GL does for points and lines; flat shading gives a
-segment its second vertex's colour (GL's provoking vertex for lines).
+segment its second vertex's colour (GL's provoking vertex for lines). User clip planes
+cut segments to their inside part (a new end's colour interpolated, as GL does) and drop
+points outside (clipping.py).
 """
 from __future__ import annotations
 
@@ -16,6 +18,7 @@ from ..gl.enums import GL_FLAT, GL_POINTS
 from ..gl.state import Primitive
 from ..lighting.equation import eye_normals, eye_positions, shade_primitive
 from .camera_plan import renderable_projection
+from .clipping import clip_segments, lerp, points_kept
 from .corner_data import CornerData, unproject, with_secondary
 from .description import SceneDescription
 from .triangulate import line_segments
@@ -35,10 +38,10 @@ def line_and_point_corners(primitive: Primitive, description: SceneDescription, 
     quads = _quads(primitive, description, depth, smooth)
     if quads is None:
         return None
-    world, ends = quads
+    world, origin, t = quads
     lit = shade_primitive(primitive)
     colours = with_secondary(lit.front, lit.front_secondary)
-    return world, colours[ends]
+    return world, lerp(colours, origin, t)
 
 
 def per_fragment_line_corners(primitive: Primitive, description: SceneDescription, depth: float | None = None
@@ -51,7 +54,7 @@ def per_fragment_line_corners(primitive: Primitive, description: SceneDescriptio
     quads = _quads(primitive, description, depth, smooth=True)
     if quads is None:
         return None
-    world, ends = quads
+    world, origin, t = quads
     eye = eye_positions(primitive.modelview, primitive.positions)
     normals = np.empty((len(eye), 3))
     for index, setup in enumerate(primitive.setups):
@@ -61,32 +64,58 @@ def per_fragment_line_corners(primitive: Primitive, description: SceneDescriptio
     lit_positions = (np.c_[eye[:, :3], np.ones(len(eye))] @ to_world.T)[:, :3]  # x, y, z undivided by w
     lit = shade_primitive(primitive)
     colours = with_secondary(lit.front, lit.front_secondary)
-    return CornerData(positions=world, lit_positions=lit_positions[ends], normals=(normals @ to_world[:3, :3].T)[ends],
-                      colors=np.asarray(primitive.colors, dtype=np.float64)[ends], lit=colours[ends], lit_back=None,
-                      triangle_count=len(world) // 3)
+    return CornerData(positions=world, lit_positions=lerp(lit_positions, origin, t),
+                      normals=lerp(normals @ to_world[:3, :3].T, origin, t),
+                      colors=lerp(np.asarray(primitive.colors, dtype=np.float64), origin, t),
+                      lit=lerp(colours, origin, t), lit_back=None, triangle_count=len(world) // 3)
 
 
 def _quads(primitive: Primitive, description: SceneDescription, depth: float | None, smooth: bool = False
-           ) -> tuple[np.ndarray, np.ndarray] | None:
-    """(C, 3) world positions of the triangles covering the primitive's fragments and (C,)
-    the vertex whose values each corner carries; None when it draws nothing. ``smooth``:
-    ignore flat shading (each corner its own end)."""
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """(C, 3) world positions of the triangles covering the primitive's fragments, and what
+    each corner carries: the values at origin[:, 0] + t (origin[:, 1] - origin[:, 0]) of the
+    primitive's vertices ((C, 2) and (C,); its own end, or where a user clip plane cut the
+    segment); None when it draws nothing. ``smooth``: ignore flat shading (each corner its own
+    end; flat, every corner the segment's provoking vertex, GL's second, even where a clip
+    plane cut it away)."""
     count = primitive.positions.shape[0]
     projection = np.asarray(primitive.projection, dtype=np.float64)
     eye = eye_positions(primitive.modelview, primitive.positions)
-    if (eye @ projection.T)[:, 3].min(initial=1.0) <= 0:
-        return None  # crosses the eye plane: GL would clip it; not modelled
-    window = window_coordinates(eye, projection, description.viewport)
+    planes = primitive.clip_planes
     if primitive.mode == GL_POINTS:
-        offsets = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])
-        quads = np.repeat(window[:, None, :], 4, axis=1)
-        quads[:, :, :2] += offsets
-        ends = np.repeat(np.arange(count)[:, None], 4, axis=1)
+        kept = np.flatnonzero(np.ones(count, dtype=bool) if planes is None else points_kept(eye, planes))
+        if len(kept) == 0:
+            return None
+        ends_eye = eye[kept][:, None, :]                       # (P, 1, 4)
+        origin = np.repeat(np.stack([kept, kept], axis=1)[:, None, :], 4, axis=1)
+        t = np.zeros((len(kept), 4))
     else:
         pairs = line_segments(primitive.mode, count)
+        if len(pairs) and planes is not None:
+            cut = clip_segments(eye, pairs, planes)
+            pairs, t0, t1 = cut.pairs, cut.t0, cut.t1
+        else:
+            t0 = t1 = np.zeros(len(pairs))
         if len(pairs) == 0:
             return None
-        start, end = window[pairs[:, 0]], window[pairs[:, 1]]
+        ends_eye = np.stack([lerp(eye, pairs, t0), lerp(eye, pairs[:, ::-1], t1)], axis=1)  # (S, 2, 4)
+        if primitive.shade_model == GL_FLAT and not smooth:
+            origin = np.repeat(np.stack([pairs[:, 1], pairs[:, 1]], axis=1)[:, None, :], 4, axis=1)
+            t = np.zeros((len(pairs), 4))
+        else:
+            start, end = pairs, pairs[:, ::-1]
+            origin = np.stack([start, end, end, start], axis=1)
+            t = np.stack([t0, t1, t1, t0], axis=1)
+    flat_eye = ends_eye.reshape(-1, 4)
+    if (flat_eye @ projection.T)[:, 3].min(initial=1.0) <= 0:
+        return None  # crosses the eye plane: GL would clip it; not modelled
+    window = window_coordinates(flat_eye, projection, description.viewport).reshape(ends_eye.shape[:2] + (3,))
+    if primitive.mode == GL_POINTS:
+        offsets = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])
+        quads = np.repeat(window, 4, axis=1)
+        quads[:, :, :2] += offsets
+    else:
+        start, end = window[:, 0], window[:, 1]
         x_major = np.abs(end[:, 0] - start[:, 0]) >= np.abs(end[:, 1] - start[:, 1])
         across = np.where(x_major[:, None], [[0.0, 0.5]], [[0.5, 0.0]])
         quads = np.stack([start, end, end, start], axis=1)
@@ -94,14 +123,11 @@ def _quads(primitive: Primitive, description: SceneDescription, depth: float | N
         quads[:, 1, :2] -= across
         quads[:, 2, :2] += across
         quads[:, 3, :2] += across
-        if primitive.shade_model == GL_FLAT and not smooth:
-            ends = np.stack([pairs[:, 1]] * 4, axis=1)
-        else:
-            ends = np.stack([pairs[:, 0], pairs[:, 1], pairs[:, 1], pairs[:, 0]], axis=1)
     flat_window = quads.reshape(-1, 3)
     if depth is not None:
         flat_window[:, 2] = depth
     # Back through the camera's projection: an overlay drawn under another one lands where GL put it.
     eye_corners = unproject(flat_window, renderable_projection(description.projection), description.viewport)
     world = (np.c_[eye_corners, np.ones(len(eye_corners))] @ description.eye_to_world.T)[:, :3]
-    return _quad_triangles(world.reshape(-1, 4, 3)), _quad_triangles(ends[:, :, None])[:, 0]
+    return (_quad_triangles(world.reshape(-1, 4, 3)), _quad_triangles(origin),
+            _quad_triangles(t[:, :, None])[:, 0])
