@@ -264,6 +264,21 @@ def test_light_c_group_is_a_quarter_of_the_all_on_group(scene):
         assert 0 < counted <= total / 4
 
 
+def test_a_clipped_vertex_group_adds_only_the_mix(scene):
+    """Meshes cut by user clip planes get their own variant of a key's per-vertex group (the
+    equation once, then the mix of three corners' colours); the groups of uncut meshes keep
+    their size (light.c's: 22 nodes per pixel, 27 per vertex, as the README says)."""
+    from legacy_gl.nodes.equation_group import vertex_group
+    key = lighting_key(light_c_setup())
+    plain, clipped = vertex_group(key), vertex_group(key, clipped=True)
+    assert (materials.node_count(shader_group(key)), materials.node_count(plain)) == (22, 27)
+    assert clipped is not plain and clipped is vertex_group(key, clipped=True)
+    fetches = [node for node in clipped.nodes if node.bl_idname == "GeometryNodeFieldAtIndex"]
+    # the weights and three indices read, then per mixed value: three fetches, three products, two sums
+    assert materials.node_count(clipped) - materials.node_count(plain) == 5 + len(fetches) // 3 * 8
+    assert len(fetches) in (3, 6) and all(node.domain == "CORNER" for node in fetches)
+
+
 def test_every_key_feature_changes_the_graph(scene):
     base = shader_group(lighting_key(base_setup()))
     signatures = {graph_signature(base)}
