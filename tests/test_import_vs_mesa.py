@@ -64,13 +64,13 @@ CASES = [
     (SCENES / "cconstructs.c", "p<F2>", 1),
     (SCENES / "localviewer.c", "", 0),
     (SCENES / "localviewer.c", "ls", 0),
-    (SCENES / "culling.c", "", 0),
-    (SCENES / "culling.c", "t", 0),
     (SCENES / "clipsphere.c", "", 0),
     (SCENES / "clipsphere.c", "p", 0),
     (SCENES / "clipteapot.c", "", 0),
     (SCENES / "clipteapot.c", "s", 0),
     (SCENES / "clipteapot.c", "sc", 0),
+    (SCENES / "culling.c", "", 0),
+    (SCENES / "culling.c", "t", 0),
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 

@@ -208,6 +208,8 @@ class GLState:
         self.cull_face_mode = GL_BACK
         self.matrix_mode = GL_MODELVIEW
         self.stacks = {mode: [matrices.identity()] for mode in _STACK_DEPTHS}
+        # glClipPlane's equations in eye coordinates (float32), GL's default (0, 0, 0, 0)
+        self.clip_plane_equations: list[Vec4] = [(0.0, 0.0, 0.0, 0.0)] * MAX_CLIP_PLANES
         self.current_color: Vec4 = (1.0, 1.0, 1.0, 1.0)
         self.current_normal: Vec3 = (0.0, 0.0, 1.0)
         self.errors: list[GLErrorRecord] = []
@@ -216,8 +218,6 @@ class GLState:
         self.primitives: list[Primitive] = []
         self._open: _OpenPrimitive | None = None
         self._setup_cache: LightingSetup | None = None
-        # glClipPlane's equations in eye coordinates (float32), GL's default (0, 0, 0, 0)
-        self.clip_plane_equations: list[Vec4] = [(0.0, 0.0, 0.0, 0.0)] * MAX_CLIP_PLANES
 
     # -- errors ---------------------------------------------------------------------------
     def _error(self, code: int, function: str, message: str) -> None:
@@ -246,12 +246,12 @@ class GLState:
     def _set_capability(self, cap: int, on: bool, function: str) -> None:
         if not self._outside_begin_end(function):
             return
+        if cap in _CLIP_PLANES:  # user clip planes: not part of the lighting setup
+            (self.enabled.add if on else self.enabled.discard)(cap)
+            return
         index = self._light_index(cap)
         if index is not None:
             self.lights[index] = replace(self.lights[index], enabled=on)
-        elif cap in _CLIP_PLANES:
-            (self.enabled.add if on else self.enabled.discard)(cap)
-            return  # clip planes are not part of the lighting setup
         elif cap in _CAPABILITIES:
             was_on = cap in self.enabled
             (self.enabled.add if on else self.enabled.discard)(cap)
