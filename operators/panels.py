@@ -91,6 +91,20 @@ class OBJECT_PT_legacy_gl_light(_PropertiesEditorPanel, bpy.types.Panel):
             layout.prop(light, name)
 
 
+class DATA_PT_legacy_gl_light(_PropertiesEditorPanel, bpy.types.Panel):
+    """The same parameters in the Light tab, where a Blender light that is a GL light
+    (made so by Apply GL Lighting) shows them to users looking for lights there."""
+    bl_label = "Legacy GL light"
+    bl_context = "data"
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.object
+        return obj is not None and obj.type == "LIGHT" and obj.legacy_gl_light.is_light
+
+    draw = OBJECT_PT_legacy_gl_light.draw
+
+
 class SCENE_PT_legacy_gl(_PropertiesEditorPanel, bpy.types.Panel):
     bl_label = "Legacy GL"
     bl_context = "scene"
@@ -105,7 +119,8 @@ class SCENE_PT_legacy_gl(_PropertiesEditorPanel, bpy.types.Panel):
         layout.operator("scene.legacy_gl_colour_settings")
 
 
-CLASSES = (MATERIAL_PT_legacy_gl, MATERIAL_PT_legacy_gl_apply, OBJECT_PT_legacy_gl_light, SCENE_PT_legacy_gl)
+CLASSES = (MATERIAL_PT_legacy_gl, MATERIAL_PT_legacy_gl_apply, OBJECT_PT_legacy_gl_light, DATA_PT_legacy_gl_light,
+           SCENE_PT_legacy_gl)
 
 
 def register() -> None:

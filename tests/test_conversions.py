@@ -346,3 +346,19 @@ def test_restore_operator_and_clean_removal(scene):
         assert not hasattr(bpy.types.Material, "legacy_gl")
     finally:
         registration.register()
+
+
+def test_a_blender_light_made_a_gl_light_shows_its_parameters_in_the_light_tab(scene):
+    from legacy_gl.operators import panels
+    _blender_scene(scene)
+    sun = bpy.data.objects["Sun"]
+    assert not panels.DATA_PT_legacy_gl_light.poll(SimpleNamespace(object=sun))  # not GL yet
+    bpy.ops.object.legacy_gl_apply()
+    assert sun.legacy_gl_light.is_light
+    assert panels.DATA_PT_legacy_gl_light.poll(SimpleNamespace(object=sun))
+    assert not panels.DATA_PT_legacy_gl_light.poll(SimpleNamespace(object=bpy.data.objects["Camera"]))
+    drawn = []
+    layout = SimpleNamespace(label=lambda text="": drawn.append(text), prop=lambda owner, name: drawn.append(name))
+    panels.DATA_PT_legacy_gl_light.draw(SimpleNamespace(layout=layout), SimpleNamespace(object=sun))
+    assert drawn[0] == f"GL_LIGHT{sun.legacy_gl_light.index}" and {"diffuse", "specular", "spot_cutoff"} <= set(drawn)
+    assert getattr(bpy.types, "DATA_PT_legacy_gl_light", None) is not None  # registered with the add-on

@@ -86,7 +86,7 @@ def left_behind():
                  "OBJECT_OT_legacy_gl_apply", "MATERIAL_OT_legacy_gl_to_principled", "MATERIAL_OT_legacy_gl_restore"):
         if getattr(bpy.types, name, None) is not None:
             found.append(f"class {name}")
-    found += [f"panel {name}" for name in dir(bpy.types) if name.startswith(("MATERIAL_PT_legacy", "OBJECT_PT_legacy",
+    found += [f"panel {name}" for name in dir(bpy.types) if name.startswith(("MATERIAL_PT_legacy", "OBJECT_PT_legacy", "DATA_PT_legacy",
                                                                              "SCENE_PT_legacy"))]
     for owner, prop in ((bpy.types.Material, "legacy_gl"), (bpy.types.Object, "legacy_gl_light"),
                         (bpy.types.Scene, "legacy_gl")):
