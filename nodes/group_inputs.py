@@ -29,6 +29,7 @@ from ..addon.blender_contract import (COLOR_MATERIAL_FACE_ITEMS, COLOR_MATERIAL_
 from ..addon.gl.enums import MAX_LIGHTS
 from ..addon.gl.state import FACES, TRACKED_PROPERTIES, LightingSetup, LightSource, Material
 from ..addon.lighting.key import TERMS, LightingKey, contributing_lights
+from ..addon.scene.light_plan import light_placement
 
 # -- the properties recipes read (operators/properties.py defines them under these names) -----------
 LIGHT_GROUP = "legacy_gl_light"   # Object.legacy_gl_light: one GL light's parameters
@@ -326,20 +327,6 @@ def _f32(values) -> tuple:
     return tuple(array("f", values).tolist())
 
 
-def _rotation_with_z(direction: np.ndarray) -> np.ndarray:
-    """A rotation whose third column is the unit ``direction`` (as the scene builder turns a
-    directional light's empty, ``operators/gl_lights.py``)."""
-    z = direction / np.linalg.norm(direction)
-    helper = np.array((1.0, 0.0, 0.0)) if abs(z[0]) < 0.9 else np.array((0.0, 1.0, 0.0))
-    x = _cross(helper, z)
-    x /= np.linalg.norm(x)
-    return np.stack([x, _cross(z, x), z], axis=1)
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return np.array((a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]))
-
-
 def _matrix_world(matrix: np.ndarray) -> tuple:
     """A 4×4 as RNA indexes ``matrix_world`` (``[column][row]``), float32 as Blender stores it."""
     return tuple(_f32(column) for column in np.asarray(matrix, dtype=np.float64).T)
@@ -348,14 +335,7 @@ def _matrix_world(matrix: np.ndarray) -> tuple:
 def light_data(light_source: LightSource) -> _Data:
     """The light empty the scene builder makes for ``light_source`` (eye space) when the
     world is GL's eye space: its world matrix and its ``legacy_gl_light`` properties."""
-    position = np.asarray(light_source.position, dtype=np.float64)
-    matrix = np.eye(4)
-    positional = position[3] != 0.0
-    if positional:
-        matrix[:3, 3] = position[:3] / position[3]
-    else:
-        direction = position[:3] if np.linalg.norm(position[:3]) > 0 else np.array((0.0, 0.0, 1.0))
-        matrix[:3, :3] = _rotation_with_z(direction)
+    matrix, positional = light_placement(light_source, np.eye(4))
     local_spot = matrix[:3, :3].T @ np.asarray(light_source.spot_direction, dtype=np.float64)
     properties = {LIGHT.ambient: _f32(light_source.ambient), LIGHT.diffuse: _f32(light_source.diffuse),
                   LIGHT.specular: _f32(light_source.specular), LIGHT.positional: float(positional),

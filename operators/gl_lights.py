@@ -10,33 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..addon.gl.state import LightSource
-
-_DIRECTIONAL_DISTANCE = 5.0  # where a directional light's arrow is drawn (it has no position)
-
-
-def _rotation_with_z(direction: np.ndarray) -> np.ndarray:
-    """A rotation whose third column is the unit ``direction``."""
-    z = direction / np.linalg.norm(direction)
-    helper = np.array((1.0, 0.0, 0.0)) if abs(z[0]) < 0.9 else np.array((0.0, 1.0, 0.0))
-    x = np.cross(helper, z)
-    x /= np.linalg.norm(x)
-    return np.stack([x, np.cross(z, x), z], axis=1)
-
-
-def light_placement(light: LightSource, eye_to_world: np.ndarray) -> tuple[np.ndarray, bool]:
-    """(4, 4) world matrix of the light's empty, and whether the light is positional."""
-    position = np.asarray(light.position, dtype=np.float64)
-    rotation = eye_to_world[:3, :3]
-    matrix = np.eye(4)
-    if position[3] != 0.0:
-        matrix[:3, 3] = (eye_to_world @ position)[:3] / position[3]
-        return matrix, True
-    direction = rotation @ position[:3]
-    if np.linalg.norm(direction) == 0.0:
-        direction = rotation @ np.array((0.0, 0.0, 1.0))  # GL lights nothing from (0,0,0,0); any axis
-    matrix[:3, :3] = _rotation_with_z(direction)
-    matrix[:3, 3] = matrix[:3, 2] * _DIRECTIONAL_DISTANCE
-    return matrix, False
+from ..addon.scene.light_plan import light_placement
 
 
 def build_light(name: str, index: int, light: LightSource, eye_to_world: np.ndarray):
