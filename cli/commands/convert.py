@@ -1,0 +1,56 @@
+"""``./legacygl convert INPUT -o OUTPUT``: a material table (or, later, a scene) into another form.
+
+The input's reader is chosen by its suffix, the output's writer by its suffix. Entries a reader
+had to skip are reported as ``file:line: cause`` on stderr and the rest is converted; an input
+that cannot be read at all exits 2 and writes nothing.
+"""
+from __future__ import annotations
+
+import importlib
+import sys
+from pathlib import Path
+
+# suffix -> "module:function"; a table reader takes a Path and returns a MaterialTable.
+TABLE_READERS = {
+    ".json": "legacy_gl.addon.materials.normalised_json:read_table",
+}
+# suffix -> "module:function"; a table writer takes (MaterialTable, Path).
+TABLE_WRITERS = {
+    ".json": "legacy_gl.addon.materials.normalised_json:write_table",
+}
+
+
+def _load(reference: str):
+    module_name, function_name = reference.split(":")
+    return getattr(importlib.import_module(module_name), function_name)
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("input", type=Path, help="the table to convert")
+    parser.add_argument("-o", "--output", type=Path, required=True, help="where to write it; its suffix picks the form")
+
+
+def run(args) -> int:
+    from ...addon.materials.table import TableError
+    reader = TABLE_READERS.get(args.input.suffix.lower())
+    writer = TABLE_WRITERS.get(args.output.suffix.lower())
+    if reader is None or writer is None:
+        unknown = args.input if reader is None else args.output
+        known = sorted(TABLE_READERS if reader is None else TABLE_WRITERS)
+        print(f"legacygl convert: {unknown}: no converter for {unknown.suffix or 'files without a suffix'}"
+              f" (known: {', '.join(known)})", file=sys.stderr)
+        return 2
+    try:
+        table = _load(reader)(args.input)
+    except (OSError, UnicodeDecodeError) as error:
+        print(f"legacygl convert: {args.input}: {error}", file=sys.stderr)
+        return 2
+    except TableError as error:
+        print(f"legacygl convert: {error}", file=sys.stderr)
+        return 2
+    for problem in table.problems:
+        print(f"legacygl convert: skipped: {problem}", file=sys.stderr)
+    _load(writer)(table, args.output)
+    print(f"{args.output}: {len(table.entries)} materials"
+          + (f", {len(table.problems)} skipped" if table.problems else ""))
+    return 0
