@@ -13,6 +13,7 @@ from pathlib import Path
 # suffix -> "module:function"; a table reader takes a Path and returns a MaterialTable.
 TABLE_READERS = {
     ".json": "legacy_gl.addon.materials.normalised_json:read_table",
+    ".mtl": "legacy_gl.addon.materials.mtl:read_mtl",
 }
 # suffix -> "module:function"; a table writer takes (MaterialTable, Path).
 TABLE_WRITERS = {
@@ -48,6 +49,8 @@ def run(args) -> int:
     except TableError as error:
         print(f"legacygl convert: {error}", file=sys.stderr)
         return 2
+    for warning in table.warnings:
+        print(f"legacygl convert: warning: {warning}", file=sys.stderr)
     for problem in table.problems:
         print(f"legacygl convert: skipped: {problem}", file=sys.stderr)
     _load(writer)(table, args.output)
