@@ -4,6 +4,10 @@ The venv's bpy module is Blender: the script is interpreted, built into an empty
 scene, rendered once (Cycles on the CPU or EEVEE) and written as an 8-bit PNG;
 ``--blend`` also saves the .blend; ``--animate`` imports every event as a Blender frame
 (``operators.event_animation``) and renders ``--frame N`` of it (default the last).
+``SCENE`` may also be a Wavefront OBJ (``MODEL.obj [--lights LIGHTS.json] [--mtl-ns CHOICE]``):
+Blender's OBJ importer reads the geometry, each material slot gets its MTL material as a GL
+material (``operators/table_materials.py``), lit by the lights JSON's GL lights and seen by its
+camera (``addon/materials/lights_json.py``); a malformed MTL or lights file exits 2.
 Exit status 0 on success, 2 on a script error (its message names file, line and
 column), among them state that changes the frame and is not modelled (blending, fog,
 stipple...: ``--approximate`` renders without it), 1 on any other failure. Every warning of
@@ -17,6 +21,7 @@ import time
 from pathlib import Path
 
 from ...addon.blender_contract import SHADING_ITEMS
+from ...addon.materials.mtl import NS_CHOICES
 from .event_arguments import add_event_arguments
 from .reporting import print_script_error, print_warnings
 
@@ -35,7 +40,7 @@ _size.__name__ = "size (WxH)"  # argparse names the type in its error message
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("scene", type=Path, help="the GLUT C program to import")
+    parser.add_argument("scene", type=Path, help="the GLUT C program to import, or a Wavefront OBJ")
     parser.add_argument("-o", "--output", type=Path, required=True, help="the PNG to write")
     add_event_arguments(parser)
     parser.add_argument("--shading", choices=SHADINGS, default="auto",
@@ -51,10 +56,69 @@ def add_arguments(parser) -> None:
     parser.add_argument("--approximate", action="store_true",
                         help="render without the GL state that changes the frame and is not modelled "
                              "(a warning each) instead of refusing the script")
+    parser.add_argument("--lights", type=Path, default=None,
+                        help="with an OBJ: the GL lights, light model and camera (JSON; default: GL's light 0, "
+                             "a camera framing the model)")
+    parser.add_argument("--mtl-ns", choices=NS_CHOICES, default="clamp",
+                        help="with an OBJ: how MTL's Ns (0-1000) becomes GL's shininess (0-128); default clamp")
+
+
+def _render_obj(args) -> int:
+    """An OBJ + MTL asset with GL lights (see the module docstring)."""
+    from ...addon.materials.lights_json import LightsError, lights_from_json, read_lights
+    from ...addon.materials.table import TableError
+
+    if args.shading not in ("auto", "gouraud", "phong"):
+        print(f"legacygl render: {args.scene}: --shading {args.shading}: an OBJ is lit per vertex (gouraud) "
+              f"or per pixel (phong)", file=sys.stderr)
+        return 1
+    started = time.perf_counter()
+    try:
+        setup = read_lights(args.lights) if args.lights is not None else lights_from_json({}, "defaults")
+        if args.size is not None:
+            from dataclasses import replace
+            setup = replace(setup, window=tuple(args.size))
+        import bpy
+
+        from ...operators import pipeline, table_materials
+        pipeline.empty_file()
+        scene = bpy.context.scene
+        asset = table_materials.import_obj(scene, args.scene, setup, "PHONG" if args.shading == "phong" else "GOURAUD",
+                                           args.mtl_ns)
+        for warning in asset.warnings:
+            print(f"legacygl render: warning: {warning}", file=sys.stderr)
+        imported = time.perf_counter()
+        seconds = pipeline.render_png(scene, args.engine, args.output)
+        if args.blend is not None:
+            args.blend.parent.mkdir(parents=True, exist_ok=True)
+            bpy.ops.wm.save_as_mainfile(filepath=str(args.blend.resolve()), check_existing=False)
+    except (LightsError, TableError) as error:
+        print(f"legacygl render: {error}", file=sys.stderr)
+        return 2
+    except OSError as error:
+        print(f"legacygl render: {error}", file=sys.stderr)
+        return 1
+    except Exception as error:  # the message is the report; a traceback would bury it
+        print(f"legacygl render: {args.scene}: {type(error).__name__}: {error}", file=sys.stderr)
+        return 1
+    width, height = scene.render.resolution_x, scene.render.resolution_y
+    print(f"{args.output} ({width}x{height}, {args.engine}, {len(asset.materials)} GL materials, "
+          f"{len(asset.lights.lights)} GL lights): import {imported - started:.2f} s, render {seconds:.2f} s")
+    return 0
 
 
 def run(args) -> int:
     from ...addon.script.runtime.interface import ScriptError
+
+    if args.scene.suffix.lower() == ".obj" and args.scene.is_file():
+        if getattr(args, "animate", False) or args.keys or args.clicks:
+            print("legacygl render: --animate, --keys and --clicks are for C programs, not OBJ files",
+                  file=sys.stderr)
+            return 1
+        return _render_obj(args)
+    if args.lights is not None:
+        print("legacygl render: --lights is for OBJ files (a C program sets its own lights)", file=sys.stderr)
+        return 1
 
     if args.clicks < 0:
         print(f"legacygl render: --clicks must be 0 or more, not {args.clicks}", file=sys.stderr)
