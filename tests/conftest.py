@@ -44,6 +44,9 @@ MODULE_MARKERS = {
     "test_triangulate": ("mesa",),
     "test_vertex_arrays": ("mesa",),
     "test_lighting_random": ("mesa",),
+    "test_material_sheet": ("blender", "mesa", "slow"),
+    "test_obj_assets": ("blender", "mesa", "slow"),
+    "test_table_operators": ("blender", "slow"),
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),
