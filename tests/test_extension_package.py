@@ -83,7 +83,9 @@ def ours(function):
 def left_behind():
     found = []
     for name in ("IMPORT_SCENE_OT_legacy_gl", "IO_FH_legacy_gl", "LegacyGLMaterial", "LegacyGLLight", "LegacyGLScene",
-                 "OBJECT_OT_legacy_gl_apply", "MATERIAL_OT_legacy_gl_to_principled", "MATERIAL_OT_legacy_gl_restore"):
+                 "OBJECT_OT_legacy_gl_apply", "MATERIAL_OT_legacy_gl_to_principled", "MATERIAL_OT_legacy_gl_restore",
+                 "IMPORT_SCENE_OT_legacy_gl_material_table", "OBJECT_OT_legacy_gl_apply_table_material",
+                 "IMPORT_SCENE_OT_legacy_gl_obj"):
         if getattr(bpy.types, name, None) is not None:
             found.append(f"class {name}")
     found += [f"panel {name}" for name in dir(bpy.types) if name.startswith(("MATERIAL_PT_legacy", "OBJECT_PT_legacy", "DATA_PT_legacy",

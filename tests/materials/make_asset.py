@@ -41,7 +41,8 @@ def sphere():
     return positions, faces
 
 
-def main() -> None:
+def main(folder: Path = HERE) -> None:
+    """Writes asset.obj and asset.c into ``folder`` (from asset.mtl and asset_lights.json here)."""
     positions, faces = sphere()
     normals = [tuple(float(np.float32(v)) for v in p) for p in positions]
     base = len(positions)
@@ -57,7 +58,7 @@ def main() -> None:
             lines.append(f"usemtl {material}")
             current = material
         lines.append("f " + " ".join(f"{i + 1}//{i + 1}" for i in triangle))
-    (HERE / "asset.obj").write_text("\n".join(lines) + "\n")
+    (folder / "asset.obj").write_text("\n".join(lines) + "\n")
 
     table = read_mtl(HERE / "asset.mtl")
     setup = read_lights(HERE / "asset_lights.json")
@@ -119,7 +120,7 @@ int main(int argc, char **argv)
     return 0;
 }}
 """
-    (HERE / "asset.c").write_text(source)
+    (folder / "asset.c").write_text(source)
 
 
 if __name__ == "__main__":
