@@ -132,7 +132,7 @@ def mtl_libraries(obj_path: Path) -> list[tuple[Path, SourceLocation]]:
 
 def read_obj_materials(obj_path: Path, ns_choice: str = "clamp") -> MaterialTable:
     """Every material of the OBJ's MTL files in one table; ``TableError`` for a missing or
-    malformed file, or a name two files define."""
+    malformed file, a name two files define, or a ``usemtl`` none defines."""
     table = MaterialTable([], provenance=f"the MTL files of {Path(obj_path).name}")
     for path, where in mtl_libraries(obj_path):
         if not path.is_file():
@@ -143,6 +143,12 @@ def read_obj_materials(obj_path: Path, ns_choice: str = "clamp") -> MaterialTabl
                 raise TableError(entry.source, f"material {entry.name!r} is defined in two MTL files")
         table.entries += library.entries
         table.warnings += library.warnings
+    names = set(table.names())
+    for number, line in enumerate(Path(obj_path).read_text(encoding="utf-8", errors="replace").splitlines(), 1):
+        words = line.split("#", 1)[0].split(maxsplit=1)
+        if len(words) == 2 and words[0] == "usemtl" and words[1].strip() not in names:
+            raise TableError(SourceLocation(str(obj_path), number, line.index(words[1]) + 1),
+                             f"usemtl {words[1].strip()}: no MTL of the OBJ defines it")
     return table
 
 

@@ -66,3 +66,14 @@ def test_another_ns_choice_changes_the_frame(tmp_path, mesa_frame):
                          capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr[-3000:]
     assert compare.compare_images(images.read_png(output), mesa_frame).within_1 < WITHIN_1_BAR
+
+
+def test_a_malformed_mtl_exits_2_with_its_position_and_writes_nothing(tmp_path):
+    (tmp_path / "asset.obj").write_text((ASSET / "asset.obj").read_text())
+    (tmp_path / "asset.mtl").write_text("newmtl red_plastic\nKd 1 0 0\nmap_Kd wood.png\n")
+    output = tmp_path / "out.png"
+    run = subprocess.run([sys.executable, "-m", "legacy_gl.cli", "render", str(tmp_path / "asset.obj"),
+                          "-o", str(output)], capture_output=True, text=True, timeout=600)
+    assert run.returncode == 2
+    assert f"{tmp_path / 'asset.mtl'}:3:1: map_Kd: textures are not modelled" in run.stderr
+    assert not output.exists()

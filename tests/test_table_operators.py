@@ -109,12 +109,12 @@ def test_the_obj_import_gives_each_slot_its_mtl_material(scene):
 
 @pytest.mark.parametrize("mtl, cause", [("newmtl red_plastic\nKd 1 0 0\nTf spectral x\nbump b.png\n",
                                          r"asset\.mtl:4:1: bump"),
-                                        ("newmtl red_plastic\nnewmtl matte_blue\n", "usemtl flat_yellow")])
+                                        ("newmtl red_plastic\nnewmtl matte_blue\n", r"asset\.obj:\d+:8: usemtl flat_yellow: no MTL")])
 def test_a_bad_mtl_leaves_nothing_half_imported(scene, tmp_path, mtl, cause):
     shutil.copy(ASSET / "asset.obj", tmp_path / "asset.obj")
     (tmp_path / "asset.mtl").write_text(mtl)
     before = _datablocks()
-    with pytest.raises((TableError, ValueError), match=cause):
+    with pytest.raises(TableError, match=cause):
         table_materials.import_obj(scene, tmp_path / "asset.obj", read_lights(ASSET / "asset_lights.json"))
     assert _datablocks() == before
     assert list(scene.collection.children) == [] and scene.camera is None
