@@ -54,6 +54,7 @@ class MaterialTable:
     entries: list[TableEntry]
     provenance: str = ""                  # where the numbers come from, in words
     problems: list[TableError] = field(default_factory=list)  # entries skipped while reading
+    warnings: list[TableError] = field(default_factory=list)  # read, with a default or change to note
 
     def names(self) -> list[str]:
         return [entry.name for entry in self.entries]
