@@ -223,6 +223,15 @@ class Program:
             raise ScriptError(f"the script has no function '{entry}'", SourcePosition(self.name, 0, 0))
         return run_with_big_stack(lambda: self._run(libraries, context, entry), self.limits.recursion_depth)
 
+    def run_initialisers(self, context: ScriptContext) -> dict:
+        """Runs only the globals' initialisers (``_init``), no function of the script, and returns
+        the namespace holding them (``g_x``, ``b_x``): for data-only files such as C material
+        headers, whose reader has checked that the initialisers call nothing."""
+        ns = self._namespace({}, context, MemoryBudget(self.limits.memory_bytes))
+        exec(self.code, ns)
+        ns["_init"]()
+        return ns
+
     # ----- the namespace -----
     def _namespace(self, libraries, context: ScriptContext, budget: MemoryBudget) -> dict:
         limits = self.limits
