@@ -35,7 +35,7 @@ from ..script.c import preprocess as preprocessing
 from ..script.c.compiler import Compiler
 from ..script.c.ctypes_model import ArrayType, FloatType, IntType, PointerType, StructType
 from ..script.c.program import Limits, Program, parse, run_with_big_stack, _parse_error_position
-from ..script.runtime.interface import ScriptContext, ScriptError
+from ..script.runtime.interface import ScriptContext, ScriptError, SourcePosition
 from ..script.runtime.memory import Ptr
 from . import shininess_unit
 from .entry_parts import COLOUR_PARTS, build_entry, missing_warning
@@ -123,6 +123,8 @@ def _check_initialiser(node, name: str) -> None:
         raise _refuse(node, name, f"the initialiser calls {called}")
     elif isinstance(node, c_ast.ID):
         raise _refuse(node, name, f"the initialiser refers to {node.name!r}, not a number")
+    elif isinstance(node, (c_ast.ArrayRef, c_ast.StructRef)):
+        raise _refuse(node, name, "the initialiser refers to another object, not a number")
     else:
         what = f"operator {node.op!r}" if hasattr(node, "op") else type(node).__name__
         raise _refuse(node, name, f"the initialiser uses {what}")
@@ -161,6 +163,9 @@ def _interpret(path: Path):
             ast = parse(source)
         except ParseError as error:
             position, detail = _parse_error_position(str(error), name)
+            if "end of input" in detail.lower():
+                last_line = max(1, path.read_bytes().count(b"\n"))
+                position, detail = SourcePosition(name, last_line, 1), "at the end of the file (a ';' or '}' missing?)"
             raise ScriptError(f"syntax error {detail}".strip(), position) from None
         declarations = _data_declarations(ast, name)
         compiler = Compiler(set(), _LIMITS, name)

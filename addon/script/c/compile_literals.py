@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import math
 import re
+from fractions import Fraction
+
+import numpy as np
 
 from .ctypes_model import (CType, INT, UINT, LONG, ULONG, LLONG, ULLONG, FLOAT, DOUBLE, CHAR)
 from ..runtime.interface import ScriptError, SourcePosition
@@ -56,8 +59,24 @@ def parse_float(text: str, position: SourcePosition) -> tuple[float, CType]:
     except ValueError:
         raise ScriptError(f"malformed floating constant '{text}'", position) from None
     if ctype is FLOAT:
-        value = round_to_float32(value)
+        value = nearest_float32(body, value) if not hexadecimal else round_to_float32(value)
     return value, ctype
+
+
+def nearest_float32(decimal: str, double: float) -> float:
+    """The float32 nearest the decimal itself, as gcc rounds ``…f`` (ties to even). Rounding the
+    nearest double instead can differ when the decimal lies just past a float32 midpoint."""
+    single = round_to_float32(double)
+    if not math.isfinite(single) or double == 0.0:
+        return single
+    exact = Fraction(decimal)
+    with np.errstate(over="ignore"):
+        below, above = (float(np.nextafter(np.float32(single), np.float32(bound))) for bound in (-math.inf, math.inf))
+    candidates = [c for c in (below, single, above) if math.isfinite(c)]
+    distances = [abs(Fraction(c) - exact) for c in candidates]
+    best = min(distances)
+    nearest = [c for c, d in zip(candidates, distances) if d == best]
+    return min(nearest, key=lambda c: int(np.float32(c).view(np.uint32)) & 1)   # a tie: the even one
 
 
 def _unescape(body: str, position: SourcePosition) -> bytes:
