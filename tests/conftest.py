@@ -44,6 +44,8 @@ MODULE_MARKERS = {
     "test_triangulate": ("mesa",),
     "test_vertex_arrays": ("mesa",),
     "test_lighting_random": ("mesa",),
+    "test_table_readers": (),
+    "test_table_header_gcc": ("mesa",),  # against gcc, the reference's compiler
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),
