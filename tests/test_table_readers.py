@@ -184,13 +184,18 @@ GLfloat twice_diffuse[4] = {0, 0, 0, 1};
 struct m { const char *name; GLfloat diffuse[4]; GLfloat shininess; };
 struct m plastic = {0, {0.5, 0, 0, 1}, 32};
 struct m list[] = {{"gold", {1, 1, 0, 1}, 1}, {"", {0, 1, 0, 1}, 2}, {.shininess = 3, .name = "named"}};
+GLfloat late_diffuse[4];
+struct { char name[8]; GLfloat emission[4]; } in_place = {"glow", {1, 0.5, 0, 1}};
+GLfloat late_diffuse[4] = {0.25, 0.25, 0.25, 1};
 """
 
 
 def test_the_header_naming_rule_and_its_edge_cases(tmp_path):
     path = _write(tmp_path, "m.h", HEADER)
     table = c_header.read_table(path)
-    assert table.names() == ["gold", "mat_gold", "plastic", "list_1", "named"]
+    assert table.names() == ["gold", "mat_gold", "plastic", "list_1", "named", "glow", "late"]
+    assert table.entry("glow").front.emission == (1.0, 0.5, 0.0, 1.0)
+    assert table.entry("late").front.diffuse == (0.25, 0.25, 0.25, 1.0) and table.entry("late").source.line == 18
     assert table.entry("mat_gold").front.ambient == table.entry("mat_gold").front.diffuse == (0.5, 0.25, 0.125, 1.0)
     assert table.entry("gold").front.shininess == np.float32(0.4 * 128)
     assert table.entry("named").front.diffuse == (0.0, 0.0, 0.0, 0.0)     # an uninitialised member: C's zeros
@@ -259,3 +264,14 @@ def test_a_malformed_file_exits_2_from_convert_and_writes_nothing(tmp_path, name
     err = capsys.readouterr().err
     assert cause in err and str(path) in err
     assert list(tmp_path.iterdir()) == [path]
+
+
+def test_a_header_may_include_a_file_beside_it_and_positions_name_that_file(tmp_path):
+    _write(tmp_path, "colours.h", "GLfloat blue_diffuse[4] = {0, 0, 1, 1};\nGLfloat blue_specular[3] = {1, 1, 1};\n")
+    path = _write(tmp_path, "main.h", '#include <GL/gl.h>\n#include "colours.h"\nGLfloat red_diffuse[] = {1, 0, 0, 1};\n')
+    table = c_header.read_table(path)
+    assert table.names() == ["red"]
+    assert str(table.problems[0]).startswith(f"{tmp_path / 'colours.h'}:2:9: blue_specular has 3 numbers")
+    refused = _write(tmp_path, "code.h", "float f(void) { return 1; }\n")
+    with pytest.raises(TableError, match=f"^{refused}:1:7: 'f' is a function definition"):
+        c_header.read_table(_write(tmp_path, "top.h", '#include "code.h"\n'))

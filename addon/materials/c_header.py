@@ -76,17 +76,28 @@ def _declared_unit(path: Path, text: str) -> str | None:
     return unit
 
 
+_IMPLICIT_GL_H: dict = {}          # the bundled gl.h preprocessed, by its file's stamp
+
+
 def _preprocessed(path: Path):
     source = preprocessing.preprocess_script(path)
     if _GL_TYPES.search(source.text):
         return source
-    gl_h = preprocessing.preprocess_script(preprocessing.HEADERS_DIR / "GL" / "gl.h")
-    return preprocessing.PreprocessedScript(source.name, ("implicit <GL/gl.h>",), gl_h.body_text, source.body_text)
+    gl_h = preprocessing.HEADERS_DIR / "GL" / "gl.h"
+    key = ("implicit <GL/gl.h>", gl_h.stat().st_mtime_ns, gl_h.stat().st_size)
+    if key not in _IMPLICIT_GL_H:
+        _IMPLICIT_GL_H.clear()
+        _IMPLICIT_GL_H[key] = preprocessing.preprocess_script(gl_h).body_text
+    return preprocessing.PreprocessedScript(source.name, key, _IMPLICIT_GL_H[key], source.body_text)
 
 
 def _is_bundled(node) -> bool:
+    """Whether a top-level item comes from the bundled headers (which are ours, and unchecked);
+    an item without a position is checked as the header's own."""
     coord = getattr(node, "coord", None)
-    if coord is None or not coord.file or coord.file.startswith("<"):
+    if coord is None or not coord.file:
+        return False
+    if coord.file.startswith("<"):
         return True
     try:
         return Path(coord.file).resolve().is_relative_to(preprocessing.HEADERS_DIR)
@@ -133,6 +144,7 @@ def _check_initialiser(node, name: str) -> None:
 def _data_declarations(ast, name: str) -> list[c_ast.Decl]:
     """The header's own initialised variables, in file order; raises on anything that is code."""
     variables = []
+    initialised = {item.name for item in ast.ext if isinstance(item, c_ast.Decl) and item.init is not None}
     for item in ast.ext:
         if _is_bundled(item):
             continue
@@ -145,8 +157,8 @@ def _data_declarations(ast, name: str) -> list[c_ast.Decl]:
         if item.name is None or isinstance(item.type, c_ast.FuncDecl):
             continue                               # a struct or enum declaration, a prototype
         if item.init is None:
-            if "extern" in item.storage:
-                continue                           # declares; the definition is elsewhere
+            if "extern" in item.storage or item.name in initialised:
+                continue                           # declares; the definition with its values is elsewhere
             raise _refuse(item, name, f"{item.name!r} has no initialiser")
         _check_initialiser(item.init, name)
         variables.append(item)
