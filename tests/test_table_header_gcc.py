@@ -26,6 +26,7 @@ GLfloat floats_ambient[4] = {0.1f, 0.2f * 3.0f, 0.1f + 0.2, 0x1.fffffep-1f};
 GLfloat floats_diffuse[4] = {1e-40f, -0.0f, 3.4e38f, .5f};
 GLfloat floats_specular[] = {1.000000059604644776130284890830237651124648937988281250000000000f, 1.000000059604644776130284890830237651124648937988281250000000000, 7.006492321624085354618647916449580656401e-46f, 0x1.000001p+0f};
 GLint floats_shininess = 100;
+GLfloat hex_ambient[4] = {0x1.00000100000000001p+0f, 0x1.000001p+0f, 0x.8p1f, -0x10p-4f};
 GLdouble wide_emission[4] = {0.1, 0.7, 1.0 / 7, 1e-300};
 GLfloat wide_shininess[] = {12.8};
 struct material { const char *name; GLfloat ambient[4], diffuse[4]; double shininess; };
@@ -40,6 +41,7 @@ FORMS_PRINTED = {
                 "specular": "doubles_specular[{i}]", "shininess": "doubles_shininess"},
     "floats": {"ambient": "floats_ambient[{i}]", "diffuse": "floats_diffuse[{i}]",
                "specular": "floats_specular[{i}]", "shininess": "floats_shininess"},
+    "hex": {"ambient": "hex_ambient[{i}]"},
     "wide": {"emission": "wide_emission[{i}]", "shininess": "wide_shininess[0]"},
     "single": {"ambient": "single.ambient[{i}]", "diffuse": "single.diffuse[{i}]", "shininess": "single.shininess"},
     "one": {"ambient": "several[0].ambient[{i}]", "diffuse": "several[0].diffuse[{i}]",
@@ -101,7 +103,7 @@ def test_the_forms_of_a_header_hold_what_gcc_computes(tmp_path):
     header.write_text(FORMS)
     table = c_header.read_table(header)
     assert table.problems == []
-    assert _assert_same_bits(table, _gcc_values(tmp_path, header, FORMS_PRINTED)) == _count(FORMS_PRINTED) == 58
+    assert _assert_same_bits(table, _gcc_values(tmp_path, header, FORMS_PRINTED)) == _count(FORMS_PRINTED) == 62
 
 
 def test_the_example_header_holds_what_gcc_computes(tmp_path):

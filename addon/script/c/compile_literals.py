@@ -59,17 +59,26 @@ def parse_float(text: str, position: SourcePosition) -> tuple[float, CType]:
     except ValueError:
         raise ScriptError(f"malformed floating constant '{text}'", position) from None
     if ctype is FLOAT:
-        value = nearest_float32(body, value) if not hexadecimal else round_to_float32(value)
+        value = nearest_float32(_exact_hex(body) if hexadecimal else Fraction(body), value)
     return value, ctype
 
 
-def nearest_float32(decimal: str, double: float) -> float:
-    """The float32 nearest the decimal itself, as gcc rounds ``…f`` (ties to even). Rounding the
-    nearest double instead can differ when the decimal lies just past a float32 midpoint."""
+_HEX_FLOAT = re.compile(r"^0[xX]([0-9a-fA-F]*)(?:\.([0-9a-fA-F]*))?[pP]([+-]?[0-9]+)$")
+
+
+def _exact_hex(body: str) -> Fraction:
+    whole, fraction, exponent = _HEX_FLOAT.match(body).groups()
+    fraction = fraction or ""
+    return Fraction(int(whole + fraction or "0", 16)) * Fraction(2) ** (int(exponent) - 4 * len(fraction))
+
+
+def nearest_float32(exact: Fraction, double: float) -> float:
+    """The float32 nearest the constant's exact value, as gcc rounds ``…f`` (ties to even), given
+    the double nearest it. Rounding that double instead can differ when the constant lies just
+    past a float32 midpoint."""
     single = round_to_float32(double)
     if not math.isfinite(single) or double == 0.0:
         return single
-    exact = Fraction(decimal)
     with np.errstate(over="ignore"):
         below, above = (float(np.nextafter(np.float32(single), np.float32(bound))) for bound in (-math.inf, math.inf))
     candidates = [c for c in (below, single, above) if math.isfinite(c)]
