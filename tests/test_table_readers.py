@@ -220,6 +220,8 @@ def test_the_header_naming_rule_and_its_edge_cases(tmp_path):
     ("float x_ambient[4] = {1, 2, (3, 4)};\n", "1:30", "ExprList"),
     ("float x_ambient[4];\n", "1:7", "'x_ambient' has no initialiser"),
     ("float x_ambient[4] = {1, 2, 3, 4}\n", "1:1", "syntax error at the end of the file"),
+    ("float a_ambient[4] = {1, 2, 3, 4};\nstatic 7const float x_ambient[4] = {1, 2, 3, 4};\n", "2:1",
+     "syntax error near here: Invalid declaration"),
     ("float x_ambient[4] = {1, 2, 3, 4};\nint y = x_ambient[0] == 1;\n", "2:9", "operator '=='"),
     ("float x_ambient[4] = {1, 2, 3, 4};\nfloat *y = x_ambient;\n", "2:12", "refers to 'x_ambient'"),
     ("float x_ambient[4] = {1, 2, 3, 4};\nfloat y = x_ambient[1];\n", "2:11", "refers to another object"),
@@ -275,3 +277,32 @@ def test_a_header_may_include_a_file_beside_it_and_positions_name_that_file(tmp_
     refused = _write(tmp_path, "code.h", "float f(void) { return 1; }\n")
     with pytest.raises(TableError, match=f"^{refused}:1:7: 'f' is a function definition"):
         c_header.read_table(_write(tmp_path, "top.h", '#include "code.h"\n'))
+
+
+@pytest.mark.parametrize("example", EXAMPLE_FILES)
+def test_mutated_examples_read_or_are_refused_with_a_position_never_a_traceback(tmp_path, example):
+    rng = np.random.default_rng(31)
+    text = (EXAMPLES / example).read_text()
+    alphabet = list(',;"{}[]()0123456789.-+eEf*/_ \n#:abxyz\\\'')
+    outcomes = {"read": 0, "refused": 0}
+    for _ in range(60):
+        chars = list(text)
+        for _ in range(int(rng.integers(1, 5))):
+            k = int(rng.integers(len(chars)))
+            operation = int(rng.integers(3))
+            if operation == 0:
+                del chars[k]
+            elif operation == 1:
+                chars.insert(k, str(rng.choice(alphabet)))
+            else:
+                chars[k] = str(rng.choice(alphabet))
+        path = _write(tmp_path, example, "".join(chars))
+        try:
+            table = READERS[path.suffix](path)
+        except TableError as error:
+            assert str(error).startswith(str(path.parent)) and error.where.line >= 1, str(error)
+            outcomes["refused"] += 1
+            continue
+        assert all(problem.where.line >= 1 for problem in table.problems + table.warnings)
+        outcomes["read"] += 1
+    assert outcomes["read"] and outcomes["refused"], outcomes

@@ -28,7 +28,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from pycparser import c_ast
+from pycparser import c_ast, c_parser
 from pycparser.c_parser import ParseError
 
 from ..script.c import preprocess as preprocessing
@@ -89,6 +89,24 @@ def _preprocessed(path: Path):
         _IMPLICIT_GL_H.clear()
         _IMPLICIT_GL_H[key] = preprocessing.preprocess_script(gl_h).body_text
     return preprocessing.PreprocessedScript(source.name, key, _IMPLICIT_GL_H[key], source.body_text)
+
+
+def _last_token_read(text: str, name: str) -> SourcePosition | None:
+    """Where a fresh parse of ``text`` stopped, for pycparser's errors that carry no position
+    ("?: Invalid declaration"): the last token it consumed (pycparser 3's token stream)."""
+    parser = c_parser.CParser()
+    try:
+        parser.parse(text, filename=name)
+    except ParseError:
+        stream = getattr(parser, "_tokens", None)
+        consumed = getattr(stream, "_buffer", [])[:getattr(stream, "_index", 0)]
+        token = next((t for t in reversed(consumed) if t is not None), None)
+        if token is not None and getattr(token, "lineno", 0):
+            file = preprocessing.user_file_name(token.filename or name, name)
+            return SourcePosition(file, token.lineno, getattr(token, "column", 0) or 0)
+    except Exception:       # only ever a better position; the error itself is reported anyway
+        return None
+    return None
 
 
 def _is_bundled(node) -> bool:
@@ -175,6 +193,11 @@ def _interpret(path: Path):
             ast = parse(source)
         except ParseError as error:
             position, detail = _parse_error_position(str(error), name)
+            if not position.line:
+                position = _last_token_read(source.text, name) or position
+                for unknown in ("?: ", f"{name}: "):
+                    detail = detail[len(unknown):] if detail.startswith(unknown) else detail
+                detail = f"near here: {detail}"
             if "end of input" in detail.lower():
                 last_line = max(1, path.read_bytes().count(b"\n"))
                 position, detail = SourcePosition(name, last_line, 1), "at the end of the file (a ';' or '}' missing?)"
