@@ -214,8 +214,13 @@ def _interpret(path: Path):
     except ScriptError as error:
         raise TableError(_location(error.position) if error.position else SourceLocation(name, 1),
                          error.message) from None
-    except (RecursionError, MemoryError):
+    except TableError:
+        raise
+    except (RecursionError, MemoryError, SyntaxError, ValueError):
         raise TableError(SourceLocation(name, 1), "the header nests too deeply or is too large") from None
+    except Exception as error:        # a fault of the interpreter: still a positioned refusal
+        raise TableError(SourceLocation(name, 1), f"internal error in the interpreter: "
+                                                  f"{type(error).__name__}: {error}") from None
 
 
 # ----- C values as Python ones -----

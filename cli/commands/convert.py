@@ -1,8 +1,10 @@
 """``./legacygl convert INPUT -o OUTPUT``: a material table (or, later, a scene) into another form.
 
 The input's reader is chosen by its suffix, the output's writer by its suffix. Entries a reader
-had to skip are reported as ``file:line: cause`` on stderr and the rest is converted; an input
-that cannot be read at all exits 2 and writes nothing.
+had to skip are reported as ``file:line: cause`` on stderr and the rest is converted, as are the
+reader's warnings (parts taken from GL's defaults); an input that cannot be read at all (or a
+table the output's form cannot hold) exits 2 and writes nothing. ``--shininess-unit`` goes to
+the readers that take ``shininess_unit_option`` (CSV, JSON, C headers) and is refused for others.
 """
 from __future__ import annotations
 
