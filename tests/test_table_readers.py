@@ -306,3 +306,25 @@ def test_mutated_examples_read_or_are_refused_with_a_position_never_a_traceback(
         assert all(problem.where.line >= 1 for problem in table.problems + table.warnings)
         outcomes["read"] += 1
     assert outcomes["read"] and outcomes["refused"], outcomes
+
+
+def test_a_header_declared_in_fractions_matches_the_same_header_in_gl_units(tmp_path, capsys):
+    fraction = _write(tmp_path, "f.h", "/* shininess: fraction */\nGLfloat gold_shininess = 0.4;\n"
+                                       "struct { GLfloat shininess; } tin = {0.078125};\n")
+    gl = _write(tmp_path, "g.h", "GLfloat gold_shininess = 0.4f * 128;\nstruct { GLfloat shininess; } tin = {10};\n")
+    out = tmp_path / "g.json"
+    assert main(["convert", str(gl), "-o", str(out), "--shininess-unit", "gl"]) == 0
+    by_fraction, by_gl = c_header.read_table(fraction), normalised_json.read_table(out)
+    assert [(e.name, e.front) for e in by_fraction.entries] == [(e.name, e.front) for e in by_gl.entries]
+    assert by_fraction.entry("gold").extra("shininess_fraction") == float(np.float32(0.4))
+    assert main(["convert", str(fraction), "-o", str(tmp_path / "x.json"), "--shininess-unit", "gl"]) == 2
+    assert "declared twice" in capsys.readouterr().err and not (tmp_path / "x.json").exists()
+
+
+def test_shininess_unit_is_refused_for_a_reader_that_takes_none(tmp_path, capsys, monkeypatch):
+    from legacy_gl.cli.commands import convert
+    monkeypatch.setitem(convert.TABLE_READERS, ".mtl", "legacy_gl.addon.materials.normalised_json:read_table")
+    path = _write(tmp_path, "t.mtl", "newmtl a\n")
+    assert main(["convert", str(path), "-o", str(tmp_path / "t.json"), "--shininess-unit", "gl"]) == 2
+    assert "--shininess-unit does not apply to .mtl files" in capsys.readouterr().err
+    assert not (tmp_path / "t.json").exists()
