@@ -159,6 +159,7 @@ def test_bad_wild_json_materials_are_reported_with_line_and_column_and_skipped(t
                                       ' "rgb2": {"diffuse": [1, 0]},\n'
                                       ' "high": {"shininess": 129},\n'
                                       ' "typo": {"difuse": [1, 0, 0]},\n'
+                                      ' "huge": {"diffuse": [1, 1, 1' + '0' * 400 + ']},\n'
                                       ' "ok": {"diffuse": [0, 1, 0]}}\n')
     table = json_table.read_table(path)
     assert table.names() == ["ok"] and table.entry("ok").front.diffuse == (1.0, 0.0, 0.0, 1.0)
@@ -166,7 +167,8 @@ def test_bad_wild_json_materials_are_reported_with_line_and_column_and_skipped(t
     assert messages[0].startswith(f"{path}:3:22: diffuse must be three")
     assert messages[1].startswith(f"{path}:4:24: shininess 129 is outside GL's 0–128")
     assert messages[2].startswith(f"{path}:5:11: unknown key 'difuse'")
-    assert messages[3].startswith(f"{path}:6:2: a second material named 'ok'")
+    assert messages[3].startswith(f"{path}:6:22: diffuse must be three")
+    assert messages[4].startswith(f"{path}:7:2: a second material named 'ok'")
 
 
 HEADER = """// shininess: gl

@@ -19,12 +19,11 @@
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 from . import normalised_json, shininess_unit
 from .entry_parts import COLOUR_PARTS, build_entry, missing_warning
-from .table import MaterialTable, SourceLocation, TableError
+from .table import MaterialTable, SourceLocation, TableError, is_finite_number
 
 _SHININESS_KEYS = {"shininess": None, "shininess_gl": shininess_unit.GL,
                    "shininess_fraction": shininess_unit.FRACTION}
@@ -85,7 +84,7 @@ def _members(source: _Text, offset: int) -> tuple[list[tuple[str, int, object, i
 
 
 def _is_number(value) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    return is_finite_number(value)
 
 
 def _colour(where: SourceLocation, part: str, value) -> list:

@@ -8,11 +8,10 @@ declarations that disagree are an error. Nothing is guessed.
 """
 from __future__ import annotations
 
-import math
 import re
 
 from ..gl.state import round_to_float32
-from .table import GL_MAX_SHININESS, SourceLocation, TableError
+from .table import GL_MAX_SHININESS, SourceLocation, TableError, is_finite_number
 
 GL = "gl"
 FRACTION = "fraction"
@@ -50,7 +49,7 @@ def undeclared(where: SourceLocation) -> TableError:
 def to_gl(where: SourceLocation, value, unit: str) -> tuple[float, tuple]:
     """(shininess in GL units, the extras to keep): a fraction is the float32 the table holds
     times 128, as teapots.c's ``shine * 128.0`` computes it (exact: a power of two)."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+    if not is_finite_number(value):
         raise TableError(where, f"shininess {value!r} is not a finite number")
     if unit not in UNITS:
         raise shininess_unit_error(unit)

@@ -66,6 +66,16 @@ class MaterialTable:
         raise KeyError(name)
 
 
+def is_finite_number(value) -> bool:
+    """A real number a GLfloat can come from (an int too large for a double is not one)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:
+        return False
+
+
 def gl_material(where: SourceLocation, ambient, diffuse, specular, emission, shininess) -> Material:
     """A ``Material`` from raw numbers, checked as glMaterial checks them; raises ``TableError``.
 
@@ -78,11 +88,10 @@ def gl_material(where: SourceLocation, ambient, diffuse, specular, emission, shi
         values = list(values)
         if len(values) != 4:
             raise TableError(where, f"{name} has {len(values)} components, not 4 (RGBA)")
-        if not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-                   for v in values):
+        if not all(is_finite_number(v) for v in values):
             raise TableError(where, f"{name} {values} is not four finite numbers")
         colours[name] = f32_tuple(values, 4)
-    if isinstance(shininess, bool) or not isinstance(shininess, (int, float)) or not math.isfinite(shininess):
+    if not is_finite_number(shininess):
         raise TableError(where, f"shininess {shininess!r} is not a finite number")
     if not 0.0 <= shininess <= GL_MAX_SHININESS:
         raise TableError(where, f"shininess {shininess} is outside GL's 0–128")
