@@ -1,7 +1,7 @@
 """Material tables in the .blend, and the operators that use them.
 
 * **File › Import › GL material table** (``import_scene.legacy_gl_material_table``): any table
-  form the add-on reads (``addon/materials/table_forms.py``: normalised JSON, MTL) is stored as
+  form the add-on reads (``addon/materials/table_forms.py``: JSON, CSV, C headers, MTL) is stored as
   a text datablock holding its normalised JSON (``TABLE_PROPERTY`` set on it), so it is saved
   with the file and read back bit for bit.
 * **Apply GL Material** (``object.legacy_gl_apply_table_material``): the selected objects' material

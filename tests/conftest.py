@@ -47,6 +47,8 @@ MODULE_MARKERS = {
     "test_material_sheet": ("blender", "mesa", "slow"),
     "test_obj_assets": ("blender", "mesa", "slow"),
     "test_table_operators": ("blender", "slow"),
+    "test_table_readers": (),
+    "test_table_header_gcc": ("mesa",),  # against gcc, the reference's compiler
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),

@@ -1,8 +1,5 @@
-"""The table forms the add-on itself can load (``File › Import › GL material table``), by suffix.
-
-The command line's ``convert`` has its own registry (``cli/commands/convert.py``), which the
-add-on cannot import (the command line is not packaged); a form added there belongs here too.
-"""
+"""The table forms there are readers and writers for, by suffix: one registry, read by the
+add-on's ``File › Import › GL material table`` and by the command line's ``convert``."""
 from __future__ import annotations
 
 import importlib
@@ -12,24 +9,47 @@ from pathlib import Path
 from .normalised_json import read_table, write_table
 from .table import MaterialTable
 
-# suffix -> "module:function"; a reader takes a Path and returns a MaterialTable.
+# suffix -> "module:function" in this package; a reader takes a Path and returns a MaterialTable.
+# Readers of forms whose shininess unit must be declared also take ``shininess_unit_option``.
 READERS = {
-    ".json": "legacy_gl.addon.materials.normalised_json:read_table",
-    ".mtl": "legacy_gl.addon.materials.mtl:read_mtl",
+    ".json": "json_table:read_table",      # normalised or wild, told apart by "format"
+    ".csv": "csv_table:read_table",
+    ".h": "c_header:read_table",
+    ".mtl": "mtl:read_mtl",
 }
+# suffix -> "module:function" in this package; a writer takes (MaterialTable, Path).
+WRITERS = {
+    ".json": "normalised_json:write_table",
+    ".csv": "csv_table:write_table",
+}
+
+
+def _function(registry: dict[str, str], path: Path):
+    """The registered function for ``path``'s suffix, or None."""
+    reference = registry.get(Path(path).suffix.lower())
+    if reference is None:
+        return None
+    module_name, function_name = reference.split(":")
+    return getattr(importlib.import_module(f"{__package__}.{module_name}"), function_name)
+
+
+def reader_for(path: Path):
+    return _function(READERS, path)
+
+
+def writer_for(path: Path):
+    return _function(WRITERS, path)
 
 
 def read_any(path: Path) -> MaterialTable:
     """The table in ``path`` by its suffix; ``ValueError`` for a suffix no reader knows,
     ``TableError`` for a file that does not read."""
     path = Path(path)
-    reference = READERS.get(path.suffix.lower())
-    if reference is None:
+    read = reader_for(path)
+    if read is None:
         raise ValueError(f"{path}: no reader for {path.suffix or 'files without a suffix'} "
                          f"(known: {', '.join(sorted(READERS))})")
-    module_name, function_name = reference.split(":")
-    module_name = module_name.replace("legacy_gl.addon.materials", __package__, 1)  # also when packaged
-    return getattr(importlib.import_module(module_name), function_name)(path)
+    return read(path)
 
 
 def table_to_text(table: MaterialTable) -> str:
