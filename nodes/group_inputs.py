@@ -333,10 +333,10 @@ def _matrix_world(matrix: np.ndarray) -> tuple:
 
 
 def light_data(light_source: LightSource) -> _Data:
-    """The light empty the scene builder makes for ``light_source`` (eye space) when the
+    """The light object the scene builder makes for ``light_source`` (eye space) when the
     world is GL's eye space: its world matrix and its ``legacy_gl_light`` properties."""
-    matrix, positional = light_placement(light_source, np.eye(4))
-    local_spot = matrix[:3, :3].T @ np.asarray(light_source.spot_direction, dtype=np.float64)
+    placement = light_placement(light_source, np.eye(4))
+    matrix, positional, local_spot = placement.matrix, placement.positional, placement.spot_local
     properties = {LIGHT.ambient: _f32(light_source.ambient), LIGHT.diffuse: _f32(light_source.diffuse),
                   LIGHT.specular: _f32(light_source.specular), LIGHT.positional: float(positional),
                   LIGHT.spot_direction: _f32(local_spot), LIGHT.spot_exponent: _f32([light_source.spot_exponent])[0],

@@ -203,7 +203,9 @@ def make_gl_light(obj, index: int) -> None:
 
 def scene_gl_lights(scene, report=None) -> list:
     """The scene's Blender lights (by name, at most GL's eight) made GL lights 0, 1, …"""
-    lights = sorted((obj for obj in scene.objects if obj.type == "LIGHT"), key=lambda obj: obj.name)
+    # An imported GL light is a Blender light too, but its GL values are the script's: left as they are.
+    lights = sorted((obj for obj in scene.objects if obj.type == "LIGHT" and not obj.legacy_gl_light.imported),
+                    key=lambda obj: obj.name)
     if len(lights) > MAX_LIGHTS and report is not None:
         report({"WARNING"}, f"GL has {MAX_LIGHTS} lights: {', '.join(o.name for o in lights[MAX_LIGHTS:])} "
                             f"left out")

@@ -1,7 +1,10 @@
-"""Properties-editor panels: the GL parameters of the active material and GL light, and the scene's import."""
+"""Properties-editor panels: the GL parameters of the active material and GL light, the scene's
+light model and its import."""
 from __future__ import annotations
 
 import bpy
+
+from .light_model import SCENE_MODEL
 
 
 def _face(layout, face, title: str) -> None:
@@ -37,11 +40,15 @@ class MATERIAL_PT_legacy_gl(_PropertiesEditorPanel, bpy.types.Panel):
             layout.operator("material.legacy_gl_to_principled").active_only = True
         layout.prop(gl, "lighting")
         layout.prop(gl, "shade_model")
-        column = layout.column(heading="Light model")
-        column.prop(gl, "model_ambient")
-        column.prop(gl, "local_viewer")
-        column.prop(gl, "two_side")
-        column.prop(gl, "separate_specular")
+        # The light model is the scene's (Scene properties); shown here only where this
+        # material was drawn under another one, whose values it keeps.
+        layout.prop(gl, "follows_scene_model")
+        if not gl.follows_scene_model:
+            column = layout.column(heading="Light model")
+            column.prop(gl, "model_ambient")
+            column.prop(gl, "local_viewer")
+            column.prop(gl, "two_side")
+            column.prop(gl, "separate_specular")
         row = layout.row()
         row.prop(gl, "color_material_face")
         row.prop(gl, "color_material_mode")
@@ -92,8 +99,8 @@ class OBJECT_PT_legacy_gl_light(_PropertiesEditorPanel, bpy.types.Panel):
 
 
 class DATA_PT_legacy_gl_light(_PropertiesEditorPanel, bpy.types.Panel):
-    """The same parameters in the Light tab, where a Blender light that is a GL light
-    (made so by Apply GL Lighting) shows them to users looking for lights there."""
+    """The same parameters in the Light tab, where users look for a light's settings: every
+    imported GL light is a Blender light, and so is one Apply GL Lighting made a GL light."""
     bl_label = "Legacy GL light"
     bl_context = "data"
 
@@ -119,8 +126,20 @@ class SCENE_PT_legacy_gl(_PropertiesEditorPanel, bpy.types.Panel):
         layout.operator("scene.legacy_gl_colour_settings")
 
 
+class SCENE_PT_legacy_gl_light_model(_PropertiesEditorPanel, bpy.types.Panel):
+    """glLightModel for the frame: editing it relights every GL material that follows it."""
+    bl_label = "Legacy GL light model"
+    bl_context = "scene"
+
+    def draw(self, context):
+        layout = self.layout
+        model = getattr(context.scene, SCENE_MODEL)
+        for name in ("ambient", "local_viewer", "two_side", "separate_specular"):
+            layout.prop(model, name)
+
+
 CLASSES = (MATERIAL_PT_legacy_gl, MATERIAL_PT_legacy_gl_apply, OBJECT_PT_legacy_gl_light, DATA_PT_legacy_gl_light,
-           SCENE_PT_legacy_gl)
+           SCENE_PT_legacy_gl, SCENE_PT_legacy_gl_light_model)
 
 
 def register() -> None:

@@ -1,11 +1,15 @@
 """The GL parameters as Blender data, so they can be edited, saved in the .blend and exported.
 
-* ``Object.legacy_gl_light``: on the empty that stands for one GL light. Its world
-  location is the light's position (positional lights); its local +Z axis is the
-  direction *towards* a directional light (GL's position with w = 0); the spot
-  direction is ``spot_direction`` in the object's local axes, so it turns with it.
+* ``Object.legacy_gl_light``: on the Blender light (Sun, Point or Spot) that stands for one
+  GL light. Its world location is the light's position (positional lights); its local +Z
+  axis is the direction *towards* a directional light (GL's position with w = 0: a Sun
+  shines along −Z); the spot direction is ``spot_direction`` in the object's local axes, so
+  it turns with it. An imported light's Blender type, colour, power and cone follow these
+  values (``gl_lights.mirror_gl_parameters``); they light nothing of ours.
 * ``Material.legacy_gl``: one GL lighting setup (front and back material, the
-  light model, colour material, normal handling and the lights it uses).
+  light model it was drawn under, colour material, normal handling and the lights it uses).
+* ``Scene.legacy_gl_light_model``: the frame's light model; the materials that follow it
+  (``follows_scene_model``) take its values whenever it is edited (``operators/light_model.py``).
 * ``Scene.legacy_gl``: the import's settings (source script, shading mode).
 """
 from __future__ import annotations
@@ -16,6 +20,7 @@ from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProp
 
 from ..addon.blender_contract import COLOR_MATERIAL_FACE_ITEMS, COLOR_MATERIAL_MODE_ITEMS, SHADING_ITEMS
 from ..nodes.group_inputs import FACE, LIGHT, LIGHT_GROUP, MATERIAL, MATERIAL_GROUP
+from . import gl_lights, light_model
 
 
 def _tag_owner(self, context) -> None:
@@ -23,36 +28,58 @@ def _tag_owner(self, context) -> None:
     self.id_data.update_tag()
 
 
+def _light_changed(self, context) -> None:
+    """An imported light's Blender light shows the edited GL values (type, colour, cone)."""
+    _tag_owner(self, context)
+    obj = self.id_data
+    if self.imported and getattr(obj, "type", None) == "LIGHT":
+        gl_lights.mirror_gl_parameters(obj)
+
+
+def _scene_model_changed(self, context) -> None:
+    light_model.sync_scene_model(self.id_data)
+
+
+def _follows_changed(self, context) -> None:
+    """Following the scene's model again takes its current values."""
+    _tag_owner(self, context)
+    scene = getattr(context, "scene", None)
+    if self.follows_scene_model and scene is not None and self.id_data in light_model.scene_materials(scene):
+        light_model.copy_scene_model(scene, self.id_data)
+
+
 _UNBOUNDED = {"min": -3.0e38, "max": 3.0e38, "soft_min": 0.0, "soft_max": 1.0}
 
 
-def _rgba(name: str, default=(0.0, 0.0, 0.0, 1.0)):
+def _rgba(name: str, default=(0.0, 0.0, 0.0, 1.0), update=_tag_owner):
     # Not subtype COLOR: GL colours may be negative or over-bright.
-    return FloatVectorProperty(name=name, size=4, default=default, update=_tag_owner, **_UNBOUNDED)
+    return FloatVectorProperty(name=name, size=4, default=default, update=update, **_UNBOUNDED)
 
 
 # The properties the group inputs' drivers read are named in nodes/group_inputs.py (LIGHT, FACE,
 # MATERIAL), so a recipe and the property it reads cannot drift apart.
 class LegacyGLLight(bpy.types.PropertyGroup):
     __annotations__ = {
-        "is_light": BoolProperty(update=_tag_owner, name="GL light", default=False),
-        "index": IntProperty(update=_tag_owner, name="Light index", min=0, max=7, description="n of GL_LIGHTn"),
-        "enabled": BoolProperty(update=_tag_owner, name="Enabled", default=True),
-        LIGHT.ambient: _rgba("Ambient"),
-        LIGHT.diffuse: _rgba("Diffuse"),
-        LIGHT.specular: _rgba("Specular"),
+        "is_light": BoolProperty(update=_light_changed, name="GL light", default=False),
+        "imported": BoolProperty(update=_light_changed, name="Imported", default=False,
+                                 description="made by an import: the Blender light mirrors these GL values"),
+        "index": IntProperty(update=_light_changed, name="Light index", min=0, max=7, description="n of GL_LIGHTn"),
+        "enabled": BoolProperty(update=_light_changed, name="Enabled", default=True),
+        LIGHT.ambient: _rgba("Ambient", update=_light_changed),
+        LIGHT.diffuse: _rgba("Diffuse", update=_light_changed),
+        LIGHT.specular: _rgba("Specular", update=_light_changed),
         LIGHT.positional: BoolProperty(
-            update=_tag_owner, name="Positional", default=False,
+            update=_light_changed, name="Positional", default=False,
             description="w ≠ 0: the light is at the object; otherwise it shines along -Z from infinity"),
-        LIGHT.spot_direction: FloatVectorProperty(update=_tag_owner, name="Spot direction", size=3,
+        LIGHT.spot_direction: FloatVectorProperty(update=_light_changed, name="Spot direction", size=3,
                                                   default=(0.0, 0.0, -1.0), description="in the object's local axes"),
-        LIGHT.spot_exponent: FloatProperty(update=_tag_owner, name="Spot exponent", min=0.0, max=128.0, default=0.0),
-        LIGHT.spot_cutoff: FloatProperty(update=_tag_owner, name="Spot cutoff", min=0.0, max=180.0, default=180.0,
+        LIGHT.spot_exponent: FloatProperty(update=_light_changed, name="Spot exponent", min=0.0, max=128.0, default=0.0),
+        LIGHT.spot_cutoff: FloatProperty(update=_light_changed, name="Spot cutoff", min=0.0, max=180.0, default=180.0,
                                          description="0–90 degrees, or 180 for no cone"),
-        LIGHT.constant_attenuation: FloatProperty(update=_tag_owner, name="Constant attenuation", min=0.0,
+        LIGHT.constant_attenuation: FloatProperty(update=_light_changed, name="Constant attenuation", min=0.0,
                                                   default=1.0),
-        LIGHT.linear_attenuation: FloatProperty(update=_tag_owner, name="Linear attenuation", min=0.0, default=0.0),
-        LIGHT.quadratic_attenuation: FloatProperty(update=_tag_owner, name="Quadratic attenuation", min=0.0,
+        LIGHT.linear_attenuation: FloatProperty(update=_light_changed, name="Linear attenuation", min=0.0, default=0.0),
+        LIGHT.quadratic_attenuation: FloatProperty(update=_light_changed, name="Quadratic attenuation", min=0.0,
                                                    default=0.0),
     }
 
@@ -79,6 +106,9 @@ class LegacyGLMaterial(bpy.types.PropertyGroup):
         MATERIAL.front: PointerProperty(type=LegacyGLMaterialFace),
         MATERIAL.back: PointerProperty(type=LegacyGLMaterialFace),
         "lights": CollectionProperty(type=LegacyGLLightReference, description="the enabled GL lights"),
+        "follows_scene_model": BoolProperty(
+            update=_follows_changed, name="Scene's light model", default=False,
+            description="drawn under the scene's light model: editing the scene's model edits this material's"),
         MATERIAL.model_ambient: _rgba("Global ambient", (0.2, 0.2, 0.2, 1.0)),
         MATERIAL.local_viewer: BoolProperty(update=_tag_owner, name="Local viewer", default=False),
         MATERIAL.two_side: BoolProperty(update=_tag_owner, name="Two-sided", default=False),
@@ -102,13 +132,25 @@ class LegacyGLMaterial(bpy.types.PropertyGroup):
     }
 
 
+class LegacyGLLightModel(bpy.types.PropertyGroup):
+    """glLightModel for the whole frame (GL's defaults until an import sets it)."""
+    __annotations__ = {
+        "ambient": FloatVectorProperty(name="Global ambient", size=4, default=(0.2, 0.2, 0.2, 1.0),
+                                       update=_scene_model_changed, **_UNBOUNDED),
+        "local_viewer": BoolProperty(update=_scene_model_changed, name="Local viewer", default=False),
+        "two_side": BoolProperty(update=_scene_model_changed, name="Two-sided", default=False),
+        "separate_specular": BoolProperty(update=_scene_model_changed, name="Separate specular", default=False),
+    }
+
+
 class LegacyGLScene(bpy.types.PropertyGroup):
     source: StringProperty(name="Script", subtype="FILE_PATH")
     frame_label: StringProperty(name="Frame")
     shading: EnumProperty(name="Shading", items=SHADING_ITEMS, default="AUTO")
 
 
-CLASSES = (LegacyGLLight, LegacyGLMaterialFace, LegacyGLLightReference, LegacyGLMaterial, LegacyGLScene)
+CLASSES = (LegacyGLLight, LegacyGLMaterialFace, LegacyGLLightReference, LegacyGLMaterial, LegacyGLLightModel,
+           LegacyGLScene)
 
 
 def register() -> None:
@@ -117,9 +159,11 @@ def register() -> None:
     setattr(bpy.types.Object, LIGHT_GROUP, PointerProperty(type=LegacyGLLight))
     setattr(bpy.types.Material, MATERIAL_GROUP, PointerProperty(type=LegacyGLMaterial))
     bpy.types.Scene.legacy_gl = PointerProperty(type=LegacyGLScene)
+    setattr(bpy.types.Scene, light_model.SCENE_MODEL, PointerProperty(type=LegacyGLLightModel))
 
 
 def unregister() -> None:
+    delattr(bpy.types.Scene, light_model.SCENE_MODEL)
     del bpy.types.Scene.legacy_gl
     delattr(bpy.types.Material, MATERIAL_GROUP)
     delattr(bpy.types.Object, LIGHT_GROUP)

@@ -24,7 +24,7 @@ from ..addon.scene.description import Batch, SceneDescription, describe
 from ..addon.scene.draw_order import DepthPlan, plan_depths
 from ..addon.scene.line_geometry import line_and_point_corners, per_fragment_line_corners
 from . import camera as camera_module
-from . import gl_lights, gl_materials, render_settings
+from . import gl_lights, gl_materials, light_model, render_settings
 
 SHADING_OPTIONS = tuple(identifier for identifier, _, _ in SHADING_ITEMS)  # AUTO follows glShadeModel
 
@@ -56,6 +56,7 @@ class DatablockSnapshot:
         self.before = {name: {id_block.as_pointer() for id_block in getattr(bpy.data, name)}
                        for name in _DATA_COLLECTIONS}
         self.camera, self.world = scene.camera, scene.world
+        self.light_model = light_model.saved(scene)
 
     def spare(self, collection: str, id_block) -> None:
         """Counts ``id_block`` (of ``bpy.data.<collection>``) as existing before: restore keeps it."""
@@ -64,6 +65,7 @@ class DatablockSnapshot:
     def restore(self) -> None:
         import bpy
         self.scene.camera, self.scene.world = self.camera, self.world
+        light_model.restore(self.scene, self.light_model)
         for name in _DATA_COLLECTIONS:
             data = getattr(bpy.data, name)
             new = [id_block for id_block in data if id_block.as_pointer() not in self.before[name]]
@@ -146,11 +148,11 @@ def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: Corn
     for index, light in setup.enabled_lights:
         key = (index, light)
         if key not in context.light_objects:
-            empty = gl_lights.build_light(f"{context.script_name} GL_LIGHT{index}", index, light,
-                                          context.eye_to_world)
-            context.collection.objects.link(empty)
-            context.light_objects[key] = empty
-            context.built.lights.append(empty)
+            light_object = gl_lights.build_light(f"{context.script_name} GL_LIGHT{index}", index, light,
+                                                 context.eye_to_world)
+            context.collection.objects.link(light_object)
+            context.light_objects[key] = light_object
+            context.built.lights.append(light_object)
         lights_by_index[index] = context.light_objects[key]
     rational = corners.inverse_w is not None
     per_corner = corners.materials is not None
@@ -297,6 +299,7 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
             collection.objects.link(lines)
             built.objects.append(lines)
         scene.collection.children.link(collection)
+        light_model.adopt_import(scene, built.objects, built.materials)
         # The node groups read the scene camera and the materials' users: install them last.
         scene.camera = camera
         scene.world = world

@@ -31,6 +31,7 @@ MODULE_MARKERS = {
     "test_import_operator": ("blender",),
     "test_conversions": ("blender", "mesa", "slow"),
     "test_blender_files": ("blender", "mesa", "slow"),
+    "test_blender_lights": ("blender", "mesa"),
     "test_render_command": ("blender", "mesa", "slow"),
     "test_cli_import": ("mesa",),
     "test_classification": ("mesa",),
@@ -60,6 +61,8 @@ SLOW_TESTS = {
     ("test_classification", "test_glenable_accepts_what_mesa_s_accepts"),
     ("test_classification", "test_the_import_command_exits_2_at_a_refused_feature_with_its_position"),
     ("test_vertex_arrays", "test_quads_are_recorded_as_llvmpipe_rasterises_them"),
+    ("test_blender_lights", "test_blender_s_own_lighting_changes_no_pixel"),
+    ("test_blender_lights", "test_live_edits_render_what_mesa_draws_with_the_edited_value"),
 }
 
 
