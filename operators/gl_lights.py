@@ -45,9 +45,10 @@ def mirror_gl_parameters(obj) -> None:
 
 
 def _hide_from_the_camera(obj) -> None:
-    """Cycles draws a Point, Spot or Sun with a radius or angle where camera rays meet it; a GL
-    frame has no such disc. Every other ray keeps the light, so it still lights the artist's
-    own (non-GL) objects; GL materials are emission only and take no light from it."""
+    """A GL frame never shows a light itself. With the render settings here no camera ray met
+    one (measured: a Point in view, camera-visible, rendered ×100 bit for bit the same), but a
+    user's settings might show one; every other ray keeps the light, so it still lights the
+    artist's own (non-GL) objects. GL materials are emission only and take no light from it."""
     obj.visible_camera = False
 
 
