@@ -349,3 +349,54 @@ def test_live_edits_render_what_mesa_draws_with_the_edited_value(scene, program,
         print(f"\n{engine} {name}: within 1 {error.within_1 * 100:.3f} %, mean {error.mean_abs:.4f}")
         setattr(group, prop, before)
     _assert_gl_exact(_render(scene, engine, tmp_path / "put-back.png"), unedited)
+
+
+AMBIENT_PER_CLICK = r"""
+#include <GL/glut.h>
+static int clicks = 0;
+static void display(void) {
+    GLfloat ambient[] = {0.1f, 0.1f, 0.1f, 1.0f};
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    ambient[0] += 0.3f * clicks;
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    glutSolidSphere(1.0, 16, 12);
+    glFlush();
+}
+static void mouse(int button, int state, int x, int y) {
+    if (button == GLUT_LEFT_BUTTON && state == GLUT_DOWN) { clicks++; glutPostRedisplay(); }
+}
+int main(int argc, char **argv) {
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH);
+    glutInitWindowSize(64, 64);
+    glutCreateWindow(argv[0]);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(-1.5, 1.5, -1.5, 1.5, -5.0, 5.0);
+    glMatrixMode(GL_MODELVIEW);
+    glutDisplayFunc(display);
+    glutMouseFunc(mouse);
+    glutMainLoop();
+    return 0;
+}
+"""
+
+
+def test_a_light_model_changed_by_an_event_is_keyed_on_the_material(scene, tmp_path):
+    """Each click raises the global ambient's red: frame 1 follows the scene's model (the first
+    frame's), the later frames key the material's own model; each renders as Mesa draws it."""
+    from legacy_gl.operators import event_animation
+    script = tmp_path / "ambient.c"
+    script.write_text(AMBIENT_PER_CLICK)
+    animation = event_animation.import_animated(scene, script, clicks=2)
+    material = animation.built.materials[0]
+    assert {"legacy_gl.follows_scene_model", "legacy_gl.model_ambient"} <= set(animation.keyed_paths[repr(material)])
+    assert tuple(scene.legacy_gl_light_model.ambient) == pytest.approx((0.1, 0.1, 0.1, 1.0))
+    references = [harness.render_reference(script, clicks=clicks) for clicks in range(3)]
+    assert compare.compare_images(references[1], references[0]).within_1 < 0.9  # the clicks show
+    for frame, reference in enumerate(references, start=1):
+        scene.frame_set(frame)
+        assert material.legacy_gl.follows_scene_model == (frame == 1)
+        _assert_gl_exact(_render(scene, "cycles", tmp_path / f"frame{frame}.png"), reference)
