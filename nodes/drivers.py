@@ -2,7 +2,7 @@
 
 Every group input is an entry of the table in ``nodes/group_inputs.py`` ("Light 0
 diffuse", "Front shininess", "Camera Z"...), whose recipe says what it reads (the GL
-properties, the light empties' world matrices, the camera's) and how, one simple
+properties, the GL lights' world matrices, the camera's) and how, one simple
 expression per component; this module makes those drivers. Blender re-evaluates them
 whenever a property, a light or the camera changes, so nothing is regenerated. Every
 expression is one of Blender's "simple expressions", which are evaluated without

@@ -5,7 +5,7 @@
   GL keeps its exact ``legacy_gl`` values and only gets its GL shading back; any other is
   read through :func:`gl_face_from_material` (the inverse of the Principled mapping below).
   Each Blender light object becomes the GL light itself (``Object.legacy_gl_light``, filled
-  by :func:`gl_light_parameters`); the drivers read its world matrix as they read an empty's.
+  by :func:`gl_light_parameters`); the drivers read its world matrix as they read an imported light's.
   Blender's own lighting does not reach a GL material (it is emission only).
 * **Convert to Principled BSDF** (``material.legacy_gl_to_principled``): a GL material's
   closest Principled BSDF (:func:`principled_inputs`); the exact GL values stay in

@@ -63,7 +63,6 @@ def build_light(name: str, index: int, light: LightSource, eye_to_world: np.ndar
     obj.matrix_world = Matrix(placement.matrix.tolist())
     gl = obj.legacy_gl_light
     gl.is_light = True
-    gl.imported = True
     gl.index = index
     gl.enabled = light.enabled
     gl.ambient, gl.diffuse, gl.specular = light.ambient, light.diffuse, light.specular
@@ -74,6 +73,6 @@ def build_light(name: str, index: int, light: LightSource, eye_to_world: np.ndar
     gl.constant_attenuation = light.constant_attenuation
     gl.linear_attenuation = light.linear_attenuation
     gl.quadratic_attenuation = light.quadratic_attenuation
-    mirror_gl_parameters(obj)
+    gl.imported = True  # last: from now on an edit redraws the Blender light; this one draws it
     _hide_from_the_camera(obj)
     return obj

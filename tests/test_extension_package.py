@@ -83,13 +83,14 @@ def ours(function):
 def left_behind():
     found = []
     for name in ("IMPORT_SCENE_OT_legacy_gl", "IO_FH_legacy_gl", "LegacyGLMaterial", "LegacyGLLight", "LegacyGLScene",
+                 "LegacyGLLightModel",
                  "OBJECT_OT_legacy_gl_apply", "MATERIAL_OT_legacy_gl_to_principled", "MATERIAL_OT_legacy_gl_restore"):
         if getattr(bpy.types, name, None) is not None:
             found.append(f"class {name}")
     found += [f"panel {name}" for name in dir(bpy.types) if name.startswith(("MATERIAL_PT_legacy", "OBJECT_PT_legacy", "DATA_PT_legacy",
                                                                              "SCENE_PT_legacy"))]
     for owner, prop in ((bpy.types.Material, "legacy_gl"), (bpy.types.Object, "legacy_gl_light"),
-                        (bpy.types.Scene, "legacy_gl")):
+                        (bpy.types.Scene, "legacy_gl"), (bpy.types.Scene, "legacy_gl_light_model")):
         if owner.bl_rna.properties.get(prop) is not None:
             found.append(f"property {owner.__name__}.{prop}")
     for menu in (bpy.types.TOPBAR_MT_file_import, bpy.types.TOPBAR_MT_file_export, bpy.types.VIEW3D_MT_object,
@@ -171,7 +172,7 @@ def test_a_bare_blender_installs_it_imports_renders_and_removes_it_cleanly(built
     assert all(origin.startswith(str(tmp_path / "blender")) for origin in result["wheel_origins"]), result
     assert "assertion.c:6:" in result["bad"] and result["unchanged_after_bad"]
     assert result["good"] == ["FINISHED"]
-    assert result["objects"] == ["CAMERA", "EMPTY", "MESH"]
+    assert result["objects"] == ["CAMERA", "LIGHT", "MESH"]
     assert result["gl_material"]
     error = compare.compare_images(images.read_png(frame), harness.render_reference(ROOT / "examples" / "light.c"))
     assert error.within_1 >= 0.999 and error.mean_abs <= 0.1, error.summary()
