@@ -92,6 +92,8 @@ class OBJECT_PT_legacy_gl_light(_PropertiesEditorPanel, bpy.types.Panel):
         light = context.object.legacy_gl_light
         layout = self.layout
         layout.label(text=f"GL_LIGHT{light.index}")
+        if light.imported:
+            layout.label(text="These light GL materials; the Blender light's colour and power only mirror them")
         layout.prop(light, "enabled")
         for name in ("ambient", "diffuse", "specular", "positional", "spot_direction", "spot_exponent",
                      "spot_cutoff", "constant_attenuation", "linear_attenuation", "quadratic_attenuation"):
