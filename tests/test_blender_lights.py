@@ -160,6 +160,19 @@ def test_each_gl_light_is_a_blender_light_drawn_where_gl_has_it(scene, program):
     assert lights[0].data.energy == pytest.approx(math.pi * 0.6)
 
 
+def test_a_directional_light_with_spot_values_is_a_sun_keeping_them(scene):
+    from legacy_gl.addon.gl.state import LightSource
+    from legacy_gl.operators.gl_lights import build_light
+    light = LightSource(position=(0.0, 1.0, 0.0, 0.0), spot_cutoff=45.0, spot_exponent=8.0,
+                        spot_direction=(0.3, -1.0, 0.2), diffuse=(0.5, 0.5, 0.5, 1.0))
+    obj = build_light("sun with a cone", 3, light, np.eye(4))
+    gl = obj.legacy_gl_light
+    assert obj.data.type == "SUN" and not gl.positional
+    assert gl.spot_cutoff == 45.0 and gl.spot_exponent == 8.0
+    np.testing.assert_allclose(np.array(obj.matrix_world)[:3, :3] @ np.array(gl.spot_direction), (0.3, -1.0, 0.2),
+                               atol=1e-6)
+
+
 def test_editing_an_imported_light_s_gl_values_redraws_its_blender_light(scene, program):
     lights = _import(program)
     gl = lights[2].legacy_gl_light
