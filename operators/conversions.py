@@ -5,7 +5,7 @@
   GL keeps its exact ``legacy_gl`` values and only gets its GL shading back; any other is
   read through :func:`gl_face_from_material` (the inverse of the Principled mapping below).
   Each Blender light object becomes the GL light itself (``Object.legacy_gl_light``, filled
-  by :func:`gl_light_parameters`); the drivers read its world matrix as they read an empty's.
+  by :func:`gl_light_parameters`); the drivers read its world matrix as they read an imported light's.
   Blender's own lighting does not reach a GL material (it is emission only).
 * **Convert to Principled BSDF** (``material.legacy_gl_to_principled``): a GL material's
   closest Principled BSDF (:func:`principled_inputs`); the exact GL values stay in
@@ -203,7 +203,9 @@ def make_gl_light(obj, index: int) -> None:
 
 def scene_gl_lights(scene, report=None) -> list:
     """The scene's Blender lights (by name, at most GL's eight) made GL lights 0, 1, …"""
-    lights = sorted((obj for obj in scene.objects if obj.type == "LIGHT"), key=lambda obj: obj.name)
+    # An imported GL light is a Blender light too, but its GL values are the script's: left as they are.
+    lights = sorted((obj for obj in scene.objects if obj.type == "LIGHT" and not obj.legacy_gl_light.imported),
+                    key=lambda obj: obj.name)
     if len(lights) > MAX_LIGHTS and report is not None:
         report({"WARNING"}, f"GL has {MAX_LIGHTS} lights: {', '.join(o.name for o in lights[MAX_LIGHTS:])} "
                             f"left out")
