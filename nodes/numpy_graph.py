@@ -6,7 +6,7 @@ key's node group contains, without Blender. Every primitive follows what Blender
 geometry nodes compute (its multi-functions, ``NOD_math_functions.hh``), in float32:
 
 * Math: DIVIDE is safe (x / 0 = 0); POWER is ``safe_powf`` (a negative base with a
-  non-integer exponent gives 0, else ``powf``, the C library's, as numpy's float32 power
+  non-integer exponent gives 0, else ``powf``, the C library's, as Blender
   calls it); MINIMUM/MAXIMUM are ``std::min``/``max`` (``b < a ? b : a``, ``a < b ? b : a``:
   a NaN first operand is kept, a NaN second one dropped, -0 kept against 0);
   GREATER_THAN gives 1 or 0; COMPARE is ``a == b or |a - b| <= max(epsilon, FLT_EPSILON)``;
@@ -23,6 +23,9 @@ the per-vertex geometry-nodes group. No bpy here.
 """
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
+import functools
 from typing import Callable, Mapping
 
 import numpy as np
@@ -58,7 +61,25 @@ def safe_powf(base: np.ndarray, exponent: np.ndarray) -> np.ndarray:
     # (int)exponent is exponent truncated where it fits an int (and INT_MIN otherwise, as x86 converts).
     fits = (exponent >= _INT_MIN) & (exponent < _INT_MAX_PLUS_ONE)
     integral = fits & (exponent == np.trunc(exponent))
-    return np.where((base < 0) & ~integral, F32(0), np.power(base, exponent)).astype(F32, copy=False)
+    return np.where((base < 0) & ~integral, F32(0), _libm_powf(base, exponent)).astype(F32, copy=False)
+
+
+@functools.cache
+def _powf():
+    """The C library's powf, which Blender calls. numpy's float32 power is not it: on CPUs with
+    AVX-512 numpy uses its own kernel, which differs by an ulp on some values."""
+    libm = ctypes.CDLL(ctypes.util.find_library("m"))
+    libm.powf.restype, libm.powf.argtypes = ctypes.c_float, (ctypes.c_float, ctypes.c_float)
+    return np.frompyfunc(libm.powf, 2, 1)
+
+
+def _libm_powf(base: np.ndarray, exponent: np.ndarray) -> np.ndarray:
+    """powf elementwise, called once per distinct (base, exponent) pair."""
+    pairs = np.stack([base.astype(F32).ravel(), exponent.astype(F32).ravel()], axis=1)
+    distinct, inverse = np.unique(pairs.view(np.uint64), return_inverse=True)
+    distinct = distinct.view(F32).reshape(-1, 2)
+    values = _powf()(distinct[:, 0], distinct[:, 1]).astype(F32)
+    return values[inverse.ravel()].reshape(base.shape)
 
 
 def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
