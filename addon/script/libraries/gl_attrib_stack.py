@@ -37,7 +37,8 @@ class AttribStack:
             return
         state.flush_current()   # Mesa flushes the current values it pushes
         saved = {"mask": mask, "enabled": set(state.enabled), "unmodelled": library.unmodelled.save(),
-                 "light_enables": [light.enabled for light in state.lights]}
+                 "light_enables": [light.enabled for light in state.lights],
+                 "evaluators": library.evaluators.save()}
         if mask & GL_CURRENT_BIT:
             saved["current"] = (state.current_color, state.current_normal)
         if mask & GL_LIGHTING_BIT:
@@ -90,6 +91,7 @@ class AttribStack:
         for cap in restored:
             (state.enabled.add if cap in saved["enabled"] else state.enabled.discard)(cap)
         library.unmodelled.restore(saved["unmodelled"], mask, restored)
+        library.evaluators.restore(saved["evaluators"], mask)
         if mask & (GL_ENABLE_BIT | GL_LIGHTING_BIT):
             state.lights = [replace(light, enabled=on) for light, on in zip(state.lights, saved["light_enables"])]
         state._changed()

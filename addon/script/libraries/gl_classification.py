@@ -51,9 +51,6 @@ def _lights() -> tuple[str, ...]:
     return tuple(f"GL_LIGHT{i}" for i in range(8))
 
 
-_MAPS = tuple(f"GL_MAP{d}_{n}" for d in (1, 2) for n in ("COLOR_4", "INDEX", "NORMAL", "TEXTURE_COORD_1",
-                                                             "TEXTURE_COORD_2", "TEXTURE_COORD_3",
-                                                             "TEXTURE_COORD_4", "VERTEX_3", "VERTEX_4"))
 TEXTURES = "textures are outside what Legacy GL Lighting imports; texturing is not modelled"
 NO_FRAME = "it does not change the frame"
 
@@ -207,13 +204,20 @@ ROWS: tuple[Row, ...] = (
         refused="call"),
     Row("accumulation buffer", HARMLESS, r"glClearAccum", (), "only glAccum, refused, reads the accumulation buffer",
         reason="only glAccum reads the accumulation buffer"),
-    Row("evaluators", HARMLESS, r"glMap[12][fd]|glMapGrid[12][fd]", ("GL_AUTO_NORMAL", *_MAPS),
-        "read only by glEvalCoord, glEvalPoint and glEvalMesh, which are refused",
-        reason="only glEvalCoord, glEvalPoint and glEvalMesh read it"),
-    Row("evaluators", UNMODELLED, r"glEvalCoord[12][fd]v?|glEvalPoint[12]|glEvalMesh[12]", (),
-        "refused at the call, which draws", reason="drawing with evaluators is not modelled", refused="call"),
-    Row("evaluators", UNMODELLED, r"glGetMap[dfi]v", (), "refused at the call: the program would read it",
-        reason="the evaluators' state is not modelled", refused="call", approximable=False),
+    Row("evaluators", MODELLED,
+        r"glMap[12][fd]|glMapGrid[12][fd]|glEvalCoord[12][fd]v?|glEvalPoint[12]|glEvalMesh[12]|glGetMap[dfi]v",
+        ("GL_AUTO_NORMAL", *(f"GL_MAP{d}_{n}" for d in (1, 2) for n in ("COLOR_4", "NORMAL", "VERTEX_3",
+                                                                       "VERTEX_4"))),
+        "Mesa's evaluation in float32 (Horner; de Casteljau's partial derivatives for GL_AUTO_NORMAL, "
+        "normalised), its grid walk (u1 + i1·du, then += du), GL_FILL as one triangle strip per row; "
+        "each vertex goes through glVertex with its evaluated colour and normal, which do not become "
+        "current; in display lists (glMap keeps its points); GL_AUTO_NORMAL with a map of order 1 is refused"),
+    Row("evaluators", HARMLESS, "",
+        tuple(f"GL_MAP{d}_{n}" for d in (1, 2) for n in ("INDEX", "TEXTURE_COORD_1", "TEXTURE_COORD_2",
+                                                         "TEXTURE_COORD_3", "TEXTURE_COORD_4")),
+        "texture-coordinate maps change nothing without a texture (textures are refused), colour-index "
+        "maps nothing in RGBA; glMap keeps their points for glGetMap",
+        reason="that map feeds only texture coordinates or colour indices, which change nothing here"),
     Row("vertex arrays", MODELLED,
         r"gl(Vertex|Normal|Color)Pointer|glArrayElement|glDraw(Range)?(Arrays|Elements)|glInterleavedArrays|"
         r"gl(Enable|Disable)ClientState|glGetPointerv|gl(Push|Pop)ClientAttrib",

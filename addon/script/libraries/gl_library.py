@@ -8,6 +8,7 @@ declares to a callable the interpreter calls with converted arguments (see
   model, clear colour, viewport, matrices and display lists (here); glBegin/glEnd
   with every vertex, normal and colour variant, and glRect (``gl_drawing``);
   vertex arrays, glInterleavedArrays and the client attribute stack (``gl_arrays``);
+  evaluators (``gl_evaluators``);
   glGet*, glIsEnabled, glGetError, glGetString (``gl_queries``); glPushAttrib and
   glPopAttrib (``gl_attrib_stack``). GL errors follow GL (the call is ignored and
   the error recorded, with its source position, in ``state.errors``; the log gets
@@ -46,6 +47,7 @@ from .gl_attrib_stack import AttribStack
 from .gl_drawing import DrawingCalls
 from .gl_classification import classify_capability
 from .gl_entry_points import capability_kind, unmodelled_entry_point
+from .gl_evaluators import Evaluators
 from .gl_queries import GLQueries
 from .gl_script_state import RecordedMemory, ScriptGLState
 from .gl_values import finite
@@ -78,6 +80,7 @@ class GLLibrary:
         self.drawing = DrawingCalls(self)
         self.attrib_stack = AttribStack(self)
         self.arrays = VertexArrays(self)
+        self.evaluators = Evaluators(self)
         self.queries = GLQueries(self)
         self.functions: dict[str, Callable] = {}
         self._build()
@@ -154,6 +157,7 @@ class GLLibrary:
         table.update(self.queries.functions())
         table.update(self.unmodelled.functions())
         table.update(self.arrays.functions())
+        table.update(self.evaluators.functions())
         table["glPushAttrib"] = lambda mask: self.emit(self.attrib_stack.push, mask)
         table["glPopAttrib"] = lambda: self.emit(self.attrib_stack.pop)
 
@@ -249,6 +253,9 @@ class GLLibrary:
         state = self.state
         if self.arrays.is_enabled(cap) is not None:  # a client array: Mesa's glEnable takes them too
             self.arrays.client_state("glEnable" if on else "glDisable", cap, on)
+            return
+        if self.evaluators.is_enabled(cap) is not None:   # GL_AUTO_NORMAL and the drawn maps
+            self.evaluators.set_enabled(cap, on, "glEnable" if on else "glDisable")
             return
         if capability_kind(cap) == "tracked":
             if state._outside_begin_end("glEnable" if on else "glDisable") and (cap in self.unmodelled.enabled) != on:

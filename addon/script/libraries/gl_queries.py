@@ -103,6 +103,9 @@ class GLQueries:
         client = self._library.arrays.is_enabled(cap)    # the vertex arrays' client state
         if client is not None:
             return int(client)
+        evaluator = self._library.evaluators.is_enabled(cap)
+        if evaluator is not None:
+            return int(evaluator)
         kind = capability_kind(cap)
         if kind == "tracked":
             return int(cap in self._library.unmodelled.enabled)
@@ -161,6 +164,9 @@ class GLQueries:
             arrays = library.arrays.query(pname)          # the vertex arrays' client state
             if arrays is not None:
                 return arrays
+            evaluators = library.evaluators.query(pname)  # the evaluators' enables and grids
+            if evaluators is not None:
+                return evaluators
             state._error(GL_INVALID_ENUM, function, f"parameter {pname:#x} is not one the importer models")
             return None
         if pname in (0x0B00, 0x0B02):
