@@ -75,6 +75,10 @@ CASES = [
     (SCENES / "arrays_mesh.c", "fs", 0),
     (SCENES / "arrays_strips.c", "", 0),
     (SCENES / "arrays_strips.c", "f", 0),
+    (SCENES / "eval_bezmesh.c", "", 0),
+    (SCENES / "eval_bezmesh.c", "fm", 0),
+    (SCENES / "eval_curves.c", "", 0),
+    (SCENES / "eval_curves.c", "wl", 0),
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 

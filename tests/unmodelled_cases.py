@@ -136,7 +136,8 @@ CASES = (
     Case("selection mode", "glSelectBuffer(4, names); glRenderMode(GL_SELECT);", "differs",
          "glRenderMode(GL_SELECT)", approximable=False),
     Case("accumulation buffer", "glAccum(GL_LOAD, 1.0f);", None, "glAccum"),
-    Case("evaluator", "glEvalCoord1f(0.5f);", None, "glEvalCoord1f"),
+    Case("evaluator draw in a GL_COMPILE_AND_EXECUTE list",
+         "glNewList(90, GL_COMPILE_AND_EXECUTE); glEvalCoord1f(0.5f); glEndList();", None, "glEvalCoord1f"),
     Case("texture coordinate array", "glTexCoordPointer(2, GL_FLOAT, 0, bits);", None, "glTexCoordPointer"),
 )
 # Cases of the double-buffered program with a stencil buffer.

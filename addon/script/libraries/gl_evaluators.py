@@ -16,8 +16,12 @@ What Mesa does, and so what this does (``src/mesa/main/eval.c``, ``vbo/vbo_exec_
   ``du`` in float32 from ``u1 + i1 * du`` (not by i/n), GL_FILL as one GL_TRIANGLE_STRIP
   per row, ``v`` and ``v + dv`` alternating; GL_LINE as row strips then column strips;
   GL_POINT as one GL_POINTS; glEvalPoint computes ``i * du + u1`` with ``du`` afresh;
-* compiled into a display list, glMap keeps the points it had, the other calls run with
-  the state in force when the list runs.
+* compiled into a display list (GL_COMPILE), glMap keeps the points it had, the other
+  calls run with the state in force when the list runs. Under GL_COMPILE_AND_EXECUTE
+  Mesa 22.3 runs glEvalMesh/glEvalCoord/glEvalPoint through the compiling dispatch, so
+  the Begin/End and the evaluated vertices and normals they issue are compiled into the
+  list as well (measured: the list then draws each vertex twice and leaves the compiled
+  normals current): refused.
 
 Texture-coordinate and colour-index maps are kept (glGetMap answers them) but change
 nothing: textures are refused and the frame is RGBA. GL_AUTO_NORMAL with a vertex map of
@@ -150,20 +154,30 @@ class Evaluators:
                      float(F32(v2)))
             return call
 
+        def draw(name, run, *args):
+            """An evaluator draw: emitted, except into a GL_COMPILE_AND_EXECUTE list (refused)."""
+            lists = library.lists
+            if lists.recording is not None and lists.execute_while_recording:
+                library.refuse(f"{name}: drawing with evaluators into a GL_COMPILE_AND_EXECUTE list (Mesa 22.3 "
+                               f"compiles the vertices it evaluates into the list as well: measured, the list then "
+                               f"draws them twice and leaves their normals current; GL_COMPILE is modelled) "
+                               f"is not modelled")
+            emit(run, *args)
+
         def coord1(name):
             def call(u):
-                emit(self.eval_coord1, float(F32(u)))
+                draw(name, self.eval_coord1, float(F32(u)))
             return call
 
         def coord2(name):
             def call(u, v):
-                emit(self.eval_coord2, float(F32(u)), float(F32(v)))
+                draw(name, self.eval_coord2, float(F32(u)), float(F32(v)))
             return call
 
         def coord_array(name, count):
             def call(pointer):
                 values = [float(F32(x)) for x in library.load(name, pointer, count)]
-                emit(self.eval_coord1 if count == 1 else self.eval_coord2, *values)
+                draw(name, self.eval_coord1 if count == 1 else self.eval_coord2, *values)
             return call
 
         table = {
@@ -171,11 +185,11 @@ class Evaluators:
             "glMap2f": map2("glMap2f"), "glMap2d": map2("glMap2d"),
             "glMapGrid1f": grid1("glMapGrid1f"), "glMapGrid1d": grid1("glMapGrid1d"),
             "glMapGrid2f": grid2("glMapGrid2f"), "glMapGrid2d": grid2("glMapGrid2d"),
-            "glEvalPoint1": lambda i: emit(self.eval_point1, int(i)),
-            "glEvalPoint2": lambda i, j: emit(self.eval_point2, int(i), int(j)),
-            "glEvalMesh1": lambda mode, i1, i2: emit(self.eval_mesh1, mode, int(i1), int(i2)),
-            "glEvalMesh2": lambda mode, i1, i2, j1, j2: emit(self.eval_mesh2, mode, int(i1), int(i2), int(j1),
-                                                            int(j2)),
+            "glEvalPoint1": lambda i: draw("glEvalPoint1", self.eval_point1, int(i)),
+            "glEvalPoint2": lambda i, j: draw("glEvalPoint2", self.eval_point2, int(i), int(j)),
+            "glEvalMesh1": lambda mode, i1, i2: draw("glEvalMesh1", self.eval_mesh1, mode, int(i1), int(i2)),
+            "glEvalMesh2": lambda mode, i1, i2, j1, j2: draw("glEvalMesh2", self.eval_mesh2, mode, int(i1), int(i2),
+                                                            int(j1), int(j2)),
             "glGetMapfv": lambda target, query, pointer: self._get_map("glGetMapfv", target, query, pointer, "f"),
             "glGetMapdv": lambda target, query, pointer: self._get_map("glGetMapdv", target, query, pointer, "d"),
             "glGetMapiv": lambda target, query, pointer: self._get_map("glGetMapiv", target, query, pointer, "i"),
@@ -340,8 +354,8 @@ class Evaluators:
         colors = None if color_map is None else evaluate(color_map)
         normals = None if normal_map is None else evaluate(normal_map)
         if GL_AUTO_NORMAL in self.enabled and min(vertex_map.points.shape[:2]) < 2:
-            self.library.refuse("GL_AUTO_NORMAL with a vertex map of order 1 is not modelled (Mesa's de "
-                                "Casteljau reads past the map's control points there)")
+            self.library.refuse("glEvalCoord2f: GL_AUTO_NORMAL with a vertex map of order 1 (where Mesa's de "
+                                "Casteljau reads past the map's control points) is not modelled")
         if GL_AUTO_NORMAL in self.enabled and min(vertex_map.points.shape[:2]) >= 2:
             positions, du, dv = bezier.de_casteljau_patch(vertex_map.points, _local(u, vertex_map),
                                                           _local(v, vertex_map, second=True))
