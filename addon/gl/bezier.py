@@ -12,6 +12,8 @@ a patch ``(uorder, vorder, dim)`` (u outermost). Results are ``(samples, dim)``.
 """
 from __future__ import annotations
 
+from collections import defaultdict
+
 import numpy as np
 
 F32 = np.float32
@@ -79,7 +81,9 @@ def _component(cn: np.ndarray, u, v, us, vs, uorder: int, vorder: int):
     """One component of de Casteljau's point and derivatives, Mesa's branches in turn.
     ``cn[i, j]`` is a float32 scalar; ``d`` is Mesa's scratch net DCN(i, j)."""
     minorder = min(uorder, vorder)
-    d: dict = {}
+    # Mesa's last step also runs over rows (columns) its net no longer holds and reads scratch
+    # memory there; those values never reach the result, so any value serves (zero here).
+    d: dict = defaultdict(lambda: np.zeros_like(u))
     if minorder < 3:
         if uorder == vorder:
             d_u = vs * (cn[1, 0] - cn[0, 0]) + v * (cn[1, 1] - cn[0, 1])
