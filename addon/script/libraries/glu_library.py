@@ -8,8 +8,8 @@ also remembered as the scene's viewing transform (``GLLibrary.view``).
 Quadrics are opaque handles holding the shapes module's ``Quadric`` settings;
 gluSphere, gluCylinder, gluDisk and gluPartialDisk draw through ``shape_gl``, so
 their glBegin/glNormal/glVertex calls are recorded like any other while a
-display list is compiled. Everything else GLU declares (tessellators, NURBS,
-mipmaps, picking) is a ScriptError naming the call. gluProject and gluUnProject
+display list is compiled. The tessellator is ``glu_tessellator``'s. Everything else GLU
+declares (NURBS, mipmaps, picking) is a ScriptError naming the call. gluProject and gluUnProject
 compute in double precision, as GLU does.
 """
 from __future__ import annotations
@@ -24,6 +24,7 @@ from .declarations import declared_functions
 from .gl_entry_points import TEXTURES
 from .gl_library import GLLibrary
 from .gl_values import c_string
+from .glu_tessellator import GLUTessellator
 from ..runtime.interface import ScriptError
 from .shape_gl import draw_shape, shapes_module
 
@@ -39,7 +40,6 @@ GLU_ERROR_STRINGS = {0: "no error", 0x0500: "invalid enumerant", 0x0501: "invali
 _REJECTED = [
     (r"gluBuild\w*Mipmap\w*|gluScaleImage", TEXTURES),
     (r"gluPickMatrix", "selection mode is outside what Legacy GL Lighting imports"),
-    (r"glu\w*(Tess|Polygon|Contour)\w*", "the GLU tessellator is outside what Legacy GL Lighting imports"),
     (r"glu\w*(Nurbs|Curve|Surface|Trim|PwlCurve|SamplingMatrices)\w*|gluLoadSamplingMatrices",
      "NURBS are outside what Legacy GL Lighting imports"),
 ]
@@ -91,6 +91,7 @@ class GLULibrary:
                 (reason for pattern, reason in _REJECTED if re.fullmatch(pattern, name)),
                 "not supported by the importer (outside the GL 1.x lighting and geometry subset)"))
         self.functions.update(self._implemented())
+        self.functions.update(GLUTessellator(gl).functions())
 
     def _rejected(self, name: str, reason: str) -> Callable:
         def call(*args):

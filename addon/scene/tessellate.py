@@ -1,0 +1,256 @@
+"""GLU's polygon tessellation for contours that neither cross nor touch: which regions the
+winding rule keeps, their triangles, their boundary loops (bpy-free; the GLU library's
+``glu_tessellator`` calls it and feeds the result to the script's callbacks).
+
+As GLU 9 (SGI's libtess, ``normal.c``) does, the contours are projected on the plane of
+the two coordinates other than the normal's longest axis: with a normal given
+(gluTessNormal) its sign orients that plane; without one, the plane is oriented so that the
+contours' total signed area is positive. A contour counter-clockwise there adds +1 to the
+winding number of the points it encloses; the rule (ODD, NONZERO, POSITIVE, NEGATIVE,
+ABS_GEQ_TWO) keeps the regions of the winding numbers it names. Kept regions are output as
+triangles counter-clockwise in that plane (GLU's orientation), each with edge flags that
+mark the edges on the boundary between kept and dropped regions; with BOUNDARY_ONLY, those
+boundaries are output as loops, counter-clockwise around kept regions.
+
+The triangulation (holes bridged, then ears clipped) is not GLU 9's sweep: the triangles
+cover the same regions with the same vertices but may split them along other diagonals.
+
+Contours that cross or touch, and coincident vertices, are where GLU makes new vertices
+through the combine callback; ``NotTessellated`` says so, and the caller refuses them.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+WINDING_ODD, WINDING_NONZERO, WINDING_POSITIVE, WINDING_NEGATIVE, WINDING_ABS_GEQ_TWO = (
+    100130, 100131, 100132, 100133, 100134)
+MAX_EDGES = 4000             # the intersection test is quadratic
+
+
+class NotTessellated(ValueError):
+    """Input whose tessellation the importer does not model (the text says why)."""
+
+
+@dataclass
+class Tessellation:
+    triangles: list          # [(a, b, c)] vertex indices, counter-clockwise in the projection plane
+    edge_flags: list         # [(ab, bc, ca)]: True where the edge borders a dropped region
+    loops: list              # BOUNDARY_ONLY: [[indices]], counter-clockwise around kept regions
+
+
+def keeps(rule: int, winding: int) -> bool:
+    """Whether the winding rule keeps a region of this winding number."""
+    if rule == WINDING_ODD:
+        return winding % 2 == 1
+    if rule == WINDING_NONZERO:
+        return winding != 0
+    if rule == WINDING_POSITIVE:
+        return winding > 0
+    if rule == WINDING_NEGATIVE:
+        return winding < 0
+    return abs(winding) >= 2
+
+
+def project(points: np.ndarray, normal, contours: list) -> np.ndarray:
+    """(s, t) of each point on GLU's projection plane (see the module's text)."""
+    normal = np.asarray(normal, float)
+    given = bool(normal.any())
+    if not given:
+        normal = np.zeros(3)
+        for contour in contours:                      # Newell's normal: the plane's, for planar input
+            p = points[contour]
+            q = np.roll(p, -1, axis=0)
+            normal += np.array([((p[:, 1] - q[:, 1]) * (p[:, 2] + q[:, 2])).sum(),
+                                ((p[:, 2] - q[:, 2]) * (p[:, 0] + q[:, 0])).sum(),
+                                ((p[:, 0] - q[:, 0]) * (p[:, 1] + q[:, 1])).sum()])
+    axis = 0
+    if abs(normal[1]) > abs(normal[axis]):
+        axis = 1
+    if abs(normal[2]) > abs(normal[axis]):
+        axis = 2
+    plane = np.stack([points[:, (axis + 1) % 3], points[:, (axis + 2) % 3] * (1.0 if normal[axis] > 0 else -1.0)],
+                     axis=1)
+    if not given and sum(_area(plane[c]) for c in contours) < 0:
+        plane[:, 1] = -plane[:, 1]
+    return plane
+
+
+def _area(polygon: np.ndarray) -> float:
+    s, t = polygon[:, 0], polygon[:, 1]
+    return 0.5 * float((s * np.roll(t, -1) - np.roll(s, -1) * t).sum())
+
+
+def _cross(o, a, b) -> float:
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def _segments_meet(p1, p2, q1, q2) -> bool:
+    """Whether two closed segments share a point."""
+    d1, d2 = _cross(q1, q2, p1), _cross(q1, q2, p2)
+    d3, d4 = _cross(p1, p2, q1), _cross(p1, p2, q2)
+    if ((d1 > 0) != (d2 > 0)) and d1 != 0 and d2 != 0 and ((d3 > 0) != (d4 > 0)) and d3 != 0 and d4 != 0:
+        return True
+
+    def on(a, b, c):       # c on segment ab, given collinear
+        return min(a[0], b[0]) <= c[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= c[1] <= max(a[1], b[1])
+    return ((d1 == 0 and on(q1, q2, p1)) or (d2 == 0 and on(q1, q2, p2))
+            or (d3 == 0 and on(p1, p2, q1)) or (d4 == 0 and on(p1, p2, q2)))
+
+
+def _inside(point, polygon: np.ndarray) -> bool:
+    """Even-odd point in polygon (the point is never on its boundary here)."""
+    s, t = point
+    inside = False
+    count = len(polygon)
+    for k in range(count):
+        (s1, t1), (s2, t2) = polygon[k], polygon[(k + 1) % count]
+        if (t1 > t) != (t2 > t) and s < s1 + (t - t1) * (s2 - s1) / (t2 - t1):
+            inside = not inside
+    return inside
+
+
+def _check_simple(plane: np.ndarray, contours: list) -> None:
+    seen = {}
+    for contour in contours:
+        for index in contour:
+            key = (float(plane[index, 0]), float(plane[index, 1]))
+            if key in seen:
+                raise NotTessellated("two vertices coincide (GLU merges them through the combine callback)")
+            seen[key] = index
+    edges = [(c, k) for c, contour in enumerate(contours) for k in range(len(contour))]
+    if len(edges) > MAX_EDGES:
+        raise NotTessellated(f"more than {MAX_EDGES} edges")
+    ends = [(plane[contours[c][k]], plane[contours[c][(k + 1) % len(contours[c])]]) for c, k in edges]
+    for i in range(len(edges)):
+        for j in range(i + 1, len(edges)):
+            (ci, ki), (cj, kj) = edges[i], edges[j]
+            if ci == cj:
+                n = len(contours[ci])
+                if (kj - ki) % n in (1, n - 1):      # neighbours share their vertex only
+                    if n == 3 or _collinear_overlap(*ends[i], *ends[j]):
+                        if n > 3:
+                            raise NotTessellated("a contour folds back on itself")
+                    continue
+            if _segments_meet(*ends[i], *ends[j]):
+                raise NotTessellated("contours cross or touch (GLU splits them at new vertices through the "
+                                     "combine callback)")
+
+
+def _collinear_overlap(a, b, c, d) -> bool:
+    """Neighbouring edges ab, cd (b == c or a == d) that run back over each other."""
+    u, v = b - a, d - c
+    return abs(u[0] * v[1] - u[1] * v[0]) == 0 and float(u @ v) < 0
+
+
+def tessellate(points, contours: list, normal=(0.0, 0.0, 0.0), rule: int = WINDING_ODD,
+               boundary_only: bool = False) -> Tessellation:
+    """The kept regions of ``contours`` (lists of indices into ``points``, (N, 3))."""
+    points = np.asarray(points, float)
+    contours = [list(c) for c in contours if len(c) >= 3]
+    result = Tessellation([], [], [])
+    if not contours:
+        return result
+    plane = project(points, normal, contours)
+    _check_simple(plane, contours)
+    areas = [_area(plane[c]) for c in contours]
+    if any(a == 0 for a in areas):
+        raise NotTessellated("a contour has no area (GLU drops such degenerate faces through its mesh)")
+    parents = []
+    for c, contour in enumerate(contours):
+        holders = [d for d in range(len(contours)) if d != c and abs(areas[d]) > abs(areas[c])
+                   and _inside(plane[contour[0]], plane[contours[d]])]
+        parents.append(min(holders, key=lambda d: abs(areas[d])) if holders else None)
+    winding: dict = {}
+
+    def winding_of(c):                 # just inside contour c
+        if c not in winding:
+            outer = 0 if parents[c] is None else winding_of(parents[c])
+            winding[c] = outer + (1 if areas[c] > 0 else -1)
+        return winding[c]
+
+    for c in range(len(contours)):
+        inner = keeps(rule, winding_of(c))
+        outer = keeps(rule, 0 if parents[c] is None else winding_of(parents[c]))
+        if boundary_only:
+            if inner != outer:
+                loop = contours[c] if (areas[c] > 0) == inner else contours[c][::-1]
+                result.loops.append(list(loop))
+            continue
+        if not inner:
+            continue
+        children = [d for d in range(len(contours)) if parents[d] == c]
+        outline = contours[c] if areas[c] > 0 else contours[c][::-1]
+        holes = [contours[d] if areas[d] < 0 else contours[d][::-1] for d in children]
+        boundary = set()
+        if not outer:
+            boundary |= {(a, b) for a, b in zip(outline, outline[1:] + outline[:1])}
+        for d, hole in zip(children, holes):
+            if not keeps(rule, winding_of(d)):
+                boundary |= {(a, b) for a, b in zip(hole, hole[1:] + hole[:1])}
+        for triangle in _triangulate(plane, outline, holes):
+            result.triangles.append(triangle)
+            a, b, c3 = triangle
+            result.edge_flags.append(((a, b) in boundary, (b, c3) in boundary, (c3, a) in boundary))
+    return result
+
+
+def _triangulate(plane: np.ndarray, outline: list, holes: list) -> list:
+    """Triangles of a counter-clockwise outline with clockwise holes: holes bridged, ears clipped."""
+    polygon = list(outline)
+    for hole in sorted(holes, key=lambda h: -max(plane[i, 0] for i in h)):
+        polygon = _bridge(plane, polygon, hole, [h for h in holes if h is not hole])
+    return _clip_ears(plane, polygon)
+
+
+def _bridge(plane, polygon: list, hole: list, others: list) -> list:
+    """The polygon with ``hole`` joined in by the shortest segment that crosses nothing."""
+    edges = [(polygon[k], polygon[(k + 1) % len(polygon)]) for k in range(len(polygon))]
+    for other in [hole, *others]:
+        edges += [(other[k], other[(k + 1) % len(other)]) for k in range(len(other))]
+    candidates = sorted(((float(np.sum((plane[h] - plane[p]) ** 2)), hi, pi)
+                        for hi, h in enumerate(hole) for pi, p in enumerate(polygon)))
+    for _, hi, pi in candidates:
+        h, p = hole[hi], polygon[pi]
+        if any(_segments_meet(plane[h], plane[p], plane[a], plane[b])
+               for a, b in edges if h not in (a, b) and p not in (a, b)):
+            continue
+        middle = (plane[h] + plane[p]) / 2
+        if _inside(middle, plane[hole]) or any(_inside(middle, plane[o]) for o in others) \
+                or not _inside(middle, plane[polygon]):
+            continue
+        loop = hole[hi:] + hole[:hi]
+        return polygon[:pi + 1] + loop + [h] + polygon[pi:]
+    raise NotTessellated("a hole could not be joined to its outline")
+
+
+def _clip_ears(plane, polygon: list) -> list:
+    triangles = []
+    ring = list(polygon)
+    guard = 0
+    while len(ring) > 3:
+        guard += 1
+        if guard > 4 * len(polygon) ** 2:
+            raise NotTessellated("the outline could not be triangulated")
+        count = len(ring)
+        for k in range(count):
+            a, b, c = ring[k - 1], ring[k], ring[(k + 1) % count]
+            pa, pb, pc = plane[a], plane[b], plane[c]
+            if _cross(pa, pb, pc) <= 0:
+                continue
+            corners = {tuple(pa), tuple(pb), tuple(pc)}
+            if any(tuple(plane[v]) not in corners and _in_triangle(plane[v], pa, pb, pc) for v in ring):
+                continue
+            triangles.append((a, b, c))
+            del ring[k]
+            break
+        else:
+            raise NotTessellated("the outline could not be triangulated")
+    if len(ring) == 3 and _cross(*(plane[v] for v in ring)) > 0:
+        triangles.append(tuple(ring))
+    return triangles
+
+
+def _in_triangle(p, a, b, c) -> bool:
+    return _cross(a, b, p) >= 0 and _cross(b, c, p) >= 0 and _cross(c, a, p) >= 0
