@@ -45,6 +45,7 @@ MODULE_MARKERS = {
     "test_vertex_arrays": ("mesa",),
     "test_lighting_random": ("mesa",),
     "test_evaluators": ("mesa",),
+    "test_tessellator": (),
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),

@@ -1,0 +1,183 @@
+"""The GLU tessellator: the bpy-free tessellation (regions, orientation, edge flags, what is
+refused) and the library's callbacks into the script, GLU's state machine and its errors.
+
+The scene tess_polygons.c is checked against Mesa's feedback of GLU 9's output under every
+winding rule and boundary-only (test_import_vs_mesa) and rendered in both engines
+(test_blender_parity)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from legacy_gl.addon.scene.tessellate import (WINDING_ABS_GEQ_TWO, WINDING_NEGATIVE, WINDING_NONZERO, WINDING_ODD,
+                                              WINDING_POSITIVE, NotTessellated, tessellate)
+from legacy_gl.addon.script.libraries.glu_tessellator import (GLU_TESS_BEGIN_DATA, GLU_TESS_BOUNDARY_ONLY,
+                                                              GLU_TESS_EDGE_FLAG, GLU_TESS_END, GLU_TESS_ERROR,
+                                                              GLU_TESS_MISSING_BEGIN_POLYGON, GLU_TESS_VERTEX,
+                                                              GLU_TESS_VERTEX_DATA, GLU_TESS_WINDING_RULE)
+from legacy_gl.addon.script.runtime.interface import NotModelledError
+from test_script_gl import ArrayPointer, Session
+
+
+def square(r: float, clockwise: bool = False, z: float = 0.0) -> list:
+    corners = [(-r, -r, z), (r, -r, z), (r, r, z), (-r, r, z)]
+    return corners[::-1] if clockwise else corners
+
+
+def nested(*radii_and_turns) -> tuple[list, list]:
+    points, contours = [], []
+    for r, clockwise in radii_and_turns:
+        contours.append(list(range(len(points), len(points) + 4)))
+        points += square(r, clockwise)
+    return points, contours
+
+
+def covered_area(points, result) -> float:
+    p = np.asarray(points)
+    return sum(0.5 * np.cross(p[b, :2] - p[a, :2], p[c, :2] - p[a, :2]) for a, b, c in result.triangles)
+
+
+# windings 1, 2, 1 (inner clockwise): the rings' areas are 4 - 1, 1 - 0.25, 0.25
+RINGS = nested((1.0, False), (0.5, False), (0.25, True))
+
+
+@pytest.mark.parametrize("rule, area", [(WINDING_ODD, 3.0 + 0.25), (WINDING_NONZERO, 4.0), (WINDING_POSITIVE, 4.0),
+                                        (WINDING_NEGATIVE, 0.0), (WINDING_ABS_GEQ_TWO, 0.75)])
+def test_each_winding_rule_keeps_its_regions(rule, area):
+    result = tessellate(*RINGS, rule=rule)
+    assert covered_area(RINGS[0], result) == pytest.approx(area)
+
+
+def test_triangles_turn_with_the_plane_gluteessnormal_or_the_contours_orient():
+    points, contours = nested((1.0, True))                    # clockwise in xy
+    automatic = tessellate(points, contours)
+    assert covered_area(points, automatic) == pytest.approx(-4.0)   # kept: turns as the contour does
+    against_z = tessellate(points, contours, normal=(0.0, 0.0, 1.0))
+    assert covered_area(points, against_z) == pytest.approx(4.0)    # winding -1, odd: kept, counter-clockwise
+    assert tessellate(points, contours, normal=(0.0, 0.0, 1.0), rule=WINDING_POSITIVE).triangles == []
+    tilted = [(x, 0.3 * y, y) for x, y, _ in points]            # a plane whose normal's long axis is z
+    assert len(tessellate(tilted, contours).triangles) == 2
+
+
+def test_edge_flags_mark_the_boundary_and_loops_run_round_kept_regions():
+    points, contours = nested((1.0, False), (0.5, False))      # a square with a square hole (odd)
+    result = tessellate(points, contours)
+    boundary = {(a, b) for (a, b, c), flags in zip(result.triangles, result.edge_flags)
+                for (a, b), flag in zip(((a, b), (b, c), (c, a)), flags) if flag}
+    assert boundary == {(0, 1), (1, 2), (2, 3), (3, 0), (4, 7), (7, 6), (6, 5), (5, 4)}
+    loops = tessellate(points, contours, boundary_only=True).loops
+    assert loops == [[0, 1, 2, 3], [7, 6, 5, 4]]              # the hole's loop clockwise
+    assert tessellate(points, contours, rule=WINDING_NONZERO, boundary_only=True).loops == [[0, 1, 2, 3]]
+
+
+@pytest.mark.parametrize("points, contours, why", [
+    ([(0, 1, 0), (0.59, -0.81, 0), (-0.95, 0.31, 0), (0.95, 0.31, 0), (-0.59, -0.81, 0)], [[0, 1, 2, 3, 4]],
+     "cross"),                                                                  # tess.c's star
+    (square(1.0) + square(1.0), [[0, 1, 2, 3], [4, 5, 6, 7]], "coincide"),
+    (square(1.0) + [(0.5, -1.0, 0.0), (2.0, -1.0, 0.0), (2.0, 0.0, 0.0)], [[0, 1, 2, 3], [4, 5, 6]], "cross"),
+])
+def test_what_glu_would_combine_is_not_tessellated(points, contours, why):
+    with pytest.raises(NotTessellated, match=why):
+        tessellate(points, contours)
+
+
+# ---- the library, with callbacks into the "script" ---------------------------------------------
+
+class Recorder:
+    """A script callback: records its arguments (as the interpreter's FuncRef would pass them)."""
+
+    def __init__(self, log: list, name: str, then=None) -> None:
+        self.log, self.name, self.then = log, name, then
+
+    def __call__(self, *args):
+        self.log.append((self.name, *args))
+        if self.then is not None:
+            self.then(*args)
+
+
+def _tessellate(session: Session, contours: list, *, callbacks: dict, polygon_data=None) -> None:
+    tess = session.call("gluNewTess")
+    for which, function in callbacks.items():
+        session.call("gluTessCallback", tess, which, function)
+    session.call("gluTessBeginPolygon", tess, polygon_data)
+    for contour in contours:
+        session.call("gluTessBeginContour", tess)
+        for vertex, data in contour:
+            session.call("gluTessVertex", tess, ArrayPointer(list(vertex)), data)
+        session.call("gluTessEndContour", tess)
+    session.call("gluTessEndPolygon", tess)
+
+
+def test_callbacks_get_glu_s_arguments_data_variants_first():
+    session, log = Session(), []
+    contour = [(corner, f"v{k}") for k, corner in enumerate(square(0.5))]
+    _tessellate(session, [contour], polygon_data="polygon", callbacks={
+        GLU_TESS_BEGIN_DATA: Recorder(log, "begin"), GLU_TESS_VERTEX: Recorder(log, "plain vertex"),
+        GLU_TESS_VERTEX_DATA: Recorder(log, "vertex"), GLU_TESS_END: Recorder(log, "end"),
+        GLU_TESS_EDGE_FLAG: Recorder(log, "flag")})
+    assert log[0] == ("begin", 0x0004, "polygon") and log[-1] == ("end",)
+    vertices = [entry for entry in log if entry[0] == "vertex"]
+    assert len(vertices) == 6 and all(entry[2] == "polygon" for entry in vertices)
+    assert {entry[1] for entry in vertices} == {"v0", "v1", "v2", "v3"}
+    # each flag before the vertex that starts the edge it marks: the square's sides, not its diagonal
+    assert [entry[:2] for entry in log[1:-1]] == [("flag", 1), ("vertex", "v3"), ("vertex", "v0"), ("flag", 0),
+                                                  ("vertex", "v1"), ("flag", 1), ("vertex", "v1"), ("vertex", "v2"),
+                                                  ("flag", 0), ("vertex", "v3")]
+    assert not any(entry[0] == "plain vertex" for entry in log)
+
+
+def test_gl_entry_points_as_callbacks_draw_the_triangles():
+    session = Session()
+    gl = session.gl.functions
+    contour = [(corner, ArrayPointer(list(corner))) for corner in square(0.5)]
+    _tessellate(session, [contour], callbacks={100100: gl["glBegin"], GLU_TESS_VERTEX: gl["glVertex3dv"],
+                                               GLU_TESS_END: gl["glEnd"]})
+    primitive = session.gl.state.primitives[-1]
+    assert primitive.mode == 0x0004 and len(primitive.positions) == 6
+
+
+def test_call_order_mistakes_call_the_error_callback_and_recover_as_glu():
+    session, log = Session(), []
+    tess = session.call("gluNewTess")
+    session.call("gluTessCallback", tess, GLU_TESS_ERROR, Recorder(log, "error"))
+    session.call("gluTessCallback", tess, GLU_TESS_VERTEX, Recorder(log, "vertex"))
+    for corner in square(0.5):
+        session.call("gluTessVertex", tess, ArrayPointer(list(corner)), None)   # no begin: GLU begins
+    session.call("gluTessEndPolygon", tess)                                      # ends the contour too
+    errors = [entry[1] for entry in log if entry[0] == "error"]
+    assert errors == [GLU_TESS_MISSING_BEGIN_POLYGON, GLU_TESS_MISSING_BEGIN_POLYGON + 1,
+                      GLU_TESS_MISSING_BEGIN_POLYGON + 3]
+    assert len([entry for entry in log if entry[0] == "vertex"]) == 6
+    rule = ArrayPointer([0.0])
+    session.call("gluTessProperty", tess, GLU_TESS_WINDING_RULE, 7.0)            # GLU_INVALID_VALUE
+    session.call("gluGetTessProperty", tess, GLU_TESS_WINDING_RULE, rule)
+    assert log[-1] == ("error", 100901) and rule.values == [float(WINDING_ODD)]
+    session.call("gluTessProperty", tess, GLU_TESS_BOUNDARY_ONLY, 1.0)
+    session.call("gluDeleteTess", tess)
+
+
+def test_colours_that_vary_across_a_polygon_and_crossing_contours_are_refused():
+    session = Session()
+    gl = session.gl.functions
+    colours = iter([(1.0, 0.0, 0.0), (0.0, 1.0, 0.0)] * 10)
+
+    def coloured_vertex(pointer):
+        gl["glColor3f"](*next(colours))
+        gl["glVertex3dv"](pointer)
+
+    contour = [(corner, ArrayPointer(list(corner))) for corner in square(0.5)]
+    callbacks = {100100: gl["glBegin"], GLU_TESS_VERTEX: coloured_vertex, GLU_TESS_END: gl["glEnd"]}
+    with pytest.raises(NotModelledError, match="differ in colour or normal"):
+        _tessellate(session, [contour], callbacks=callbacks)
+    star = [((0, 1, 0), None), ((0.59, -0.81, 0), None), ((-0.95, 0.31, 0), None), ((0.95, 0.31, 0), None),
+            ((-0.59, -0.81, 0), None)]
+    with pytest.raises(NotModelledError, match="cross or touch"):
+        _tessellate(Session(), [star], callbacks={})
+    lit = Session()
+    lit.call("glEnable", 0x0B50)
+    lit.call("glEnable", 0x4000)
+    lit.call("glLightfv", 0x4000, 0x1203, ArrayPointer([0.0, 0.0, 2.0, 1.0]))    # positional
+    gl = lit.gl.functions
+    with pytest.raises(NotModelledError, match="positional light"):
+        _tessellate(lit, [contour], callbacks={100100: gl["glBegin"], GLU_TESS_VERTEX: gl["glVertex3dv"],
+                                               GLU_TESS_END: gl["glEnd"]})
