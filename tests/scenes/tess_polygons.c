@@ -13,7 +13,8 @@
  * POSITIVE, NEGATIVE and ABS_GEQ_TWO) and GLU_TESS_BOUNDARY_ONLY (key 'b'
  * draws the nested squares' boundaries only), gluTessNormal (one polygon
  * tessellated against -z, so its triangles face away and show the back
- * material under two-sided lighting), gluGetTessProperty, tessellation
+ * material under two-sided lighting; a concave one listed clockwise with no
+ * normal given, whose triangles turn clockwise as well), gluGetTessProperty, tessellation
  * compiled into a display list, gluDeleteTess.
  * C: a function pointer cast to _GLUfuncptr, a struct array walked by index,
  * nested loops building squares, the inner one clockwise. */
@@ -33,6 +34,8 @@ static TessVertex arrow[7] = {
 };
 static GLdouble squares[3][4][3];
 static GLdouble flipped[4][3] = {{1.6, 0.3, 0.0}, {2.6, 0.3, 0.0}, {2.6, 1.6, 0.0}, {1.6, 1.6, 0.0}};
+static GLdouble clockwise[5][3] = {{1.4, -0.3, 0.0}, {2.6, -0.4, 0.0}, {2.2, -1.0, 0.0}, {2.6, -1.6, 0.0},
+                                   {1.5, -1.4, 0.0}};
 static GLenum rules[] = {GLU_TESS_WINDING_ODD, GLU_TESS_WINDING_NONZERO, GLU_TESS_WINDING_POSITIVE,
                          GLU_TESS_WINDING_NEGATIVE, GLU_TESS_WINDING_ABS_GEQ_TWO};
 static int rule = 0, boundary = 0, vertices_seen = 0;
@@ -141,6 +144,15 @@ void display(void)
         gluTessVertex(tess, flipped[c], flipped[c]);
     gluEndPolygon(tess);
     gluTessNormal(tess, 0.0, 0.0, 0.0);
+
+    /* listed clockwise, no normal given: GLU orients the plane by the contour, so the
+     * triangles turn clockwise too (and show the back material) */
+    gluTessBeginPolygon(tess, NULL);
+    gluTessBeginContour(tess);
+    for (int c = 0; c < 5; c++)
+        gluTessVertex(tess, clockwise[c], clockwise[c]);
+    gluTessEndContour(tess);
+    gluTessEndPolygon(tess);
     glFlush();
 }
 
