@@ -83,7 +83,8 @@ CASES = [
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 # Scenes drawn by the GLU tessellator, whose triangles need not be GLU 9's (the diagonals may
 # differ): checked by what they cover instead (test_tessellated_frame_covers_what_mesa_draws).
-TESSELLATED_CASES = [(SCENES / "tess_polygons.c", keys, 0) for keys in ("", "w", "ww", "www", "wwww", "b", "wb")]
+TESSELLATED_CASES = ([(SCENES / "tess_polygons.c", keys, 0) for keys in ("", "w", "ww", "www", "wwww", "b", "wb")]
+                     + [(SCENES / "tess_winding.c", keys, 0) for keys in ("", "w", "ww", "www", "wwww")])
 
 
 def _case_id(case) -> str:

@@ -12,8 +12,9 @@ import pytest
 from legacy_gl.addon.scene.tessellate import (WINDING_ABS_GEQ_TWO, WINDING_NEGATIVE, WINDING_NONZERO, WINDING_ODD,
                                               WINDING_POSITIVE, NotTessellated, tessellate)
 from legacy_gl.addon.script.libraries.glu_tessellator import (GLU_TESS_BEGIN_DATA, GLU_TESS_BOUNDARY_ONLY,
-                                                              GLU_TESS_EDGE_FLAG, GLU_TESS_END, GLU_TESS_ERROR,
-                                                              GLU_TESS_MISSING_BEGIN_POLYGON, GLU_TESS_VERTEX,
+                                                              GLU_TESS_COMBINE, GLU_TESS_EDGE_FLAG, GLU_TESS_END,
+                                                              GLU_TESS_ERROR, GLU_TESS_MISSING_BEGIN_POLYGON,
+                                                              GLU_TESS_NEED_COMBINE_CALLBACK, GLU_TESS_VERTEX,
                                                               GLU_TESS_VERTEX_DATA, GLU_TESS_WINDING_RULE)
 from legacy_gl.addon.script.runtime.interface import NotModelledError
 from test_script_gl import ArrayPointer, Session
@@ -70,15 +71,40 @@ def test_edge_flags_mark_the_boundary_and_loops_run_round_kept_regions():
     assert tessellate(points, contours, rule=WINDING_NONZERO, boundary_only=True).loops == [[0, 1, 2, 3]]
 
 
+STAR = [(float(np.sin(a)), float(np.cos(a)), 0.0) for a in np.radians([0, 144, 288, 72, 216])]   # clockwise
+
+
+@pytest.mark.parametrize("rule, part", [(WINDING_ODD, "tips"), (WINDING_NONZERO, "all"), (WINDING_POSITIVE, "all"),
+                                        (WINDING_ABS_GEQ_TWO, "centre"), (WINDING_NEGATIVE, "none")])
+def test_a_self_crossing_star_is_split_at_its_crossings_and_kept_by_winding(rule, part):
+    inner = np.cos(np.radians(72)) / np.cos(np.radians(36))          # the inner pentagon's circumradius
+    centre = 2.5 * inner ** 2 * np.sin(np.radians(72))
+    tips = 5 * 0.5 * (2 * inner * np.sin(np.radians(36))) * (1.0 - inner * np.cos(np.radians(36)))
+    result = tessellate(STAR, [[0, 1, 2, 3, 4]], rule=rule)
+    assert len(result.crossings) == 5
+    coords, sources, weights = result.crossings[0]
+    assert len(sources) == 4 and sum(weights) == pytest.approx(1.0)
+    assert np.allclose(coords, sum(w * np.asarray(STAR[v]) for w, v in zip(weights, sources)))
+    points = STAR + [c for c, _, _ in result.crossings]
+    expected = {"tips": tips, "all": tips + centre, "centre": centre, "none": 0.0}[part]
+    # listed clockwise and no normal given: the triangles turn clockwise; the new vertices' coordinates
+    # are GLU's weighted sums, with float32 weights
+    assert -covered_area(points, result) == pytest.approx(expected, rel=1e-6, abs=1e-12)
+    if part == "tips":          # every tip's edges are all boundary; the centre is not drawn
+        assert all(sum(flags) >= 1 for flags in result.edge_flags)
+
+
 @pytest.mark.parametrize("points, contours, why", [
-    ([(0, 1, 0), (0.59, -0.81, 0), (-0.95, 0.31, 0), (0.95, 0.31, 0), (-0.59, -0.81, 0)], [[0, 1, 2, 3, 4]],
-     "cross"),                                                                  # tess.c's star
     (square(1.0) + square(1.0), [[0, 1, 2, 3], [4, 5, 6, 7]], "coincide"),
-    (square(1.0) + [(0.5, -1.0, 0.0), (2.0, -1.0, 0.0), (2.0, 0.0, 0.0)], [[0, 1, 2, 3], [4, 5, 6]], "cross"),
+    (square(1.0) + [(0.5, -1.0, 0.0), (2.0, -1.0, 0.0), (2.0, 0.0, 0.0)], [[0, 1, 2, 3], [4, 5, 6]], "touch"),
+    (square(1.0) + [(-0.5, -1.0, 0.0), (0.5, -1.0, 0.0), (0.0, -2.0, 0.0)], [[0, 1, 2, 3], [4, 5, 6]], "touch"),
 ])
-def test_what_glu_would_combine_is_not_tessellated(points, contours, why):
+def test_what_glu_would_combine_otherwise_is_not_tessellated(points, contours, why):
     with pytest.raises(NotTessellated, match=why):
         tessellate(points, contours)
+    assert tessellate(STAR, [[0, 1, 2, 3, 4]]).triangles
+    with pytest.raises(NotTessellated, match="boundary"):
+        tessellate(STAR, [[0, 1, 2, 3, 4]], boundary_only=True)
 
 
 # ---- the library, with callbacks into the "script" ---------------------------------------------
@@ -156,6 +182,23 @@ def test_call_order_mistakes_call_the_error_callback_and_recover_as_glu():
     session.call("gluDeleteTess", tess)
 
 
+def test_crossings_call_the_combine_callback_and_draw_its_vertices():
+    session, log = Session(), []
+
+    def combine(coords, data, weights, out):
+        log.append((coords.load(3), data.load(4), weights.load(4)))
+        out.store([f"new{len(log)}"])
+
+    vertices = []
+    star = [(corner, f"v{k}") for k, corner in enumerate(STAR)]
+    _tessellate(session, [star], callbacks={GLU_TESS_VERTEX: vertices.append, GLU_TESS_COMBINE: combine})
+    assert len(log) == 5 and all(len(data) == 4 and set(data) <= {f"v{k}" for k in range(5)} for _, data, _ in log)
+    assert {f"new{k}" for k in range(1, 6)} <= set(vertices) and len(vertices) == 3 * 5      # odd: the tips
+    errors = []
+    _tessellate(Session(), [star], callbacks={GLU_TESS_ERROR: errors.append, GLU_TESS_VERTEX: vertices.append})
+    assert errors == [GLU_TESS_NEED_COMBINE_CALLBACK]
+
+
 def test_colours_that_vary_across_a_polygon_and_crossing_contours_are_refused():
     session = Session()
     gl = session.gl.functions
@@ -169,10 +212,10 @@ def test_colours_that_vary_across_a_polygon_and_crossing_contours_are_refused():
     callbacks = {100100: gl["glBegin"], GLU_TESS_VERTEX: coloured_vertex, GLU_TESS_END: gl["glEnd"]}
     with pytest.raises(NotModelledError, match="differ in colour or normal"):
         _tessellate(session, [contour], callbacks=callbacks)
-    star = [((0, 1, 0), None), ((0.59, -0.81, 0), None), ((-0.95, 0.31, 0), None), ((0.95, 0.31, 0), None),
-            ((-0.59, -0.81, 0), None)]
-    with pytest.raises(NotModelledError, match="cross or touch"):
-        _tessellate(Session(), [star], callbacks={})
+    touching = [(corner, None) for corner in square(1.0)], [((0.5, -1.0, 0.0), None), ((2.0, -1.0, 0.0), None),
+                                                           ((2.0, 0.0, 0.0), None)]
+    with pytest.raises(NotModelledError, match="touch"):
+        _tessellate(Session(), list(touching), callbacks={})
     lit = Session()
     lit.call("glEnable", 0x0B50)
     lit.call("glEnable", 0x4000)

@@ -4,8 +4,9 @@ winding rule keeps, their triangles, their boundary loops (bpy-free; the GLU lib
 
 As GLU 9 (SGI's libtess, ``normal.c``) does, the contours are projected on the plane of
 the two coordinates other than the normal's longest axis: with a normal given
-(gluTessNormal) its sign orients that plane; without one, the plane is oriented so that the
-contours' total signed area is positive. A contour counter-clockwise there adds +1 to the
+(gluTessNormal) its sign orients that plane; without one, the normal is libtess's (from
+extreme vertices) and the plane is then turned so that the contours' total signed area is
+not negative. A contour counter-clockwise there adds +1 to the
 winding number of the points it encloses; the rule (ODD, NONZERO, POSITIVE, NEGATIVE,
 ABS_GEQ_TWO) keeps the regions of the winding numbers it names. Kept regions are output as
 triangles counter-clockwise in that plane (GLU's orientation), each with edge flags that
@@ -20,7 +21,7 @@ through the combine callback; ``NotTessellated`` says so, and the caller refuses
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -38,6 +39,9 @@ class Tessellation:
     triangles: list          # [(a, b, c)] vertex indices, counter-clockwise in the projection plane
     edge_flags: list         # [(ab, bc, ca)]: True where the edge borders a dropped region
     loops: list              # BOUNDARY_ONLY: [[indices]], counter-clockwise around kept regions
+    # where contours cross: (coords, the 4 vertices of the two edges, their 4 weights), in the
+    # order the new vertices are numbered after the given ones (GLU's combine callback's input)
+    crossings: list = field(default_factory=list)
 
 
 def keeps(rule: int, winding: int) -> bool:
@@ -58,13 +62,7 @@ def project(points: np.ndarray, normal, contours: list) -> np.ndarray:
     normal = np.asarray(normal, float)
     given = bool(normal.any())
     if not given:
-        normal = np.zeros(3)
-        for contour in contours:                      # Newell's normal: the plane's, for planar input
-            p = points[contour]
-            q = np.roll(p, -1, axis=0)
-            normal += np.array([((p[:, 1] - q[:, 1]) * (p[:, 2] + q[:, 2])).sum(),
-                                ((p[:, 2] - q[:, 2]) * (p[:, 0] + q[:, 0])).sum(),
-                                ((p[:, 0] - q[:, 0]) * (p[:, 1] + q[:, 1])).sum()])
+        normal = _glu_normal(points[[i for contour in contours for i in contour]])
     axis = 0
     if abs(normal[1]) > abs(normal[axis]):
         axis = 1
@@ -75,6 +73,35 @@ def project(points: np.ndarray, normal, contours: list) -> np.ndarray:
     if not given and sum(_area(plane[c]) for c in contours) < 0:
         plane[:, 1] = -plane[:, 1]
     return plane
+
+
+def _glu_normal(points: np.ndarray) -> np.ndarray:
+    """libtess's ComputeNormal: from the two vertices farthest apart along the axis of widest
+    extent (the first of each, in input order) and the vertex that makes the largest triangle
+    with them; its sign decides the plane's orientation where the contours' areas cancel."""
+    lowest, highest = points.argmin(axis=0), points.argmax(axis=0)
+    extent = points.max(axis=0) - points.min(axis=0)
+    axis = 0
+    if extent[1] > extent[axis]:
+        axis = 1
+    if extent[2] > extent[axis]:
+        axis = 2
+    if extent[axis] <= 0:
+        return np.array([0.0, 0.0, 1.0])
+    v1, v2 = points[lowest[axis]], points[highest[axis]]
+    d1 = v1 - v2
+    best, normal = 0.0, None
+    for point in points:
+        d2 = point - v2
+        candidate = np.array([d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
+                              d1[0] * d2[1] - d1[1] * d2[0]])
+        length = float(candidate @ candidate)
+        if length > best:
+            best, normal = length, candidate
+    if normal is None:                       # collinear: any normal across the line
+        normal = np.zeros(3)
+        normal[int(np.argmax(np.abs(d1)))] = 1.0
+    return normal
 
 
 def _area(polygon: np.ndarray) -> float:
@@ -111,31 +138,35 @@ def _inside(point, polygon: np.ndarray) -> bool:
     return inside
 
 
-def _check_simple(plane: np.ndarray, contours: list) -> None:
-    seen = {}
+def _crossings(plane: np.ndarray, contours: list) -> list:
+    """Where edges cross at a point inside both: [(edge, edge, point)], edges as (contour, k).
+    Coincident vertices, and edges that touch or overlap otherwise, are refused."""
+    seen = set()
     for contour in contours:
         for index in contour:
             key = (float(plane[index, 0]), float(plane[index, 1]))
             if key in seen:
                 raise NotTessellated("two vertices coincide (GLU merges them through the combine callback)")
-            seen[key] = index
+            seen.add(key)
     edges = [(c, k) for c, contour in enumerate(contours) for k in range(len(contour))]
     if len(edges) > MAX_EDGES:
         raise NotTessellated(f"more than {MAX_EDGES} edges")
     ends = [(plane[contours[c][k]], plane[contours[c][(k + 1) % len(contours[c])]]) for c, k in edges]
+    found = []
     for i in range(len(edges)):
         for j in range(i + 1, len(edges)):
             (ci, ki), (cj, kj) = edges[i], edges[j]
-            if ci == cj:
-                n = len(contours[ci])
-                if (kj - ki) % n in (1, n - 1):      # neighbours share their vertex only
-                    if n == 3 or _collinear_overlap(*ends[i], *ends[j]):
-                        if n > 3:
-                            raise NotTessellated("a contour folds back on itself")
-                    continue
-            if _segments_meet(*ends[i], *ends[j]):
-                raise NotTessellated("contours cross or touch (GLU splits them at new vertices through the "
-                                     "combine callback)")
+            if ci == cj and (kj - ki) % len(contours[ci]) in (1, len(contours[ci]) - 1):
+                if _collinear_overlap(*ends[i], *ends[j]):     # neighbours share their vertex only
+                    raise NotTessellated("a contour folds back on itself")
+                continue
+            (p1, p2), (q1, q2) = ends[i], ends[j]
+            d1, d2, d3, d4 = _cross(q1, q2, p1), _cross(q1, q2, p2), _cross(p1, p2, q1), _cross(p1, p2, q2)
+            if d1 * d2 < 0 and d3 * d4 < 0:
+                found.append((edges[i], edges[j], p1 + (p2 - p1) * (d1 / (d1 - d2))))
+            elif _segments_meet(p1, p2, q1, q2):
+                raise NotTessellated("contours touch (GLU joins them at new vertices through the combine callback)")
+    return found
 
 
 def _collinear_overlap(a, b, c, d) -> bool:
@@ -153,7 +184,11 @@ def tessellate(points, contours: list, normal=(0.0, 0.0, 0.0), rule: int = WINDI
     if not contours:
         return result
     plane = project(points, normal, contours)
-    _check_simple(plane, contours)
+    crossings = _crossings(plane, contours)
+    if crossings:
+        if boundary_only:
+            raise NotTessellated("the boundary of contours that cross")
+        return _tessellate_crossing(points, plane, contours, crossings, rule)
     areas = [_area(plane[c]) for c in contours]
     if any(a == 0 for a in areas):
         raise NotTessellated("a contour has no area (GLU drops such degenerate faces through its mesh)")
@@ -192,6 +227,100 @@ def tessellate(points, contours: list, normal=(0.0, 0.0, 0.0), rule: int = WINDI
         for triangle in _triangulate(plane, outline, holes):
             result.triangles.append(triangle)
             a, b, c3 = triangle
+            result.edge_flags.append(((a, b) in boundary, (b, c3) in boundary, (c3, a) in boundary))
+    return result
+
+
+def _winding(point, plane: np.ndarray, contours: list) -> int:
+    """The winding number of the contours around a point on none of them."""
+    s, t = point
+    total = 0
+    for contour in contours:
+        ring = plane[contour]
+        for k in range(len(ring)):
+            (s1, t1), (s2, t2) = ring[k], ring[(k + 1) % len(ring)]
+            if t1 <= t < t2 and _cross((s1, t1), (s2, t2), (s, t)) > 0:
+                total += 1
+            elif t2 <= t < t1 and _cross((s1, t1), (s2, t2), (s, t)) < 0:
+                total -= 1
+    return total
+
+
+def _tessellate_crossing(points, plane, contours: list, crossings: list, rule: int) -> Tessellation:
+    """Contours that cross: the edges split at the crossings (new vertices numbered after the
+    given ones, with GLU's weights), the faces of that arrangement, each kept by the winding
+    number of the contours around it and triangulated with its holes."""
+    result = Tessellation([], [], [])
+    count = len(points)
+    splits: dict = {}
+    new_plane = []
+    for number, ((ci, ki), (cj, kj), point) in enumerate(crossings):
+        index = count + number
+        sources, weights = [], []
+        for c, k in ((ci, ki), (cj, kj)):
+            a, b = contours[c][k], contours[c][(k + 1) % len(contours[c])]
+            to_a, to_b = np.abs(plane[a] - point).sum(), np.abs(plane[b] - point).sum()    # GLU's L1 distances
+            sources += [a, b]
+            weights += [0.5 * to_b / (to_a + to_b), 0.5 * to_a / (to_a + to_b)]
+            along = float(np.abs(point - plane[a]).sum())
+            splits.setdefault((c, k), []).append((along, index))
+        weights32 = [float(np.float32(w)) for w in weights]
+        coords = sum(w * np.asarray(points[v], float) for w, v in zip(weights32, sources))
+        result.crossings.append((tuple(float(x) for x in coords), sources, weights32))
+        new_plane.append(point)
+    plane = np.concatenate([plane, np.asarray(new_plane)])
+    half_edges = []
+    for c, contour in enumerate(contours):
+        for k in range(len(contour)):
+            chain = [contour[k]] + [v for _, v in sorted(splits.get((c, k), []))] + [contour[(k + 1) % len(contour)]]
+            half_edges += [(u, v) for u, v in zip(chain, chain[1:])]
+    half_edges += [(v, u) for u, v in half_edges]
+    outgoing: dict = {}
+    for u, v in half_edges:
+        outgoing.setdefault(u, []).append(v)
+    for u, targets in outgoing.items():
+        targets.sort(key=lambda v: np.arctan2(*(plane[v] - plane[u])[::-1]))
+    cycle_of: dict = {}
+    cycles = []
+    for start in half_edges:
+        if start in cycle_of:
+            continue
+        cycle, edge = [], start
+        while edge not in cycle_of:
+            cycle_of[edge] = len(cycles)
+            cycle.append(edge[0])
+            u, v = edge
+            around = outgoing[v]
+            edge = (v, around[(around.index(u) - 1) % len(around)])     # the face on the left
+        cycles.append(cycle)
+    areas = [_area(plane[c]) for c in cycles]
+    scale = float(np.abs(plane).max()) or 1.0
+
+    def beside(cycle):          # a point just left of the cycle's first edge
+        a, b = plane[cycle[0]], plane[cycle[1]]
+        direction = (b - a) / np.linalg.norm(b - a)
+        return (a + b) / 2 + np.array([-direction[1], direction[0]]) * scale * 1e-9
+
+    bounded = [k for k in range(len(cycles)) if areas[k] > 0]
+    face_of = {}
+    for k in range(len(cycles)):
+        if areas[k] > 0:
+            face_of[k] = k
+        else:
+            point = beside(cycles[k])
+            holders = [b for b in bounded if _inside(point, plane[cycles[b]])]
+            face_of[k] = min(holders, key=lambda b: areas[b]) if holders else None
+    kept = {k: keeps(rule, _winding(beside(cycles[k]), plane, contours)) for k in bounded}
+    for k in bounded:
+        if not kept[k]:
+            continue
+        holes = [cycles[h] for h in range(len(cycles)) if areas[h] <= 0 and face_of[h] == k]
+        boundary = {(u, v) for u, v in cycle_of if cycle_of[u, v] in [k] + [h for h in range(len(cycles))
+                                                                               if areas[h] <= 0 and face_of[h] == k]
+                    and not kept.get(face_of[cycle_of[v, u]], False)}
+        for triangle in _triangulate(plane, cycles[k], holes):
+            a, b, c3 = triangle
+            result.triangles.append(triangle)
             result.edge_flags.append(((a, b) in boundary, (b, c3) in boundary, (c3, a) in boundary))
     return result
 

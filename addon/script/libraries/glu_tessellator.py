@@ -11,8 +11,12 @@ before each vertex that changes it (the edge from that vertex on the boundary of
 region); the _DATA variants also get gluTessBeginPolygon's data, and take precedence, as
 in GLU. Call-order mistakes call GLU_TESS_ERROR with GLU's codes and recover as GLU does.
 
-Not modelled, refused: contours that cross or touch and coincident vertices (GLU makes new
-vertices there through GLU_TESS_COMBINE); and a polygon whose output vertices differ in
+Where contours cross, GLU_TESS_COMBINE is called for each crossing with GLU's arguments
+(the new vertex's coordinates, the data of the two edges' ends and GLU's weights, from L1
+distances in the projection plane) and its output vertex data used like any other.
+Not modelled, refused: contours that touch, overlap or fold back, coincident vertices (GLU
+merges them through GLU_TESS_COMBINE too), boundary-only output of contours that cross; and
+a polygon whose output vertices differ in
 colour or normal, or that is lit by a positional light or a local viewer: GLU 9 may split
 a region along other diagonals than the importer, which changes nothing but the interior
 edges' pixels only while the colour is the same at every vertex.
@@ -21,10 +25,13 @@ from __future__ import annotations
 
 from typing import Callable
 
+import numpy as np
+
 from ...gl.enums import GL_TRIANGLES
 from ...scene.tessellate import (WINDING_ABS_GEQ_TWO, WINDING_NEGATIVE, WINDING_NONZERO, WINDING_ODD,
                                  WINDING_POSITIVE, NotTessellated, tessellate)
 from ..runtime.interface import ScriptError
+from ..runtime.memory import Ptr
 
 GL_LINE_LOOP = 0x0002
 GLU_INVALID_ENUM, GLU_INVALID_VALUE = 100900, 100901
@@ -33,7 +40,7 @@ GLU_INVALID_ENUM, GLU_INVALID_VALUE = 100900, 100901
  GLU_TESS_COMBINE_DATA) = range(100100, 100112)
 GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY, GLU_TESS_TOLERANCE = 100140, 100141, 100142
 (GLU_TESS_MISSING_BEGIN_POLYGON, GLU_TESS_MISSING_BEGIN_CONTOUR, GLU_TESS_MISSING_END_POLYGON,
- GLU_TESS_MISSING_END_CONTOUR, GLU_TESS_COORD_TOO_LARGE) = range(100151, 100156)
+ GLU_TESS_MISSING_END_CONTOUR, GLU_TESS_COORD_TOO_LARGE, GLU_TESS_NEED_COMBINE_CALLBACK) = range(100151, 100157)
 GLU_TESS_MAX_COORD = 1.0e150
 RULES = (WINDING_ODD, WINDING_NONZERO, WINDING_POSITIVE, WINDING_NEGATIVE, WINDING_ABS_GEQ_TWO)
 # callback kind -> (plain, with polygon data)
@@ -203,7 +210,24 @@ class GLUTessellator:
         except NotTessellated as reason:
             self.gl.refuse(f"gluTessEndPolygon: this polygon ({reason}) is not modelled")
             return
+        if result.crossings and not self._combine(tess, result.crossings):
+            return
         self._output(tess, result)
+
+    def _combine(self, tess: TessHandle, crossings: list) -> bool:
+        """GLU_TESS_COMBINE for each crossing, as GLU calls it (coords, the four vertices' data,
+        their weights, where to put the new vertex's data); without the callback GLU reports
+        GLU_TESS_NEED_COMBINE_CALLBACK and draws nothing."""
+        plain, with_data = KINDS["combine"]
+        if plain not in tess.callbacks and with_data not in tess.callbacks:
+            self._error(tess, GLU_TESS_NEED_COMBINE_CALLBACK)
+            return False
+        for coords, sources, weights in crossings:
+            out = Ptr([None], 0, 8)
+            self._call(tess, "combine", Ptr(list(coords), 0, 8), Ptr([tess.data[v] for v in sources], 0, 8),
+                       Ptr(list(weights), 0, 4), out)
+            tess.data.append(out.mem[0])
+        return True
 
     def old_begin(self, handle) -> None:
         self.begin_polygon(handle, None)
@@ -265,23 +289,19 @@ class _UniformOutput:
         state = gl.state
         if self.compiling:
             entries = gl.lists.recording[self.first_entry:]
-            colours = {args for run, args, _ in entries if run == state.color_f32}
-            normals = {args for run, args, _ in entries if run == state.normal_f32}
+            colours = {tuple(round(v, 5) for v in args) for run, args, _ in entries if run == state.color_f32}
+            normals = {tuple(round(v, 5) for v in args) for run, args, _ in entries if run == state.normal_f32}
             gl.lists.record(self.check_lighting, ())
             if not gl.lists.execute_while_recording:
                 self._judge(len(colours) <= 1 and len(normals) <= 1, "its vertices differ in colour or normal")
                 return
-        primitives = state.primitives[self.first_primitive:]
-        uniform = all(
-            len(p.positions) == 0 or (
-                (p.colors == p.colors[0]).all() and (p.normals == p.normals[0]).all()
-                and all(s is p.setups[0] for s in p.setups))
-            for p in primitives)
-        if uniform and primitives:
-            first = next((p for p in primitives if len(p.positions)), None)
-            uniform = first is None or all(
-                not len(p.positions) or ((p.colors == first.colors[0]).all() and (p.normals == first.normals[0]).all())
-                for p in primitives)
+        primitives = [p for p in state.primitives[self.first_primitive:] if len(p.positions)]
+        uniform = True
+        if primitives:
+            colour, normal = primitives[0].colors[0], primitives[0].normals[0]
+            # 1e-5: a vertex GLU_TESS_COMBINE made mixes equal colours with float32 weights
+            uniform = all(np.abs(p.colors - colour).max() <= 1e-5 and np.abs(p.normals - normal).max() <= 1e-5
+                          and all(s == p.setups[0] for s in p.setups) for p in primitives)
         self._judge(uniform, "its vertices differ in colour or normal")
         self.check_lighting()
 
