@@ -27,7 +27,7 @@ import numpy as np
 
 WINDING_ODD, WINDING_NONZERO, WINDING_POSITIVE, WINDING_NEGATIVE, WINDING_ABS_GEQ_TWO = (
     100130, 100131, 100132, 100133, 100134)
-MAX_EDGES = 4000             # the intersection test is quadratic
+MAX_EDGES = 2000             # pairs of edges are tested (after a bounding-box filter)
 
 
 class NotTessellated(ValueError):
@@ -152,20 +152,24 @@ def _crossings(plane: np.ndarray, contours: list) -> list:
     if len(edges) > MAX_EDGES:
         raise NotTessellated(f"more than {MAX_EDGES} edges")
     ends = [(plane[contours[c][k]], plane[contours[c][(k + 1) % len(contours[c])]]) for c, k in edges]
+    low = np.array([np.minimum(a, b) for a, b in ends])
+    high = np.array([np.maximum(a, b) for a, b in ends])
+    overlapping = np.triu((low[:, None, :] <= high[None, :, :]).all(axis=2)
+                          & (low[None, :, :] <= high[:, None, :]).all(axis=2), k=1)
     found = []
-    for i in range(len(edges)):
-        for j in range(i + 1, len(edges)):
-            (ci, ki), (cj, kj) = edges[i], edges[j]
-            if ci == cj and (kj - ki) % len(contours[ci]) in (1, len(contours[ci]) - 1):
-                if _collinear_overlap(*ends[i], *ends[j]):     # neighbours share their vertex only
-                    raise NotTessellated("a contour folds back on itself")
-                continue
-            (p1, p2), (q1, q2) = ends[i], ends[j]
-            d1, d2, d3, d4 = _cross(q1, q2, p1), _cross(q1, q2, p2), _cross(p1, p2, q1), _cross(p1, p2, q2)
-            if d1 * d2 < 0 and d3 * d4 < 0:
-                found.append((edges[i], edges[j], p1 + (p2 - p1) * (d1 / (d1 - d2))))
-            elif _segments_meet(p1, p2, q1, q2):
-                raise NotTessellated("contours touch (GLU joins them at new vertices through the combine callback)")
+    for i, j in zip(*np.nonzero(overlapping)):
+        i, j = int(i), int(j)
+        (ci, ki), (cj, kj) = edges[i], edges[j]
+        if ci == cj and (kj - ki) % len(contours[ci]) in (1, len(contours[ci]) - 1):
+            if _collinear_overlap(*ends[i], *ends[j]):     # neighbours share their vertex only
+                raise NotTessellated("a contour folds back on itself")
+            continue
+        (p1, p2), (q1, q2) = ends[i], ends[j]
+        d1, d2, d3, d4 = _cross(q1, q2, p1), _cross(q1, q2, p2), _cross(p1, p2, q1), _cross(p1, p2, q2)
+        if d1 * d2 < 0 and d3 * d4 < 0:
+            found.append((edges[i], edges[j], p1 + (p2 - p1) * (d1 / (d1 - d2))))
+        elif _segments_meet(p1, p2, q1, q2):
+            raise NotTessellated("contours touch (GLU joins them at new vertices through the combine callback)")
     return found
 
 
@@ -368,8 +372,7 @@ def _clip_ears(plane, polygon: list) -> list:
             pa, pb, pc = plane[a], plane[b], plane[c]
             if _cross(pa, pb, pc) <= 0:
                 continue
-            corners = {tuple(pa), tuple(pb), tuple(pc)}
-            if any(tuple(plane[v]) not in corners and _in_triangle(plane[v], pa, pb, pc) for v in ring):
+            if _any_inside(plane[ring], pa, pb, pc):
                 continue
             triangles.append((a, b, c))
             del ring[k]
@@ -381,5 +384,10 @@ def _clip_ears(plane, polygon: list) -> list:
     return triangles
 
 
-def _in_triangle(p, a, b, c) -> bool:
-    return _cross(a, b, p) >= 0 and _cross(b, c, p) >= 0 and _cross(c, a, p) >= 0
+def _any_inside(points: np.ndarray, a, b, c) -> bool:
+    """Whether a point other than the corners lies in the triangle or on its sides."""
+    def side(o, d):
+        return (d[0] - o[0]) * (points[:, 1] - o[1]) - (d[1] - o[1]) * (points[:, 0] - o[0])
+    inside = (side(a, b) >= 0) & (side(b, c) >= 0) & (side(c, a) >= 0)
+    corner = ((points == a).all(axis=1) | (points == b).all(axis=1) | (points == c).all(axis=1))
+    return bool((inside & ~corner).any())
