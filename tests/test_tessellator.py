@@ -6,6 +6,8 @@ winding rule and boundary-only (test_import_vs_mesa) and rendered in both engine
 (test_blender_parity)."""
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -33,9 +35,16 @@ def nested(*radii_and_turns) -> tuple[list, list]:
     return points, contours
 
 
+def triangles_of(result) -> list:
+    """The triangles drawn: the general path's, or the quick path's fan."""
+    if result.fan is None:
+        return result.triangles
+    return [(result.fan[0], result.fan[k], result.fan[k + 1]) for k in range(1, len(result.fan) - 1)]
+
+
 def covered_area(points, result) -> float:
     p = np.asarray(points)
-    return sum(0.5 * np.cross(p[b, :2] - p[a, :2], p[c, :2] - p[a, :2]) for a, b, c in result.triangles)
+    return sum(0.5 * np.cross(p[b, :2] - p[a, :2], p[c, :2] - p[a, :2]) for a, b, c in triangles_of(result))
 
 
 # windings 1, 2, 1 (inner clockwise): the rings' areas are 4 - 1, 1 - 0.25, 0.25
@@ -55,9 +64,25 @@ def test_triangles_turn_with_the_plane_gluteessnormal_or_the_contours_orient():
     assert covered_area(points, automatic) == pytest.approx(-4.0)   # kept: turns as the contour does
     against_z = tessellate(points, contours, normal=(0.0, 0.0, 1.0))
     assert covered_area(points, against_z) == pytest.approx(4.0)    # winding -1, odd: kept, counter-clockwise
-    assert tessellate(points, contours, normal=(0.0, 0.0, 1.0), rule=WINDING_POSITIVE).triangles == []
+    assert triangles_of(tessellate(points, contours, normal=(0.0, 0.0, 1.0), rule=WINDING_POSITIVE)) == []
     tilted = [(x, 0.3 * y, y) for x, y, _ in points]            # a plane whose normal's long axis is z
-    assert len(tessellate(tilted, contours).triangles) == 2
+    assert len(triangles_of(tessellate(tilted, contours))) == 2
+    # the same outline off the quick path (GLU's general path, as with an edge-flag callback)
+    general = tessellate(points, contours, edge_flags=True)
+    assert general.fan is None and covered_area(points, general) == pytest.approx(-4.0)
+
+
+def test_the_quick_path_is_libtess_s_fan_in_its_order():
+    points, contours = nested((1.0, False))
+    assert tessellate(points, contours).fan == [0, 1, 2, 3]
+    flipped = tessellate(points, contours, normal=(0.0, 0.0, -1.0))
+    assert flipped.fan == [0, 3, 2, 1] and flipped.fan_mode == 0x0006     # turned to the normal given
+    assert tessellate(points, contours, boundary_only=True).fan_mode == 0x0002
+    assert tessellate(points[:3], [[0, 1, 2]]).fan_mode == 0x0004
+    concave = [(0, 0, 0), (2, 0, 0), (2, 2, 0), (1, 0.5, 0), (0, 2, 0)]   # its fan from 0 folds over
+    assert tessellate(concave, [[0, 1, 2, 3, 4]]).fan is None
+    many = [(np.cos(a), np.sin(a), 0.0) for a in np.linspace(0, 2 * np.pi, 101, endpoint=False)]
+    assert tessellate(many, [list(range(101))]).fan is None                 # past libtess's cache
 
 
 def test_edge_flags_mark_the_boundary_and_loops_run_round_kept_regions():
@@ -159,7 +184,7 @@ def test_gl_entry_points_as_callbacks_draw_the_triangles():
     _tessellate(session, [contour], callbacks={100100: gl["glBegin"], GLU_TESS_VERTEX: gl["glVertex3dv"],
                                                GLU_TESS_END: gl["glEnd"]})
     primitive = session.gl.state.primitives[-1]
-    assert primitive.mode == 0x0004 and len(primitive.positions) == 6
+    assert primitive.mode == 0x0006 and len(primitive.positions) == 4          # GLU's quick path: one fan
 
 
 def test_call_order_mistakes_call_the_error_callback_and_recover_as_glu():
@@ -173,7 +198,7 @@ def test_call_order_mistakes_call_the_error_callback_and_recover_as_glu():
     errors = [entry[1] for entry in log if entry[0] == "error"]
     assert errors == [GLU_TESS_MISSING_BEGIN_POLYGON, GLU_TESS_MISSING_BEGIN_POLYGON + 1,
                       GLU_TESS_MISSING_BEGIN_POLYGON + 3]
-    assert len([entry for entry in log if entry[0] == "vertex"]) == 6
+    assert len([entry for entry in log if entry[0] == "vertex"]) == 4
     rule = ArrayPointer([0.0])
     session.call("gluTessProperty", tess, GLU_TESS_WINDING_RULE, 7.0)            # GLU_INVALID_VALUE
     session.call("gluGetTessProperty", tess, GLU_TESS_WINDING_RULE, rule)
@@ -202,16 +227,19 @@ def test_crossings_call_the_combine_callback_and_draw_its_vertices():
 def test_colours_that_vary_across_a_polygon_and_crossing_contours_are_refused():
     session = Session()
     gl = session.gl.functions
-    colours = iter([(1.0, 0.0, 0.0), (0.0, 1.0, 0.0)] * 10)
+    colours = itertools.cycle([(1.0, 0.0, 0.0), (0.0, 1.0, 0.0)])
 
     def coloured_vertex(pointer):
         gl["glColor3f"](*next(colours))
         gl["glVertex3dv"](pointer)
 
     contour = [(corner, ArrayPointer(list(corner))) for corner in square(0.5)]
+    hole = [(corner, ArrayPointer(list(corner))) for corner in square(0.25, clockwise=True)]
     callbacks = {100100: gl["glBegin"], GLU_TESS_VERTEX: coloured_vertex, GLU_TESS_END: gl["glEnd"]}
+    _tessellate(session, [contour], callbacks=callbacks)        # the quick path: GLU's own fan, any colours
+    assert session.gl.state.primitives[-1].mode == 0x0006
     with pytest.raises(NotModelledError, match="differ in colour or normal"):
-        _tessellate(session, [contour], callbacks=callbacks)
+        _tessellate(session, [contour, hole], callbacks=callbacks)
     touching = [(corner, None) for corner in square(1.0)], [((0.5, -1.0, 0.0), None), ((2.0, -1.0, 0.0), None),
                                                            ((2.0, 0.0, 0.0), None)]
     with pytest.raises(NotModelledError, match="touch"):
@@ -222,5 +250,5 @@ def test_colours_that_vary_across_a_polygon_and_crossing_contours_are_refused():
     lit.call("glLightfv", 0x4000, 0x1203, ArrayPointer([0.0, 0.0, 2.0, 1.0]))    # positional
     gl = lit.gl.functions
     with pytest.raises(NotModelledError, match="positional light"):
-        _tessellate(lit, [contour], callbacks={100100: gl["glBegin"], GLU_TESS_VERTEX: gl["glVertex3dv"],
+        _tessellate(lit, [contour, hole], callbacks={100100: gl["glBegin"], GLU_TESS_VERTEX: gl["glVertex3dv"],
                                                GLU_TESS_END: gl["glEnd"]})

@@ -13,8 +13,11 @@ triangles counter-clockwise in that plane (GLU's orientation), each with edge fl
 mark the edges on the boundary between kept and dropped regions; with BOUNDARY_ONLY, those
 boundaries are output as loops, counter-clockwise around kept regions.
 
-The triangulation (holes bridged, then ears clipped) is not GLU 9's sweep: the triangles
-cover the same regions with the same vertices but may split them along other diagonals.
+One contour of at most 100 vertices whose fan from its first vertex turns one way (a convex
+polygon, say) is drawn as GLU 9 draws it, by libtess's quick path: that fan, in GLU's vertex
+order (``Tessellation.fan``). Otherwise the triangulation (faces found, holes bridged, ears
+clipped) is not GLU 9's sweep: the triangles cover the same regions with the same vertices
+but may split them along other diagonals.
 
 Contours that cross or touch, and coincident vertices, are where GLU makes new vertices
 through the combine callback; ``NotTessellated`` says so, and the caller refuses them.
@@ -27,6 +30,8 @@ import numpy as np
 
 WINDING_ODD, WINDING_NONZERO, WINDING_POSITIVE, WINDING_NEGATIVE, WINDING_ABS_GEQ_TWO = (
     100130, 100131, 100132, 100133, 100134)
+GL_TRIANGLES, GL_TRIANGLE_FAN, GL_LINE_LOOP = 0x0004, 0x0006, 0x0002
+CACHE_SIZE = 100             # libtess's TESS_MAX_CACHE: vertices kept for the quick path
 MAX_EDGES = 2000             # pairs of edges are tested (after a bounding-box filter)
 
 
@@ -42,6 +47,10 @@ class Tessellation:
     # where contours cross: (coords, the 4 vertices of the two edges, their 4 weights), in the
     # order the new vertices are numbered after the given ones (GLU's combine callback's input)
     crossings: list = field(default_factory=list)
+    # GLU's quick path (one contour of few vertices whose fan from its first vertex turns one
+    # way): the vertices of the one primitive GLU emits, in its order, and that primitive's mode
+    fan: list | None = None
+    fan_mode: int = 0
 
 
 def keeps(rule: int, winding: int) -> bool:
@@ -179,10 +188,49 @@ def _collinear_overlap(a, b, c, d) -> bool:
     return abs(u[0] * v[1] - u[1] * v[0]) == 0 and float(u @ v) < 0
 
 
+def _quick_path(points: np.ndarray, contour: list, normal, rule: int, boundary_only: bool):
+    """libtess's __gl_renderCache: one contour drawn as the fan from its first vertex, if every
+    fan triangle turns the same way about the normal (given, or the sum of the fan triangles,
+    each turned to agree with the sum so far); None where GLU takes its general path."""
+    if len(contour) < 3:
+        return Tessellation([], [], [], fan=[], fan_mode=0)
+    p = points[contour] - points[contour[0]]
+    given = np.asarray(normal, float)
+    norm = given.copy()
+    if not norm.any():
+        for previous, current in zip(p[1:-1], p[2:]):
+            n = np.cross(previous, current)
+            norm = norm + n if float(n @ norm) >= 0 else norm - n
+    sign = 0
+    for previous, current in zip(p[1:-1], p[2:]):
+        dot = float(np.cross(previous, current) @ norm)
+        if dot > 0:
+            if sign < 0:
+                return None
+            sign = 1
+        elif dot < 0:
+            if sign > 0:
+                return None
+            sign = -1
+    empty = Tessellation([], [], [], fan=[], fan_mode=0)
+    if sign == 0 or rule == WINDING_ABS_GEQ_TWO or (rule == WINDING_POSITIVE and sign < 0) \
+            or (rule == WINDING_NEGATIVE and sign > 0):
+        return empty
+    order = [contour[0]] + (contour[1:] if sign > 0 else contour[:0:-1])
+    mode = GL_LINE_LOOP if boundary_only else GL_TRIANGLE_FAN if len(contour) > 3 else GL_TRIANGLES
+    return Tessellation([], [], [], fan=order, fan_mode=mode)
+
+
 def tessellate(points, contours: list, normal=(0.0, 0.0, 0.0), rule: int = WINDING_ODD,
-               boundary_only: bool = False) -> Tessellation:
-    """The kept regions of ``contours`` (lists of indices into ``points``, (N, 3))."""
+               boundary_only: bool = False, edge_flags: bool = False) -> Tessellation:
+    """The kept regions of ``contours`` (lists of indices into ``points``, (N, 3)).
+    ``edge_flags``: the caller wants them (GLU then never takes its quick path)."""
     points = np.asarray(points, float)
+    filled = [list(c) for c in contours if c]
+    if len(filled) == 1 and len(filled[0]) <= CACHE_SIZE and not edge_flags:
+        quick = _quick_path(points, filled[0], normal, rule, boundary_only)
+        if quick is not None:
+            return quick
     contours = [list(c) for c in contours if len(c) >= 3]
     result = Tessellation([], [], [])
     if not contours:

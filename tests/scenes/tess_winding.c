@@ -8,7 +8,8 @@
  * overlapping triangles as two contours, a bow tie whose lobes wind +1 and -1,
  * gluTessProperty(GLU_TESS_WINDING_RULE) (key 'w' steps through ODD,
  * NONZERO, POSITIVE, NEGATIVE and ABS_GEQ_TWO), colour per vertex from the
- * vertex data (glColor3dv in the vertex callback), unlit, gluOrtho2D.
+ * vertex data (glColor3dv in the vertex callback), a convex pentagon whose
+ * vertices differ in colour (drawn as GLU's one fan), unlit, gluOrtho2D.
  * C: malloc in a callback, arrays of GLdouble pointers, a pointer to a
  * pointer written through (*out = vertex). */
 #include <GL/glut.h>
@@ -25,6 +26,10 @@ static GLdouble triangles[6][6] = {
 static GLdouble bow_tie[4][6] = {
     {20.0, 120.0, 0.0, 0.9, 0.3, 0.5}, {100.0, 150.0, 0.0, 0.9, 0.3, 0.5}, {100.0, 120.0, 0.0, 0.9, 0.3, 0.5},
     {20.0, 150.0, 0.0, 0.9, 0.3, 0.5},
+};
+static GLdouble quad[5][6] = {            /* convex, a colour per vertex: GLU's quick path, one fan */
+    {140.0, 110.0, 0.0, 1.0, 0.2, 0.2}, {225.0, 115.0, 0.0, 0.2, 1.0, 0.2}, {230.0, 140.0, 0.0, 0.2, 0.3, 1.0},
+    {190.0, 155.0, 0.0, 1.0, 1.0, 1.0}, {135.0, 145.0, 0.0, 0.1, 0.1, 0.1},
 };
 static GLenum rules[] = {GLU_TESS_WINDING_ODD, GLU_TESS_WINDING_NONZERO, GLU_TESS_WINDING_POSITIVE,
                          GLU_TESS_WINDING_NEGATIVE, GLU_TESS_WINDING_ABS_GEQ_TWO};
@@ -70,6 +75,7 @@ void display(void)
     shape(star, 5, -1);
     shape(triangles, 6, 3);
     shape(bow_tie, 4, -1);
+    shape(quad, 5, -1);
     glFlush();
 }
 

@@ -14,6 +14,10 @@ in GLU. Call-order mistakes call GLU_TESS_ERROR with GLU's codes and recover as 
 Where contours cross, GLU_TESS_COMBINE is called for each crossing with GLU's arguments
 (the new vertex's coordinates, the data of the two edges' ends and GLU's weights, from L1
 distances in the projection plane) and its output vertex data used like any other.
+One contour of at most 100 vertices whose fan from its first vertex turns one way (libtess's
+quick path, convex polygons among them) is sent exactly as GLU 9 sends it: one
+GL_TRIANGLE_FAN (GL_TRIANGLES for three vertices, GL_LINE_LOOP for boundary-only) in GLU's
+vertex order, so its colours may vary freely.
 Not modelled, refused: contours that touch, overlap or fold back, coincident vertices (GLU
 merges them through GLU_TESS_COMBINE too), boundary-only output of contours that cross; and
 a polygon whose output vertices differ in
@@ -206,7 +210,9 @@ class GLUTessellator:
         self._require(tess, IN_POLYGON)
         tess.state = DORMANT
         try:
-            result = tessellate(tess.points, tess.contours, tess.normal, tess.rule, tess.boundary_only)
+            wants_flags = any(which in tess.callbacks for which in KINDS["edge_flag"])
+            result = tessellate(tess.points, tess.contours, tess.normal, tess.rule, tess.boundary_only,
+                                edge_flags=wants_flags)
         except NotTessellated as reason:
             self.gl.refuse(f"gluTessEndPolygon: this polygon ({reason}) is not modelled")
             return
@@ -252,6 +258,13 @@ class GLUTessellator:
             tess.callbacks[plain](*args)
 
     def _output(self, tess: TessHandle, result) -> None:
+        if result.fan is not None:          # GLU's quick path: its very primitive, any colours
+            if result.fan:
+                self._call(tess, "begin", result.fan_mode)
+                for index in result.fan:
+                    self._call(tess, "vertex", tess.data[index])
+                self._call(tess, "end")
+            return
         gl = self.gl
         check = _UniformOutput(gl)
         if tess.boundary_only:
