@@ -198,7 +198,7 @@ class GLUTessellator:
         tess.contours[-1].append(len(tess.points))
         tess.points.append(coords)
         tess.data.append(data)
-        self.gl.context.charge(len(tess.points))
+        self.gl.context.charge(1)
 
     def end_contour(self, handle) -> None:
         tess = self._tess("gluTessEndContour", handle)
