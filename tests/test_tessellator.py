@@ -119,17 +119,28 @@ def test_a_self_crossing_star_is_split_at_its_crossings_and_kept_by_winding(rule
         assert all(sum(flags) >= 1 for flags in result.edge_flags)
 
 
-@pytest.mark.parametrize("points, contours, why", [
-    (square(1.0) + square(1.0), [[0, 1, 2, 3], [4, 5, 6, 7]], "coincide"),
-    (square(1.0) + [(0.5, -1.0, 0.0), (2.0, -1.0, 0.0), (2.0, 0.0, 0.0)], [[0, 1, 2, 3], [4, 5, 6]], "touch"),
-    (square(1.0) + [(-0.5, -1.0, 0.0), (0.5, -1.0, 0.0), (0.0, -2.0, 0.0)], [[0, 1, 2, 3], [4, 5, 6]], "touch"),
-])
-def test_what_glu_would_combine_otherwise_is_not_tessellated(points, contours, why):
-    with pytest.raises(NotTessellated, match=why):
-        tessellate(points, contours)
-    assert tessellate(STAR, [[0, 1, 2, 3, 4]]).triangles
+SHARING = {  # contours that share vertices or edges: (points, contours, {rule: area})
+    "coincident squares": (square(1.0) + square(1.0), [[0, 1, 2, 3], [4, 5, 6, 7]],
+                           {WINDING_ODD: 0.0, WINDING_NONZERO: 4.0, WINDING_ABS_GEQ_TWO: 4.0}),
+    "a triangle along the bottom, half in": (
+        square(1.0) + [(0.5, -1.0, 0.0), (2.0, -1.0, 0.0), (2.0, 0.0, 0.0)], [[0, 1, 2, 3], [4, 5, 6]],
+        {WINDING_ODD: 4.0 + 0.75 - 2 / 12, WINDING_NONZERO: 4.0 + 0.75 - 1 / 12, WINDING_ABS_GEQ_TWO: 1 / 12}),
+    "a clockwise triangle under the bottom": (
+        square(1.0) + [(-0.5, -1.0, 0.0), (0.5, -1.0, 0.0), (0.0, -2.0, 0.0)], [[0, 1, 2, 3], [4, 5, 6]],
+        {WINDING_ODD: 4.5, WINDING_POSITIVE: 4.0, WINDING_NEGATIVE: 0.5}),
+}
+
+
+@pytest.mark.parametrize("name", SHARING)
+def test_shared_vertices_and_edges_are_joined_as_glu_joins_them(name):
+    points, contours, areas = SHARING[name]
+    for rule, area in areas.items():
+        result = tessellate(points, contours, rule=rule)
+        assert abs(covered_area(points + [c for c, _, _ in result.crossings], result)) == pytest.approx(area), rule
+    assert len(tessellate(*SHARING["coincident squares"][:2]).merges) == 4
     with pytest.raises(NotTessellated, match="boundary"):
-        tessellate(STAR, [[0, 1, 2, 3, 4]], boundary_only=True)
+        tessellate(points, contours, boundary_only=True)
+    assert tessellate(STAR, [[0, 1, 2, 3, 4]]).triangles
 
 
 # ---- the library, with callbacks into the "script" ---------------------------------------------
@@ -240,10 +251,16 @@ def test_colours_that_vary_across_a_polygon_and_crossing_contours_are_refused():
     assert session.gl.state.primitives[-1].mode == 0x0006
     with pytest.raises(NotModelledError, match="differ in colour or normal"):
         _tessellate(session, [contour, hole], callbacks=callbacks)
-    touching = [(corner, None) for corner in square(1.0)], [((0.5, -1.0, 0.0), None), ((2.0, -1.0, 0.0), None),
-                                                           ((2.0, 0.0, 0.0), None)]
-    with pytest.raises(NotModelledError, match="touch"):
-        _tessellate(Session(), list(touching), callbacks={})
+    star = [(corner, None) for corner in STAR]
+    with pytest.raises(NotModelledError, match="boundary of contours that cross"):
+        boundary = Session()
+        tess = boundary.call("gluNewTess")
+        boundary.call("gluTessProperty", tess, GLU_TESS_BOUNDARY_ONLY, 1.0)
+        boundary.call("gluTessBeginPolygon", tess, None)
+        boundary.call("gluTessBeginContour", tess)
+        for corner, data in star:
+            boundary.call("gluTessVertex", tess, ArrayPointer(list(corner)), data)
+        boundary.call("gluTessEndPolygon", tess)
     lit = Session()
     lit.call("glEnable", 0x0B50)
     lit.call("glEnable", 0x4000)

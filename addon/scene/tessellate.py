@@ -51,6 +51,7 @@ class Tessellation:
     # way): the vertices of the one primitive GLU emits, in its order, and that primitive's mode
     fan: list | None = None
     fan_mode: int = 0
+    merges: list = field(default_factory=list)     # [(dropped, kept)]: coincident vertices made one
 
 
 def keeps(rule: int, winding: int) -> bool:
@@ -147,45 +148,46 @@ def _inside(point, polygon: np.ndarray) -> bool:
     return inside
 
 
-def _crossings(plane: np.ndarray, contours: list) -> list:
-    """Where edges cross at a point inside both: [(edge, edge, point)], edges as (contour, k).
-    Coincident vertices, and edges that touch or overlap otherwise, are refused."""
-    seen = set()
+def _events(plane: np.ndarray, contours: list):
+    """Where GLU's sweep changes the contours: coincident vertices ({dropped: kept}, the first
+    in input order kept), proper crossings [(edge, edge, point)], and vertices lying inside
+    another edge ({edge: [vertex]}, touching or overlapping edges); edges as (contour, k)."""
+    first: dict = {}
+    merged: dict = {}
     for contour in contours:
         for index in contour:
             key = (float(plane[index, 0]), float(plane[index, 1]))
-            if key in seen:
-                raise NotTessellated("two vertices coincide (GLU merges them through the combine callback)")
-            seen.add(key)
+            if key in first and first[key] != index:
+                merged[index] = first[key]
+            first.setdefault(key, index)
     edges = [(c, k) for c, contour in enumerate(contours) for k in range(len(contour))]
     if len(edges) > MAX_EDGES:
         raise NotTessellated(f"more than {MAX_EDGES} edges")
-    ends = [(plane[contours[c][k]], plane[contours[c][(k + 1) % len(contours[c])]]) for c, k in edges]
-    low = np.array([np.minimum(a, b) for a, b in ends])
-    high = np.array([np.maximum(a, b) for a, b in ends])
+    ends = [(contours[c][k], contours[c][(k + 1) % len(contours[c])]) for c, k in edges]
+    low = np.array([np.minimum(plane[a], plane[b]) for a, b in ends])
+    high = np.array([np.maximum(plane[a], plane[b]) for a, b in ends])
     overlapping = np.triu((low[:, None, :] <= high[None, :, :]).all(axis=2)
                           & (low[None, :, :] <= high[:, None, :]).all(axis=2), k=1)
-    found = []
+    crossings, touches = [], {}
     for i, j in zip(*np.nonzero(overlapping)):
-        i, j = int(i), int(j)
-        (ci, ki), (cj, kj) = edges[i], edges[j]
-        if ci == cj and (kj - ki) % len(contours[ci]) in (1, len(contours[ci]) - 1):
-            if _collinear_overlap(*ends[i], *ends[j]):     # neighbours share their vertex only
-                raise NotTessellated("a contour folds back on itself")
-            continue
-        (p1, p2), (q1, q2) = ends[i], ends[j]
+        (a, b), (c, d) = ends[int(i)], ends[int(j)]
+        p1, p2, q1, q2 = plane[a], plane[b], plane[c], plane[d]
         d1, d2, d3, d4 = _cross(q1, q2, p1), _cross(q1, q2, p2), _cross(p1, p2, q1), _cross(p1, p2, q2)
         if d1 * d2 < 0 and d3 * d4 < 0:
-            found.append((edges[i], edges[j], p1 + (p2 - p1) * (d1 / (d1 - d2))))
-        elif _segments_meet(p1, p2, q1, q2):
-            raise NotTessellated("contours touch (GLU joins them at new vertices through the combine callback)")
-    return found
+            crossings.append((edges[int(i)], edges[int(j)], p1 + (p2 - p1) * (d1 / (d1 - d2))))
+            continue
+        for vertex, side, (e1, e2), edge in ((a, d1, (q1, q2), edges[int(j)]), (b, d2, (q1, q2), edges[int(j)]),
+                                             (c, d3, (p1, p2), edges[int(i)]), (d, d4, (p1, p2), edges[int(i)])):
+            if side == 0 and _strictly_between(plane[vertex], e1, e2):
+                touches.setdefault(edge, []).append(vertex)
+    return merged, crossings, touches
 
 
-def _collinear_overlap(a, b, c, d) -> bool:
-    """Neighbouring edges ab, cd (b == c or a == d) that run back over each other."""
-    u, v = b - a, d - c
-    return abs(u[0] * v[1] - u[1] * v[0]) == 0 and float(u @ v) < 0
+def _strictly_between(point, a, b) -> bool:
+    """A point on the line through a and b lies strictly between them."""
+    if (point == a).all() or (point == b).all():
+        return False
+    return bool(min(a[0], b[0]) <= point[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= point[1] <= max(a[1], b[1]))
 
 
 def _quick_path(points: np.ndarray, contour: list, normal, rule: int, boundary_only: bool):
@@ -236,11 +238,11 @@ def tessellate(points, contours: list, normal=(0.0, 0.0, 0.0), rule: int = WINDI
     if not contours:
         return result
     plane = project(points, normal, contours)
-    crossings = _crossings(plane, contours)
-    if crossings:
+    merged, crossings, touches = _events(plane, contours)
+    if merged or crossings or touches:
         if boundary_only:
-            raise NotTessellated("the boundary of contours that cross")
-        return _tessellate_crossing(points, plane, contours, crossings, rule)
+            raise NotTessellated("the boundary of contours that cross, touch or share vertices")
+        return _tessellate_crossing(points, plane, contours, (merged, crossings, touches), rule)
     areas = [_area(plane[c]) for c in contours]
     if any(a == 0 for a in areas):
         raise NotTessellated("a contour has no area (GLU drops such degenerate faces through its mesh)")
@@ -298,13 +300,25 @@ def _winding(point, plane: np.ndarray, contours: list) -> int:
     return total
 
 
-def _tessellate_crossing(points, plane, contours: list, crossings: list, rule: int) -> Tessellation:
-    """Contours that cross: the edges split at the crossings (new vertices numbered after the
-    given ones, with GLU's weights), the faces of that arrangement, each kept by the winding
-    number of the contours around it and triangulated with its holes."""
+def _tessellate_crossing(points, plane, contours: list, events: tuple, rule: int) -> Tessellation:
+    """Contours that cross, touch or share vertices: coincident vertices made one (the first
+    kept), the edges split at the crossings (new vertices numbered after the given ones, with
+    GLU's weights) and at the vertices lying on them, overlapping pieces made one; the faces
+    of that arrangement, each kept by the winding number of the contours around it and
+    triangulated with its holes."""
+    merged, crossings, touches = events
     result = Tessellation([], [], [])
+    result.merges = sorted(merged.items(), key=lambda pair: pair[0])
     count = len(points)
+
+    def kept(index):
+        return merged.get(index, index)
+
     splits: dict = {}
+    for (c, k), vertices in touches.items():
+        a = contours[c][k]
+        for vertex in vertices:
+            splits.setdefault((c, k), []).append((float(np.abs(plane[vertex] - plane[a]).sum()), kept(vertex)))
     new_plane = []
     for number, ((ci, ki), (cj, kj), point) in enumerate(crossings):
         index = count + number
@@ -312,7 +326,7 @@ def _tessellate_crossing(points, plane, contours: list, crossings: list, rule: i
         for c, k in ((ci, ki), (cj, kj)):
             a, b = contours[c][k], contours[c][(k + 1) % len(contours[c])]
             to_a, to_b = np.abs(plane[a] - point).sum(), np.abs(plane[b] - point).sum()    # GLU's L1 distances
-            sources += [a, b]
+            sources += [kept(a), kept(b)]
             weights += [0.5 * to_b / (to_a + to_b), 0.5 * to_a / (to_a + to_b)]
             along = float(np.abs(point - plane[a]).sum())
             splits.setdefault((c, k), []).append((along, index))
@@ -320,13 +334,15 @@ def _tessellate_crossing(points, plane, contours: list, crossings: list, rule: i
         coords = sum(w * np.asarray(points[v], float) for w, v in zip(weights32, sources))
         result.crossings.append((tuple(float(x) for x in coords), sources, weights32))
         new_plane.append(point)
-    plane = np.concatenate([plane, np.asarray(new_plane)])
-    half_edges = []
+    plane = np.concatenate([plane, np.asarray(new_plane).reshape(-1, 2)])
+    pieces = set()
     for c, contour in enumerate(contours):
         for k in range(len(contour)):
-            chain = [contour[k]] + [v for _, v in sorted(splits.get((c, k), []))] + [contour[(k + 1) % len(contour)]]
-            half_edges += [(u, v) for u, v in zip(chain, chain[1:])]
-    half_edges += [(v, u) for u, v in half_edges]
+            chain = ([kept(contour[k])] + [v for _, v in sorted(splits.get((c, k), []))]
+                     + [kept(contour[(k + 1) % len(contour)])])
+            pieces |= {(u, v) for u, v in zip(chain, chain[1:]) if u != v}
+    pieces |= {(v, u) for u, v in pieces}
+    half_edges = sorted(pieces)
     outgoing: dict = {}
     for u, v in half_edges:
         outgoing.setdefault(u, []).append(v)

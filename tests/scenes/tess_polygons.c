@@ -14,7 +14,9 @@
  * draws the nested squares' boundaries only), gluTessNormal (one polygon
  * tessellated against -z, so its triangles face away and show the back
  * material under two-sided lighting; a concave one listed clockwise with no
- * normal given, whose triangles turn clockwise as well), gluGetTessProperty, tessellation
+ * normal given, whose triangles turn clockwise as well), contours that share
+ * vertices and a side and whose vertices lie on others' sides (joined without
+ * a combine callback), gluGetTessProperty, tessellation
  * compiled into a display list, gluDeleteTess.
  * C: a function pointer cast to _GLUfuncptr, a struct array walked by index,
  * nested loops building squares, the inner one clockwise. */
@@ -36,6 +38,11 @@ static GLdouble squares[3][4][3];
 static GLdouble flipped[4][3] = {{1.6, 0.3, 0.0}, {2.6, 0.3, 0.0}, {2.6, 1.6, 0.0}, {1.6, 1.6, 0.0}};
 static GLdouble clockwise[5][3] = {{1.4, -0.3, 0.0}, {2.6, -0.4, 0.0}, {2.2, -1.0, 0.0}, {2.6, -1.6, 0.0},
                                    {1.5, -1.4, 0.0}};
+static GLdouble shared[11][3] = {          /* two squares sharing a side, a triangle on their tops */
+    {-2.6, -1.5, 0.0}, {-1.8, -1.5, 0.0}, {-1.8, -0.7, 0.0}, {-2.6, -0.7, 0.0},
+    {-1.8, -1.5, 0.0}, {-1.0, -1.5, 0.0}, {-1.0, -0.7, 0.0}, {-1.8, -0.7, 0.0},
+    {-2.2, -0.7, 0.0}, {-1.4, -0.7, 0.0}, {-1.8, -0.2, 0.0},
+};
 static GLenum rules[] = {GLU_TESS_WINDING_ODD, GLU_TESS_WINDING_NONZERO, GLU_TESS_WINDING_POSITIVE,
                          GLU_TESS_WINDING_NEGATIVE, GLU_TESS_WINDING_ABS_GEQ_TWO};
 static int rule = 0, boundary = 0, vertices_seen = 0;
@@ -144,6 +151,21 @@ void display(void)
         gluTessVertex(tess, flipped[c], flipped[c]);
     gluEndPolygon(tess);
     gluTessNormal(tess, 0.0, 0.0, 0.0);
+
+    /* contours sharing vertices and a side, and vertices on others' sides: joined as GLU joins them */
+    gluTessProperty(tess, GLU_TESS_WINDING_RULE, rules[rule]);
+    gluTessBeginPolygon(tess, NULL);
+    for (int c = 0; c < 11; c++) {
+        if (c == 0 || c == 4 || c == 8) {
+            if (c)
+                gluTessEndContour(tess);
+            gluTessBeginContour(tess);
+        }
+        gluTessVertex(tess, shared[c], shared[c]);
+    }
+    gluTessEndContour(tess);
+    gluTessEndPolygon(tess);
+    gluTessProperty(tess, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ODD);
 
     /* listed clockwise, no normal given: GLU orients the plane by the contour, so the
      * triangles turn clockwise too (and show the back material) */

@@ -18,8 +18,11 @@ One contour of at most 100 vertices whose fan from its first vertex turns one wa
 quick path, convex polygons among them) is sent exactly as GLU 9 sends it: one
 GL_TRIANGLE_FAN (GL_TRIANGLES for three vertices, GL_LINE_LOOP for boundary-only) in GLU's
 vertex order, so its colours may vary freely.
-Not modelled, refused: contours that touch, overlap or fold back, coincident vertices (GLU
-merges them through GLU_TESS_COMBINE too), boundary-only output of contours that cross; and
+Coincident vertices are made one, as libtess merges them (GLU_TESS_COMBINE with weights 0.5
+and 0.5 where there is one), and edges are split where another contour's vertex lies on
+them (touching and overlapping edges), which GLU does without a new vertex.
+Not modelled, refused: boundary-only output of contours that cross, touch or share vertices;
+and
 a polygon whose output vertices differ in
 colour or normal, or that is lit by a positional light or a local viewer: GLU 9 may split
 a region along other diagonals than the importer, which changes nothing but the interior
@@ -216,9 +219,23 @@ class GLUTessellator:
         except NotTessellated as reason:
             self.gl.refuse(f"gluTessEndPolygon: this polygon ({reason}) is not modelled")
             return
+        self._merge(tess, result.merges)
         if result.crossings and not self._combine(tess, result.crossings):
             return
         self._output(tess, result)
+
+    def _merge(self, tess: TessHandle, merges: list) -> None:
+        """Coincident vertices: GLU_TESS_COMBINE, if there is one, makes the kept vertex's data
+        from both (weights 0.5, 0.5, the other two data NULL, as libtess's SpliceMergeVertices);
+        without one the kept vertex keeps its own."""
+        if not any(which in tess.callbacks for which in KINDS["combine"]):
+            return
+        for dropped, kept in merges:
+            out = Ptr([None], 0, 8)
+            self._call(tess, "combine", Ptr(list(tess.points[kept]), 0, 8),
+                       Ptr([tess.data[kept], tess.data[dropped], None, None], 0, 8), Ptr([0.5, 0.5, 0.0, 0.0], 0, 4),
+                       out)
+            tess.data[kept] = out.mem[0]
 
     def _combine(self, tess: TessHandle, crossings: list) -> bool:
         """GLU_TESS_COMBINE for each crossing, as GLU calls it (coords, the four vertices' data,
