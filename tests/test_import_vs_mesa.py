@@ -84,7 +84,7 @@ CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 # Scenes drawn by the GLU tessellator, whose triangles need not be GLU 9's (the diagonals may
 # differ): checked by what they cover instead (test_tessellated_frame_covers_what_mesa_draws).
 TESSELLATED_CASES = ([(SCENES / "tess_polygons.c", keys, 0) for keys in ("", "w", "ww", "www", "wwww", "b", "wb")]
-                     + [(SCENES / "tess_winding.c", keys, 0) for keys in ("", "w", "ww", "www", "wwww")])
+                     + [(SCENES / "tess_winding.c", keys, 0) for keys in ("", "w", "ww", "www", "wwww", "b", "wb")])
 
 
 def _case_id(case) -> str:
@@ -155,7 +155,7 @@ def test_tessellated_frame_covers_what_mesa_draws(case):
         assert abs(ours[key][0] - theirs[key][0]) <= 1e-5 * max(1.0, abs(theirs[key][0])), \
             (key, ours[key][0], theirs[key][0])
         assert ours[key][1] == theirs[key][1], key
-    assert sum(abs(area) for area, _ in ours.values()) > 100
+    assert sum(abs(area) for area, _ in ours.values()) > 100 or sum(len(c) for _, c in ours.values()) > 20
 
 
 @pytest.mark.parametrize("case", CASES, ids=_case_id)

@@ -11,8 +11,8 @@ import itertools
 import numpy as np
 import pytest
 
-from legacy_gl.addon.scene.tessellate import (WINDING_ABS_GEQ_TWO, WINDING_NEGATIVE, WINDING_NONZERO, WINDING_ODD,
-                                              WINDING_POSITIVE, NotTessellated, tessellate)
+from legacy_gl.addon.scene.tessellate import (_area, WINDING_ABS_GEQ_TWO, WINDING_NEGATIVE, WINDING_NONZERO, WINDING_ODD,
+                                              WINDING_POSITIVE, tessellate)
 from legacy_gl.addon.script.libraries.glu_tessellator import (GLU_TESS_BEGIN_DATA, GLU_TESS_BOUNDARY_ONLY,
                                                               GLU_TESS_COMBINE, GLU_TESS_EDGE_FLAG, GLU_TESS_END,
                                                               GLU_TESS_ERROR, GLU_TESS_MISSING_BEGIN_POLYGON,
@@ -138,9 +138,21 @@ def test_shared_vertices_and_edges_are_joined_as_glu_joins_them(name):
         result = tessellate(points, contours, rule=rule)
         assert abs(covered_area(points + [c for c, _, _ in result.crossings], result)) == pytest.approx(area), rule
     assert len(tessellate(*SHARING["coincident squares"][:2]).merges) == 4
-    with pytest.raises(NotTessellated, match="boundary"):
-        tessellate(points, contours, boundary_only=True)
-    assert tessellate(STAR, [[0, 1, 2, 3, 4]]).triangles
+    loops = tessellate(points, contours, boundary_only=True, rule=WINDING_NONZERO).loops
+    ring = points + [c for c, _, _ in tessellate(points, contours).crossings]
+    assert abs(sum(_area(np.asarray(ring)[loop, :2]) for loop in loops)) == pytest.approx(
+        areas.get(WINDING_NONZERO, areas.get(WINDING_ODD)))
+
+
+def test_boundary_loops_of_crossing_contours_run_round_the_kept_regions():
+    result = tessellate(STAR, [[0, 1, 2, 3, 4]], boundary_only=True)        # odd: the five tips
+    ring = np.asarray(STAR + [c for c, _, _ in tessellate(STAR, [[0, 1, 2, 3, 4]]).crossings])[:, :2]
+    assert len(result.loops) == 5 and all(len(loop) == 3 for loop in result.loops)
+    nonzero = tessellate(STAR, [[0, 1, 2, 3, 4]], boundary_only=True, rule=WINDING_NONZERO).loops
+    assert len(nonzero) == 1 and len(nonzero[0]) == 10                       # the star's outline
+    assert abs(_area(ring[nonzero[0]])) == pytest.approx(sum(abs(_area(ring[loop])) for loop in result.loops)
+                                                   + 2.5 * (np.cos(np.radians(72)) / np.cos(np.radians(36))) ** 2
+                                                   * np.sin(np.radians(72)), rel=1e-6)
 
 
 # ---- the library, with callbacks into the "script" ---------------------------------------------
@@ -251,16 +263,6 @@ def test_colours_that_vary_across_a_polygon_and_crossing_contours_are_refused():
     assert session.gl.state.primitives[-1].mode == 0x0006
     with pytest.raises(NotModelledError, match="differ in colour or normal"):
         _tessellate(session, [contour, hole], callbacks=callbacks)
-    star = [(corner, None) for corner in STAR]
-    with pytest.raises(NotModelledError, match="boundary of contours that cross"):
-        boundary = Session()
-        tess = boundary.call("gluNewTess")
-        boundary.call("gluTessProperty", tess, GLU_TESS_BOUNDARY_ONLY, 1.0)
-        boundary.call("gluTessBeginPolygon", tess, None)
-        boundary.call("gluTessBeginContour", tess)
-        for corner, data in star:
-            boundary.call("gluTessVertex", tess, ArrayPointer(list(corner)), data)
-        boundary.call("gluTessEndPolygon", tess)
     lit = Session()
     lit.call("glEnable", 0x0B50)
     lit.call("glEnable", 0x4000)

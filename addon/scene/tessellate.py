@@ -240,9 +240,7 @@ def tessellate(points, contours: list, normal=(0.0, 0.0, 0.0), rule: int = WINDI
     plane = project(points, normal, contours)
     merged, crossings, touches = _events(plane, contours)
     if merged or crossings or touches:
-        if boundary_only:
-            raise NotTessellated("the boundary of contours that cross, touch or share vertices")
-        return _tessellate_crossing(points, plane, contours, (merged, crossings, touches), rule)
+        return _tessellate_crossing(points, plane, contours, (merged, crossings, touches), rule, boundary_only)
     areas = [_area(plane[c]) for c in contours]
     if any(a == 0 for a in areas):
         raise NotTessellated("a contour has no area (GLU drops such degenerate faces through its mesh)")
@@ -300,7 +298,8 @@ def _winding(point, plane: np.ndarray, contours: list) -> int:
     return total
 
 
-def _tessellate_crossing(points, plane, contours: list, events: tuple, rule: int) -> Tessellation:
+def _tessellate_crossing(points, plane, contours: list, events: tuple, rule: int,
+                         boundary_only: bool = False) -> Tessellation:
     """Contours that cross, touch or share vertices: coincident vertices made one (the first
     kept), the edges split at the crossings (new vertices numbered after the given ones, with
     GLU's weights) and at the vertices lying on them, overlapping pieces made one; the faces
@@ -379,18 +378,49 @@ def _tessellate_crossing(points, plane, contours: list, events: tuple, rule: int
             holders = [b for b in bounded if _inside(point, plane[cycles[b]])]
             face_of[k] = min(holders, key=lambda b: areas[b]) if holders else None
     kept = {k: keeps(rule, _winding(beside(cycles[k]), plane, contours)) for k in bounded}
+
+    def left_kept(edge) -> bool:
+        return kept.get(face_of[cycle_of[edge]], False)
+
+    if boundary_only:
+        result.loops = _boundary_loops([e for e in half_edges if left_kept(e) and not left_kept(e[::-1])],
+                                       outgoing, left_kept)
+        return result
     for k in bounded:
         if not kept[k]:
             continue
         holes = [cycles[h] for h in range(len(cycles)) if areas[h] <= 0 and face_of[h] == k]
-        boundary = {(u, v) for u, v in cycle_of if cycle_of[u, v] in [k] + [h for h in range(len(cycles))
-                                                                               if areas[h] <= 0 and face_of[h] == k]
-                    and not kept.get(face_of[cycle_of[v, u]], False)}
         for triangle in _triangulate(plane, cycles[k], holes):
             a, b, c3 = triangle
             result.triangles.append(triangle)
-            result.edge_flags.append(((a, b) in boundary, (b, c3) in boundary, (c3, a) in boundary))
+            result.edge_flags.append(tuple((x, y) in cycle_of and not left_kept((y, x))
+                                           for x, y in ((a, b), (b, c3), (c3, a))))
     return result
+
+
+def _boundary_loops(boundary: list, outgoing: dict, left_kept) -> list:
+    """The kept region's boundary as loops with the region on their left: from each boundary
+    edge on, at its end turn clockwise from the way back, through the kept region, to the
+    first edge with a dropped region on its right: the next boundary edge."""
+    remaining = set(boundary)
+    loops = []
+    for start in boundary:
+        if start not in remaining:
+            continue
+        loop, edge = [], start
+        while edge in remaining:
+            remaining.discard(edge)
+            loop.append(edge[0])
+            u, v = edge
+            around = outgoing[v]
+            k = around.index(u)
+            for step in range(1, len(around) + 1):
+                candidate = (v, around[(k - step) % len(around)])
+                if not left_kept(candidate[::-1]):
+                    edge = candidate
+                    break
+        loops.append(loop)
+    return loops
 
 
 def _triangulate(plane: np.ndarray, outline: list, holes: list) -> list:

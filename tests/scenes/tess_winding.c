@@ -7,7 +7,8 @@
  * from the four vertices' data with GLU's weights), a self-crossing star, two
  * overlapping triangles as two contours, a bow tie whose lobes wind +1 and -1,
  * gluTessProperty(GLU_TESS_WINDING_RULE) (key 'w' steps through ODD,
- * NONZERO, POSITIVE, NEGATIVE and ABS_GEQ_TWO), colour per vertex from the
+ * NONZERO, POSITIVE, NEGATIVE and ABS_GEQ_TWO; key 'b' draws the boundaries of
+ * what the rule keeps, GLU_TESS_BOUNDARY_ONLY), colour per vertex from the
  * vertex data (glColor3dv in the vertex callback), a convex pentagon whose
  * vertices differ in colour (drawn as GLU's one fan), unlit, gluOrtho2D.
  * C: malloc in a callback, arrays of GLdouble pointers, a pointer to a
@@ -33,7 +34,7 @@ static GLdouble quad[5][6] = {            /* convex, a colour per vertex: GLU's 
 };
 static GLenum rules[] = {GLU_TESS_WINDING_ODD, GLU_TESS_WINDING_NONZERO, GLU_TESS_WINDING_POSITIVE,
                          GLU_TESS_WINDING_NEGATIVE, GLU_TESS_WINDING_ABS_GEQ_TWO};
-static int rule = 0;
+static int rule = 0, boundary = 0;
 static GLUtesselator *tess;
 
 static void vertex(GLdouble *v)
@@ -71,7 +72,10 @@ static void shape(GLdouble (*points)[6], int count, int split)
 void display(void)
 {
     glClear(GL_COLOR_BUFFER_BIT);
+    glLoadIdentity();
+    glTranslatef(0.37f, 0.29f, 0.0f);     /* off the pixel grid: no line ties between rasterisers */
     gluTessProperty(tess, GLU_TESS_WINDING_RULE, rules[rule]);
+    gluTessProperty(tess, GLU_TESS_BOUNDARY_ONLY, boundary);
     shape(star, 5, -1);
     shape(triangles, 6, 3);
     shape(bow_tie, 4, -1);
@@ -102,10 +106,11 @@ void reshape(int w, int h)
 
 void keyboard(unsigned char key, int x, int y)
 {
-    if (key == 'w') {
+    if (key == 'w')
         rule = (rule + 1) % 5;
-        glutPostRedisplay();
-    }
+    else if (key == 'b')
+        boundary = !boundary;
+    glutPostRedisplay();
 }
 
 int main(int argc, char **argv)
