@@ -19,8 +19,11 @@ order (``Tessellation.fan``). Otherwise the triangulation (faces found, holes br
 clipped) is not GLU 9's sweep: the triangles cover the same regions with the same vertices
 but may split them along other diagonals.
 
-Contours that cross or touch, and coincident vertices, are where GLU makes new vertices
-through the combine callback; ``NotTessellated`` says so, and the caller refuses them.
+Contours that cross are split at their crossings (``Tessellation.crossings``: the new
+vertices, with what GLU's combine callback is given for them), coincident vertices made one
+(``merges``), edges split where a vertex lies on them; the faces of that arrangement are kept
+by the winding number of the contours around them. ``NotTessellated`` is input the importer
+does not model (too many edges, a face it cannot triangulate).
 """
 from __future__ import annotations
 

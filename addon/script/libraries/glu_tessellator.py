@@ -13,20 +13,18 @@ in GLU. Call-order mistakes call GLU_TESS_ERROR with GLU's codes and recover as 
 
 Where contours cross, GLU_TESS_COMBINE is called for each crossing with GLU's arguments
 (the new vertex's coordinates, the data of the two edges' ends and GLU's weights, from L1
-distances in the projection plane) and its output vertex data used like any other.
+distances in the projection plane) and its output vertex data used like any other;
+coincident vertices are made one, as libtess merges them (GLU_TESS_COMBINE with weights 0.5
+and 0.5 where there is one); edges are split where another contour's vertex lies on them
+(touching and overlapping edges), which GLU does without a new vertex.
+
 One contour of at most 100 vertices whose fan from its first vertex turns one way (libtess's
 quick path, convex polygons among them) is sent exactly as GLU 9 sends it: one
 GL_TRIANGLE_FAN (GL_TRIANGLES for three vertices, GL_LINE_LOOP for boundary-only) in GLU's
-vertex order, so its colours may vary freely.
-Coincident vertices are made one, as libtess merges them (GLU_TESS_COMBINE with weights 0.5
-and 0.5 where there is one), and edges are split where another contour's vertex lies on
-them (touching and overlapping edges), which GLU does without a new vertex.
-Not modelled, refused: boundary-only output of contours that cross, touch or share vertices;
-and
-a polygon whose output vertices differ in
-colour or normal, or that is lit by a positional light or a local viewer: GLU 9 may split
-a region along other diagonals than the importer, which changes nothing but the interior
-edges' pixels only while the colour is the same at every vertex.
+vertex order, so its colours may vary freely. Elsewhere GLU 9 may split a region along other
+diagonals than the importer, which shows only on interior edges, and only where the colour
+varies: so a polygon off the quick path whose output vertices differ in colour or normal, or
+that a positional light or a local viewer lights, is refused (not modelled).
 """
 from __future__ import annotations
 
