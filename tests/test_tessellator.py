@@ -271,3 +271,20 @@ def test_colours_that_vary_across_a_polygon_and_crossing_contours_are_refused():
     with pytest.raises(NotModelledError, match="positional light"):
         _tessellate(lit, [contour, hole], callbacks={100100: gl["glBegin"], GLU_TESS_VERTEX: gl["glVertex3dv"],
                                                GLU_TESS_END: gl["glEnd"]})
+
+
+def test_many_holes_are_bridged_and_a_long_concave_outline_clipped():
+    points, contours = square(50.0), [[0, 1, 2, 3]]
+    for i in range(8):
+        for j in range(8):
+            x, y, k = -45.0 + 11 * i, -45.0 + 11 * j, len(points)
+            points += [(x, y, 0.0), (x, y + 2, 0.0), (x + 2, y + 2, 0.0), (x + 2, y, 0.0)]
+            contours.append([k, k + 1, k + 2, k + 3])
+    result = tessellate(points, contours)
+    assert covered_area(points, result) == pytest.approx(100.0 ** 2 - 64 * 4.0)
+    angles = np.linspace(0, 2 * np.pi, 400, endpoint=False)
+    radii = 1 + 0.3 * np.sin(7 * angles)
+    wavy = [(r * np.cos(a), r * np.sin(a), 0.0) for r, a in zip(radii, angles)]
+    result = tessellate(wavy, [list(range(400))])
+    assert result.fan is None and len(result.triangles) == 398
+    assert covered_area(wavy, result) == pytest.approx(abs(_area(np.asarray(wavy)[:, :2])))

@@ -36,6 +36,7 @@ WINDING_ODD, WINDING_NONZERO, WINDING_POSITIVE, WINDING_NEGATIVE, WINDING_ABS_GE
 GL_TRIANGLES, GL_TRIANGLE_FAN, GL_LINE_LOOP = 0x0004, 0x0006, 0x0002
 CACHE_SIZE = 100             # libtess's TESS_MAX_CACHE: vertices kept for the quick path
 MAX_EDGES = 2000             # pairs of edges are tested (after a bounding-box filter)
+WORK_LIMIT = 200_000         # the (vectorised) tests one polygon may cost before it is refused
 
 
 class NotTessellated(ValueError):
@@ -124,19 +125,6 @@ def _area(polygon: np.ndarray) -> float:
 
 def _cross(o, a, b) -> float:
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-
-def _segments_meet(p1, p2, q1, q2) -> bool:
-    """Whether two closed segments share a point."""
-    d1, d2 = _cross(q1, q2, p1), _cross(q1, q2, p2)
-    d3, d4 = _cross(p1, p2, q1), _cross(p1, p2, q2)
-    if ((d1 > 0) != (d2 > 0)) and d1 != 0 and d2 != 0 and ((d3 > 0) != (d4 > 0)) and d3 != 0 and d4 != 0:
-        return True
-
-    def on(a, b, c):       # c on segment ab, given collinear
-        return min(a[0], b[0]) <= c[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= c[1] <= max(a[1], b[1])
-    return ((d1 == 0 and on(q1, q2, p1)) or (d2 == 0 and on(q1, q2, p2))
-            or (d3 == 0 and on(p1, p2, q1)) or (d4 == 0 and on(p1, p2, q2)))
 
 
 def _inside(point, polygon: np.ndarray) -> bool:
@@ -231,6 +219,7 @@ def tessellate(points, contours: list, normal=(0.0, 0.0, 0.0), rule: int = WINDI
     """The kept regions of ``contours`` (lists of indices into ``points``, (N, 3)).
     ``edge_flags``: the caller wants them (GLU then never takes its quick path)."""
     points = np.asarray(points, float)
+    _work[0] = 0
     filled = [list(c) for c in contours if c]
     if len(filled) == 1 and len(filled[0]) <= CACHE_SIZE and not edge_flags:
         quick = _quick_path(points, filled[0], normal, rule, boundary_only)
@@ -254,11 +243,15 @@ def tessellate(points, contours: list, normal=(0.0, 0.0, 0.0), rule: int = WINDI
         parents.append(min(holders, key=lambda d: abs(areas[d])) if holders else None)
     winding: dict = {}
 
-    def winding_of(c):                 # just inside contour c
-        if c not in winding:
-            outer = 0 if parents[c] is None else winding_of(parents[c])
-            winding[c] = outer + (1 if areas[c] > 0 else -1)
-        return winding[c]
+    def winding_of(c):                 # just inside contour c (walked up, not recursed: nests run deep)
+        chain = []
+        while c is not None and c not in winding:
+            chain.append(c)
+            c = parents[c]
+        outer = 0 if c is None else winding[c]
+        for d in reversed(chain):
+            outer = winding[d] = outer + (1 if areas[d] > 0 else -1)
+        return outer if not chain else winding[chain[0]]
 
     for c in range(len(contours)):
         inner = keeps(rule, winding_of(c))
@@ -426,6 +419,16 @@ def _boundary_loops(boundary: list, outgoing: dict, left_kept) -> list:
     return loops
 
 
+_work = [0]
+
+
+def _spend(units: int) -> None:
+    """Counts the work of triangulating one polygon; too much is refused, not waited for."""
+    _work[0] += units
+    if _work[0] > WORK_LIMIT:
+        raise NotTessellated("it is too complex for the importer's triangulation")
+
+
 def _triangulate(plane: np.ndarray, outline: list, holes: list) -> list:
     """Triangles of a counter-clockwise outline with clockwise holes: holes bridged, ears clipped."""
     polygon = list(outline)
@@ -439,12 +442,16 @@ def _bridge(plane, polygon: list, hole: list, others: list) -> list:
     edges = [(polygon[k], polygon[(k + 1) % len(polygon)]) for k in range(len(polygon))]
     for other in [hole, *others]:
         edges += [(other[k], other[(k + 1) % len(other)]) for k in range(len(other))]
-    candidates = sorted(((float(np.sum((plane[h] - plane[p]) ** 2)), hi, pi)
-                        for hi, h in enumerate(hole) for pi, p in enumerate(polygon)))
-    for _, hi, pi in candidates:
+    ends = np.asarray(edges)
+    starts, stops = plane[ends[:, 0]], plane[ends[:, 1]]
+    distances = ((plane[hole][:, None, :] - plane[polygon][None, :, :]) ** 2).sum(axis=2)
+    _spend(distances.size // 64)
+    for flat in np.argsort(distances, axis=None, kind="stable"):
+        hi, pi = divmod(int(flat), len(polygon))
+        _spend(1 + len(edges) // 64)
         h, p = hole[hi], polygon[pi]
-        if any(_segments_meet(plane[h], plane[p], plane[a], plane[b])
-               for a, b in edges if h not in (a, b) and p not in (a, b)):
+        others_only = (ends != h).all(axis=1) & (ends != p).all(axis=1)
+        if (_meets(plane[h], plane[p], starts, stops) & others_only).any():
             continue
         middle = (plane[h] + plane[p]) / 2
         if _inside(middle, plane[hole]) or any(_inside(middle, plane[o]) for o in others) \
@@ -453,6 +460,22 @@ def _bridge(plane, polygon: list, hole: list, others: list) -> list:
         loop = hole[hi:] + hole[:hi]
         return polygon[:pi + 1] + loop + [h] + polygon[pi:]
     raise NotTessellated("a hole could not be joined to its outline")
+
+
+def _meets(p1, p2, starts: np.ndarray, stops: np.ndarray) -> np.ndarray:
+    """Whether the closed segment p1 p2 shares a point with each of the segments starts-stops."""
+    def cross(o, a, b):
+        return (a[..., 0] - o[..., 0]) * (b[..., 1] - o[..., 1]) - (a[..., 1] - o[..., 1]) * (b[..., 0] - o[..., 0])
+
+    def on(a, b, c):
+        return ((np.minimum(a[..., 0], b[..., 0]) <= c[..., 0]) & (c[..., 0] <= np.maximum(a[..., 0], b[..., 0]))
+                & (np.minimum(a[..., 1], b[..., 1]) <= c[..., 1]) & (c[..., 1] <= np.maximum(a[..., 1], b[..., 1])))
+    p1, p2 = np.broadcast_to(p1, starts.shape), np.broadcast_to(p2, starts.shape)
+    d1, d2 = cross(starts, stops, p1), cross(starts, stops, p2)
+    d3, d4 = cross(p1, p2, starts), cross(p1, p2, stops)
+    proper = (d1 * d2 < 0) & (d3 * d4 < 0)
+    return (proper | ((d1 == 0) & on(starts, stops, p1)) | ((d2 == 0) & on(starts, stops, p2))
+            | ((d3 == 0) & on(p1, p2, starts)) | ((d4 == 0) & on(p1, p2, stops)))
 
 
 def _clip_ears(plane, polygon: list) -> list:
@@ -469,6 +492,7 @@ def _clip_ears(plane, polygon: list) -> list:
             pa, pb, pc = plane[a], plane[b], plane[c]
             if _cross(pa, pb, pc) <= 0:
                 continue
+            _spend(1 + len(ring) // 64)       # one vectorised test
             if _any_inside(plane[ring], pa, pb, pc):
                 continue
             triangles.append((a, b, c))
