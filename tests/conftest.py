@@ -38,14 +38,14 @@ MODULE_MARKERS = {
     "test_import_vs_mesa": ("mesa",),
     "test_phong_reference": ("mesa",),
     "test_reference": ("mesa",),
+    "test_evaluators": ("mesa",),
+    "test_tessellator": (),  # neither bpy nor Mesa
     "test_script_gl": ("mesa",),
     "test_script_language": ("mesa",),  # compiled with gcc, the reference's compiler
     "test_shapes": ("mesa",),
     "test_triangulate": ("mesa",),
     "test_vertex_arrays": ("mesa",),
     "test_lighting_random": ("mesa",),
-    "test_evaluators": ("mesa",),
-    "test_tessellator": (),
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),
