@@ -85,4 +85,21 @@ def import_script(path, keys: str = "", clicks: int = 0, all_frames: bool = Fals
             raise ScriptError("the program's frame was not drawn", where)
         raise ScriptError(f"the program ended (status {status}) before glutMainLoop drew its frame",
                           glut.exit_position or where)
+    context.log += _terminator_warnings(glut.frames)
     return ImportResult(path=path, frames=glut.frames, log=context.log, gl_errors=list(gl.state.errors))
+
+
+def _terminator_warnings(frames: list[Frame]) -> list[LogEntry]:
+    """One warning per draw call (a source position) with vertices whose specular only rounding
+    decides (see ``lighting.terminator``), each vertex and light once across frames."""
+    from ..lighting.terminator import merged_vertices, primitive_terminator, terminator_warning
+    by_draw: dict[tuple | None, list] = {}
+    for frame in frames:
+        for primitive in frame.primitives:
+            by_draw.setdefault(primitive.position, []).extend(primitive_terminator(primitive))
+    entries = []
+    for position, vertices in by_draw.items():
+        text = terminator_warning(merged_vertices(vertices))
+        if text is not None:
+            entries.append(LogEntry("warning", text, None if position is None else SourcePosition(*position)))
+    return entries
