@@ -32,6 +32,8 @@ MODULE_MARKERS = {
     "test_conversions": ("blender", "mesa", "slow"),
     "test_blender_files": ("blender", "mesa", "slow"),
     "test_blender_lights": ("blender", "mesa"),
+    "test_terminator": ("mesa",),
+    "test_terminator_render": ("blender", "mesa", "slow"),
     "test_light_plan": (),  # neither bpy nor Mesa
     "test_render_command": ("blender", "mesa", "slow"),
     "test_cli_import": ("mesa",),
