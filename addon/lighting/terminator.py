@@ -5,11 +5,12 @@ vertex whose n·VP is zero in exact arithmetic but whose inputs are rounded (a r
 normal, a normalised light direction), the float32 result is a few units of roundoff
 either side of 0, and its sign is the rounding's choice, not the equation's: the whole
 specular term, (n·h)^shininess × strength × specular, appears or not. No evaluation
-order is the right one. Mesa itself lights in object space where it can (no positional
-light, no local viewer, a length-preserving modelview: ``_NeedEyeCoords``) and in eye
-space otherwise, so one vertex under one light flips when an unrelated black positional
-light is enabled (``tests/test_terminator.py`` pins it); Blender's node groups work in
-world space, with their own rounding. Such vertices cannot be drawn as Mesa draws them
+order is the right one. Mesa itself lights in object space where it can and in eye space
+where its light.c sets ``_NeedEyeCoords`` (a positional or spot light, a local viewer,
+separate specular, a modelview that is not length-preserving), so one vertex under one
+light flips when an unrelated black positional light is enabled (``tests/test_terminator.py``
+pins it), and its LLVM vertex program rounds as the CPU's features allow (GALLIUM_NOSSE=1
+changes the rounding); Blender's node groups work in world space, with their own rounding. Such vertices cannot be drawn as Mesa draws them
 by any fixed rule, so the import names them in a warning instead of drawing them
 silently wrong.
 
