@@ -25,9 +25,10 @@ from bpy.props import BoolProperty, EnumProperty
 
 from ..addon.blender_contract import NORMAL_ATTRIBUTE, POSITION_ATTRIBUTE
 from ..addon.gl.enums import MAX_LIGHTS
+from ..addon.materials.principled_mapping import (  # noqa: F401 (part of this module's interface)
+    SHININESS_MAX, roughness_from_shininess, shininess_from_roughness, specular_level_and_tint)
 from ..nodes import materials as node_materials
 
-SHININESS_MAX = 128.0
 APPLIED_GEOMETRY = "legacy_gl_applied_geometry"  # on a mesh: its gl_position / gl_normal were written here
 RESTORE_MODE = "legacy_gl_restore_mode"          # on a converted material: the GL shading it had
 RESTORE_METHOD = "legacy_gl_restore_method"
@@ -41,31 +42,6 @@ SHADING_MODES = [("GOURAUD", "GL-exact (per vertex)", "GL's lighting per vertex,
 
 
 # --- GL material <-> Principled BSDF ---------------------------------------------------------
-
-def roughness_from_shininess(shininess: float) -> float:
-    """Blinn–Phong exponent s → Beckmann α = sqrt(2 / (s + 2)) (Walter et al. 2007, eq. 33
-    inverted) → Blender's Roughness r = sqrt(α) (Cycles squares Roughness into α)."""
-    alpha = math.sqrt(2.0 / (max(float(shininess), 0.0) + 2.0))
-    return math.sqrt(alpha)
-
-
-def shininess_from_roughness(roughness: float) -> float:
-    """The inverse: α = r², s = 2 / α² − 2, clamped to GL's [0, 128] (r below ≈ 0.352 gives 128)."""
-    alpha = float(roughness) ** 2
-    if alpha <= 0.0:
-        return SHININESS_MAX
-    return min(max(2.0 / (alpha * alpha) - 2.0, 0.0), SHININESS_MAX)
-
-
-def specular_level_and_tint(specular) -> tuple[float, tuple[float, float, float]]:
-    """GL's specular colour as level × tint: the level its largest component, the tint the
-    colour over it (white where the level is 0)."""
-    rgb = tuple(float(v) for v in specular[:3])
-    level = max(max(rgb), 0.0)
-    if level == 0.0:
-        return 0.0, (1.0, 1.0, 1.0)
-    return level, tuple(max(v, 0.0) / level for v in rgb)
-
 
 def principled_inputs(face) -> dict[str, object]:
     """The Principled BSDF inputs for one GL material face (``legacy_gl.front``)."""
