@@ -44,6 +44,8 @@ MODULE_MARKERS = {
     "test_triangulate": ("mesa",),
     "test_vertex_arrays": ("mesa",),
     "test_lighting_random": ("mesa",),
+    "test_usd": (),  # usd-core only; the one test against Mesa asks for the mesa fixture
+    "test_usd_blender": ("blender", "slow"),
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),

@@ -46,12 +46,23 @@ def _set_transform(usd, xformable, matrix: np.ndarray) -> None:
     xformable.AddTransformOp().Set(_matrix(usd, matrix))
 
 
-def _canonical_setups(frame: Frame) -> Frame:
-    """Equal setups become one object (describe() groups batches by setup identity; a frame read
-    from JSON has a new object per primitive)."""
-    canonical: dict[LightingSetup, LightingSetup] = {}
-    primitives = [replace(p, setups=[canonical.setdefault(s, s) for s in p.setups]) for p in frame.primitives]
-    return replace(frame, primitives=primitives)
+def setup_identities(frame: Frame) -> list[int]:
+    """Which setups of the frame's primitives are one object (describe() groups batches by setup
+    identity, which JSON does not keep): each setup's number, first seen first, primitive by primitive."""
+    numbers: dict[int, int] = {}
+    return [numbers.setdefault(id(setup), len(numbers)) for p in frame.primitives for setup in p.setups]
+
+
+def with_identities(frame: Frame, identities: list[int] | None) -> Frame:
+    """The frame with the setups ``identities`` numbers alike made one object again (None: equal
+    setups made one)."""
+    flat = [setup for p in frame.primitives for setup in p.setups]
+    if identities is None or len(identities) != len(flat):
+        identities = None
+    shared: dict = {}
+    chosen = iter([shared.setdefault(setup if identities is None else identities[i], setup)
+                   for i, setup in enumerate(flat)])
+    return replace(frame, primitives=[replace(p, setups=[next(chosen) for _ in p.setups]) for p in frame.primitives])
 
 
 def _rotation_with_minus_z(direction: np.ndarray) -> np.ndarray:
@@ -183,7 +194,6 @@ def _write_mesh(usd, stage, path, batch, description, corners, material, facing_
 
 def scene_stage(frame: Frame, name: str, usd, provenance: str = ""):
     """The stage of one frame; returns (stage, warnings)."""
-    frame = _canonical_setups(frame)
     description = describe(frame)
     warnings = []
     if description.unlit_primitives:
@@ -194,6 +204,8 @@ def scene_stage(frame: Frame, name: str, usd, provenance: str = ""):
     prim.CreateAttribute(attribute("sceneName"), usd.Sdf.ValueTypeNames.String, custom=True).Set(name)
     prim.CreateAttribute(attribute("frame"), usd.Sdf.ValueTypeNames.String, custom=True).Set(
         json.dumps(frame_to_json(frame), separators=(",", ":")))
+    prim.CreateAttribute(attribute("setupIdentities"), usd.Sdf.ValueTypeNames.IntArray, custom=True).Set(
+        setup_identities(frame))
     prim.CreateAttribute(attribute("windowSize"), usd.Sdf.ValueTypeNames.Int2, custom=True).Set(
         usd.Gf.Vec2i(*description.window_size))
     prim.CreateAttribute(attribute("viewport"), usd.Sdf.ValueTypeNames.Int4, custom=True).Set(
@@ -268,8 +280,10 @@ def read_scene(path: Path, usd=None) -> tuple[Frame, str]:
     if not attr or not attr.HasAuthoredValue() or not isinstance(attr.Get(), str):
         raise TableError(where, f"the default prim has no string {attribute('frame')}")
     try:
-        frame = _canonical_setups(frame_from_json(json.loads(attr.Get())))
+        frame = frame_from_json(json.loads(attr.Get()))
     except (json.JSONDecodeError, FrameFormatError, RecursionError) as error:
         raise TableError(where, f"{attribute('frame')}: {error}") from None
+    identities = root.GetAttribute(attribute("setupIdentities"))
+    frame = with_identities(frame, list(identities.Get()) if identities and identities.HasAuthoredValue() else None)
     name = root.GetAttribute(attribute("sceneName"))
     return frame, str(name.Get()) if name and name.HasAuthoredValue() else root.GetName()

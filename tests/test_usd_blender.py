@@ -1,0 +1,65 @@
+"""Two USD builds: files usd-core writes (this process, no bpy) are read by Blender's own pxr in a
+bpy process, and the other way round, with the same float32 bits."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+
+from legacy_gl.addon.materials.normalised_json import write_table as write_json
+from legacy_gl.addon.scene.description import describe
+from legacy_gl.addon.script.importer import import_script
+from legacy_gl.addon.usd import pxr_modules
+from legacy_gl.addon.usd.scene_usd import read_scene, write_scene
+from legacy_gl.addon.usd.table_usd import read_table, write_table
+from legacy_gl.addon.usd.validation import validation_errors
+from command_line import ROOT
+from test_usd import _bits, _random_table
+
+USD = pxr_modules.modules()
+
+
+def _in_blender(*arguments) -> dict:
+    done = subprocess.run([sys.executable, str(ROOT / "tests/usd_in_blender.py"), *map(str, arguments)],
+                          capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert done.returncode == 0, done.stderr[-3000:]
+    [line] = [line for line in done.stdout.splitlines() if line.startswith("RESULT ")]
+    answer = json.loads(line[len("RESULT "):])
+    assert tuple(answer["version"]) != tuple(USD.Usd.GetVersion()), "Blender's pxr is another build"
+    assert "/bpy/" in answer["pxr"]
+    return answer
+
+
+def test_usd_core_writes_and_blender_s_pxr_reads_the_same_bits(tmp_path):
+    assert "bpy" not in sys.modules
+    table = _random_table(30, seed=11)
+    for suffix in (".usda", ".usdc"):
+        write_table(table, tmp_path / f"t{suffix}")
+        answer = _in_blender("read-table", tmp_path / f"t{suffix}")
+        assert answer["problems"] == []
+        assert answer["bits"] == {entry.name: _bits(entry).tolist() for entry in table.entries}
+    frame = import_script(str(ROOT / "tests/scenes/clipteapot.c")).frame
+    write_scene(frame, tmp_path / "s.usdc", "clipteapot.c")
+    answer = _in_blender("read-scene", tmp_path / "s.usdc")
+    description = describe(frame)
+    assert answer["name"] == "clipteapot.c" and answer["batches"] == len(description.batches)
+    assert answer["triangles"] == sum(len(b.triangles) for b in description.batches)
+    answer = _in_blender("validate", tmp_path / "s.usdc")
+    assert answer["problems"] == []
+
+
+def test_blender_s_pxr_writes_and_usd_core_reads_the_same_bits(tmp_path):
+    table = _random_table(30, seed=12)
+    write_json(table, tmp_path / "t.json")
+    _in_blender("write-table", tmp_path / "t.json", tmp_path / "t.usda")
+    again = read_table(tmp_path / "t.usda")
+    assert again.entries == table.entries
+    assert all((_bits(a) == _bits(b)).all() for a, b in zip(table.entries, again.entries))
+    _in_blender("write-scene", ROOT / "tests/scenes/twoside.c", tmp_path / "s.usdc")
+    assert validation_errors(USD, tmp_path / "s.usdc") == []
+    frame, _ = read_scene(tmp_path / "s.usdc")
+    original = describe(import_script(str(ROOT / "tests/scenes/twoside.c")).frame)
+    for a, b in zip(original.batches, describe(frame).batches):
+        assert a.setup == b.setup and np.array_equal(a.eye_positions, b.eye_positions)
