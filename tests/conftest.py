@@ -46,6 +46,7 @@ MODULE_MARKERS = {
     "test_lighting_random": ("mesa",),
     "test_usd": (),  # usd-core only; the one test against Mesa asks for the mesa fixture
     "test_usd_blender": ("blender", "slow"),
+    "test_usd_assets": ("slow",),
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),
