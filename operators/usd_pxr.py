@@ -21,12 +21,31 @@ def blender_site_packages() -> Path | None:
     return found[0].parent if found else None
 
 
+_added: list[str] = []  # the path entry prefer_blender_pxr added (removed again by forget)
+
+
+def prefer_blender_pxr() -> None:
+    """Puts Blender's site-packages first, so that the first ``import pxr`` (ours, or Blender's
+    when it calls a USDHook) finds Blender's build. Nothing is imported here."""
+    if "pxr" in sys.modules:
+        return
+    site = blender_site_packages()
+    if site is not None and str(site) not in sys.path:
+        sys.path.insert(0, str(site))
+        _added.append(str(site))
+
+
+def forget_blender_pxr() -> None:
+    """Takes the entry prefer_blender_pxr added off the path again (a loaded pxr stays loaded)."""
+    while _added:
+        entry = _added.pop()
+        if entry in sys.path:
+            sys.path.remove(entry)
+
+
 def blender_pxr():
     """The ``pxr`` package (Blender's, unless this process imported another before)."""
-    if "pxr" not in sys.modules:
-        site = blender_site_packages()
-        if site is not None and str(site) not in sys.path:
-            sys.path.insert(0, str(site))
+    prefer_blender_pxr()
     import pxr
     return pxr
 

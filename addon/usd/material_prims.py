@@ -90,10 +90,11 @@ def _clamped(values) -> tuple[float, ...]:
     return tuple(min(max(float(v), 0.0), 1.0) for v in values)
 
 
-def write_material(usd, stage, path: str, record: MaterialRecord):
-    """Defines the Material prim at ``path``; returns its UsdShade.Material."""
-    material = usd.UsdShade.Material.Define(stage, path)
+def write_gl_parameters(usd, stage, material, record: MaterialRecord) -> None:
+    """Our shader on the ``legacygl`` render context and the user properties, on an existing
+    UsdShade.Material (ours, or one Blender's exporter made: its own outputs are left alone)."""
     prim = material.GetPrim()
+    path = prim.GetPath()
     prim.CreateAttribute(attribute("name"), usd.Sdf.ValueTypeNames.String, custom=True).Set(record.name)
     if record.source.file:
         prim.CreateAttribute(attribute("sourceFile"), usd.Sdf.ValueTypeNames.String, custom=True).Set(
@@ -102,19 +103,19 @@ def write_material(usd, stage, path: str, record: MaterialRecord):
             int(record.source.line))
     if record.extras:
         prim.SetCustomDataByKey("legacygl:extras", dict(record.extras))
-
-    shader = usd.UsdShade.Shader.Define(stage, f"{path}/{SHADER_NAME}")
+    shader = usd.UsdShade.Shader.Define(stage, path.AppendChild(SHADER_NAME))
     shader.CreateIdAttr(SHADER_ID)
-    values = _input_values(record)
-    for name, value in values.items():
+    for name, value in _input_values(record).items():
         shader.CreateInput(name, _sdf_type(usd, name)).Set(_usd_value(usd, name, value))
         prim.CreateAttribute(f"{USER_PROPERTIES}:{name}", _sdf_type(usd, name), custom=True).Set(
             _usd_value(usd, name, value))
     material.CreateSurfaceOutput(RENDER_CONTEXT).ConnectToSource(
         shader.CreateOutput("surface", usd.Sdf.ValueTypeNames.Token))
 
-    front = record.setup.front
-    preview = usd.UsdShade.Shader.Define(stage, f"{path}/{PREVIEW_NAME}")
+
+def write_preview_surface(usd, stage, material, front: Material) -> None:
+    """The UsdPreviewSurface approximation (specular workflow) on the universal surface output."""
+    preview = usd.UsdShade.Shader.Define(stage, material.GetPrim().GetPath().AppendChild(PREVIEW_NAME))
     preview.CreateIdAttr("UsdPreviewSurface")
     colour3 = usd.Sdf.ValueTypeNames.Color3f
     preview.CreateInput("useSpecularWorkflow", usd.Sdf.ValueTypeNames.Int).Set(1)
@@ -124,7 +125,20 @@ def write_material(usd, stage, path: str, record: MaterialRecord):
     preview.CreateInput("roughness", usd.Sdf.ValueTypeNames.Float).Set(roughness_from_shininess(front.shininess))
     preview.CreateInput("opacity", usd.Sdf.ValueTypeNames.Float).Set(_clamped(front.diffuse[3:])[0])
     material.CreateSurfaceOutput().ConnectToSource(preview.CreateOutput("surface", usd.Sdf.ValueTypeNames.Token))
+
+
+def write_material(usd, stage, path: str, record: MaterialRecord):
+    """Defines the Material prim at ``path`` with all three faces; returns its UsdShade.Material."""
+    material = usd.UsdShade.Material.Define(stage, path)
+    write_gl_parameters(usd, stage, material, record)
+    write_preview_surface(usd, stage, material, record.setup.front)
     return material
+
+
+def is_ours(usd, material) -> bool:
+    """Whether the material carries GL parameters (our shader, or our user properties)."""
+    return our_shader(usd, material) is not None or bool(
+        material.GetPrim().GetAttribute(f"{USER_PROPERTIES}:frontDiffuse"))
 
 
 # -- reading ---------------------------------------------------------------------------------------

@@ -117,10 +117,18 @@ def convert_one(source: Path, output: Path, keys: str = "", clicks: int = 0) -> 
         raise ConversionError(str(error)) from None
 
 
+def convert_or_report(source: Path, output: Path, keys: str = "", clicks: int = 0) -> tuple[bool, list[str], str | None]:
+    """``convert_one`` for a worker: (converted, report lines, error message or None)."""
+    try:
+        return True, convert_one(source, output, keys, clicks), None
+    except ConversionError as error:
+        return False, [], str(error)
+
+
 def run(args) -> int:
     if len(args.inputs) > 1 or args.inputs[0].is_dir():
         from .convert_assets import run_many
-        return run_many(args)
+        return run_many(args, set(SCENE_READERS) | set(TABLE_READERS))
     try:
         lines = convert_one(args.inputs[0], args.output, args.keys, args.clicks)
     except ConversionError as error:

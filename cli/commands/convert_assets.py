@@ -10,6 +10,7 @@ asset converted, 2 when one did not.
 """
 from __future__ import annotations
 
+import importlib
 import json
 import os
 import sys
@@ -20,10 +21,12 @@ from pathlib import Path
 SUMMARY_NAME = "convert-summary.json"
 
 
-def asset_inputs(paths: list[Path]) -> list[Path]:
-    """The inputs, each folder replaced by the files in it that a converter reads (sorted)."""
-    from .convert import SCENE_READERS, TABLE_READERS
-    known = set(SCENE_READERS) | set(TABLE_READERS)
+# How one asset is converted: convert.convert_or_report, by reference (convert.py calls run_many).
+CONVERTER = "legacy_gl.cli.commands.convert:convert_or_report"
+
+
+def asset_inputs(paths: list[Path], known: set[str]) -> list[Path]:
+    """The inputs, each folder replaced by the files in it whose suffix is ``known`` (sorted)."""
     found: list[Path] = []
     for path in paths:
         if path.is_dir():
@@ -48,16 +51,14 @@ def _mesa_error(source: Path, keys: str, clicks: int) -> dict:
 
 def convert_asset(source: str, output: str, keys: str = "", clicks: int = 0, check: bool = False) -> dict:
     """Converts one asset (in a worker); never raises: a failure is the result's ``error``."""
-    from .convert import ConversionError, convert_one
+    module_name, function_name = CONVERTER.split(":")
+    convert = getattr(importlib.import_module(module_name), function_name)
     started = time.perf_counter()
     result = {"input": source, "output": output, "ok": False, "error": None, "lines": [], "mesa": None}
     try:
-        result["lines"] = convert_one(Path(source), Path(output), keys, clicks)
-        result["ok"] = True
-        if check and Path(source).suffix.lower() == ".c":
+        result["ok"], result["lines"], result["error"] = convert(Path(source), Path(output), keys, clicks)
+        if result["ok"] and check and Path(source).suffix.lower() == ".c":
             result["mesa"] = _mesa_error(Path(source), keys, clicks)
-    except ConversionError as error:
-        result["error"] = str(error)
     except Exception as error:  # noqa: BLE001 - one asset's failure of any kind must not stop the others
         result["error"] = f"{source}: {type(error).__name__}: {error}"
     result["seconds"] = round(time.perf_counter() - started, 3)
@@ -105,8 +106,8 @@ def _summary_line(result: dict) -> str:
     return f"  ok      {result['input']} -> {result['output']}  ({seconds}{mesa})"
 
 
-def run_many(args) -> int:
-    inputs = asset_inputs(args.inputs)
+def run_many(args, known_suffixes: set[str]) -> int:
+    inputs = asset_inputs(args.inputs, known_suffixes)
     suffix = args.format if args.format.startswith(".") else f".{args.format}"
     if not inputs:
         print("legacygl convert: no inputs a converter reads", file=sys.stderr)

@@ -1,0 +1,132 @@
+"""File › Import › Legacy GL USD and File › Export › Legacy GL USD, with Blender's own ``pxr``.
+
+Import rebuilds the scene a USD file of ours holds from the frame it carries
+(``addon/usd/scene_usd.read_scene``): the description, and so the Blender scene, is the one
+its script gave, built as a script import builds it. A file that cannot be read is reported
+(``file: cause``) and leaves the Blender file as it was. Export writes the scene the current
+Blender scene was imported from (its ``legacy_gl.source``: a script, interpreted again with
+the dialog's keys and clicks, or a USD file of ours), as ``./legacygl convert`` does.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import bpy
+from bpy.props import CollectionProperty, EnumProperty, IntProperty, StringProperty
+from bpy_extras.io_utils import ExportHelper, ImportHelper
+
+from ..addon.blender_contract import SHADING_ITEMS
+from ..addon.materials.table import TableError
+
+USD_GLOB = "*.usda;*.usdc;*.usd"
+
+
+def import_usd(scene, path: str | Path, shading: str = "AUTO"):
+    """Builds the scene of a USD file of ours into ``scene``; raises TableError for a file that is not one."""
+    from ..addon.scene.description import describe
+    from ..addon.usd.scene_usd import read_scene
+    from . import scene_builder
+    from .usd_pxr import blender_usd
+    frame, _name = read_scene(Path(path), usd=blender_usd())
+    return scene_builder.build_scene(scene, describe(frame), str(path), shading)
+
+
+def export_usd(scene, path: str | Path, keys: str = "", clicks: int = 0) -> list[str]:
+    """Writes the scene ``scene`` was imported from to ``path``; returns the warnings."""
+    from ..addon.usd.scene_sources import script_frame
+    from ..addon.usd.scene_usd import read_scene, write_scene
+    from .usd_pxr import blender_usd
+    source = bpy.path.abspath(scene.legacy_gl.source) if scene.legacy_gl.source else ""
+    usd = blender_usd()
+    if source.lower().endswith(".c"):
+        frame, warnings, name = script_frame(Path(source), keys, clicks)
+    elif source.lower().endswith((".usda", ".usdc", ".usd")):
+        (frame, name), warnings = read_scene(Path(source), usd=usd), []
+    else:
+        raise TableError(_where(path), "this scene was not imported from a Legacy GL script or USD file")
+    return warnings + write_scene(frame, Path(path), name, usd=usd)
+
+
+def _where(path):
+    from ..addon.materials.table import SourceLocation
+    return SourceLocation(str(path))
+
+
+class IMPORT_SCENE_OT_legacy_gl_usd(bpy.types.Operator, ImportHelper):
+    """Import scenes converted by Legacy GL Lighting to USD, rebuilt GL-exact"""
+    bl_idname = "import_scene.legacy_gl_usd"
+    bl_label = "Import Legacy GL USD"
+    bl_options = {"REGISTER", "UNDO"}
+
+    filename_ext = ".usda"
+    filter_glob: StringProperty(default=USD_GLOB, options={"HIDDEN"})
+    files: CollectionProperty(type=bpy.types.OperatorFileListElement, options={"HIDDEN", "SKIP_SAVE"})
+    directory: StringProperty(subtype="DIR_PATH", options={"HIDDEN", "SKIP_SAVE"})
+    shading: EnumProperty(name="Shading", items=SHADING_ITEMS, default="AUTO")
+
+    def execute(self, context):
+        names = [item.name for item in self.files if item.name]
+        paths = [os.path.join(self.directory, n) for n in names] if names and self.directory else [self.filepath]
+        imported = 0
+        for path in paths:
+            try:
+                built = import_usd(context.scene, path, self.shading)
+            except TableError as error:
+                self.report({"ERROR"}, str(error))
+                continue
+            except Exception as error:  # the file is unchanged (scene_builder restores it); say why
+                self.report({"ERROR"}, f"{path}: {type(error).__name__}: {error}")
+                continue
+            imported += 1
+            self.report({"INFO"}, f"Imported {len(built.objects)} objects into collection {built.collection.name!r}")
+        return {"FINISHED"} if imported else {"CANCELLED"}
+
+
+class EXPORT_SCENE_OT_legacy_gl_usd(bpy.types.Operator, ExportHelper):
+    """Export the Legacy GL scene as USD: exact GL parameters, baked GL lighting, UsdLux lights, camera"""
+    bl_idname = "export_scene.legacy_gl_usd"
+    bl_label = "Export Legacy GL USD"
+
+    filename_ext = ".usda"
+    filter_glob: StringProperty(default=USD_GLOB, options={"HIDDEN"})
+    keys: StringProperty(name="Keys", default="", description="Keys replayed before the frame (a script source)")
+    clicks: IntProperty(name="Left Clicks", default=0, min=0, max=10000,
+                        description="Left mouse clicks replayed before the frame (a script source)")
+
+    def execute(self, context):
+        from ..addon.script.runtime.interface import ScriptError
+        try:
+            warnings = export_usd(context.scene, self.filepath, self.keys, self.clicks)
+        except (TableError, ScriptError, OSError, ValueError) as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        for warning in warnings:
+            self.report({"WARNING"}, warning)
+        self.report({"INFO"}, f"Wrote {self.filepath}")
+        return {"FINISHED"}
+
+
+def _import_entry(self, context):
+    self.layout.operator(IMPORT_SCENE_OT_legacy_gl_usd.bl_idname, text="Legacy GL USD (.usda, .usdc)")
+
+
+def _export_entry(self, context):
+    self.layout.operator(EXPORT_SCENE_OT_legacy_gl_usd.bl_idname, text="Legacy GL USD (.usda, .usdc)")
+
+
+CLASSES = (IMPORT_SCENE_OT_legacy_gl_usd, EXPORT_SCENE_OT_legacy_gl_usd)
+
+
+def register() -> None:
+    for cls in CLASSES:
+        bpy.utils.register_class(cls)
+    bpy.types.TOPBAR_MT_file_import.append(_import_entry)
+    bpy.types.TOPBAR_MT_file_export.append(_export_entry)
+
+
+def unregister() -> None:
+    bpy.types.TOPBAR_MT_file_export.remove(_export_entry)
+    bpy.types.TOPBAR_MT_file_import.remove(_import_entry)
+    for cls in reversed(CLASSES):
+        bpy.utils.unregister_class(cls)
