@@ -45,7 +45,7 @@ MODULE_MARKERS = {
     "test_vertex_arrays": ("mesa",),
     "test_lighting_random": ("mesa",),
     "test_usd": (),  # usd-core only; the one test against Mesa asks for the mesa fixture
-    "test_usd_blender": ("blender", "slow"),
+    "test_usd_blender": ("blender", "mesa", "slow"),
     "test_usd_assets": ("slow",),
 }
 SLOW_TESTS = {

@@ -63,3 +63,35 @@ def test_blender_s_pxr_writes_and_usd_core_reads_the_same_bits(tmp_path):
     original = describe(import_script(str(ROOT / "tests/scenes/twoside.c")).frame)
     for a, b in zip(original.batches, describe(frame).batches):
         assert a.setup == b.setup and np.array_equal(a.eye_positions, b.eye_positions)
+
+
+def test_a_scene_rendered_from_its_usd_matches_it_rendered_from_its_script_and_mesa(tmp_path):
+    from legacy_gl.addon.reference.compare import compare_images
+    from legacy_gl.addon.reference.harness import render_reference
+    from legacy_gl.addon.reference.images import read_png
+    script = ROOT / "tests/scenes/twoside.c"
+    done = subprocess.run([sys.executable, "-m", "legacy_gl.cli", "convert", str(script), "-o",
+                           str(tmp_path / "twoside.usdc")], capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert done.returncode == 0, done.stderr
+    _in_blender("render-pair", script, tmp_path / "twoside.usdc", tmp_path)
+    from_script, from_usd = read_png(tmp_path / "script.png"), read_png(tmp_path / "usd.png")
+    mesa = render_reference(script)
+    for error in (compare_images(from_usd, from_script), compare_images(from_usd, mesa)):
+        assert error.within_1 >= 0.999 and error.mean_abs <= 0.1, error.summary()
+
+
+def test_blender_s_own_usd_exporter_and_importer_carry_the_gl_parameters_through_our_hook(tmp_path):
+    script = ROOT / "tests/scenes/spotlights.c"
+    write_scene(import_script(str(script)).frame, tmp_path / "ours.usda", "spotlights.c")
+    exported = _in_blender("blender-export", tmp_path / "ours.usda", tmp_path / "blender.usdc")
+    ours = read_table(tmp_path / "ours.usda")
+    theirs = read_table(tmp_path / "blender.usdc")  # Blender wrote it; our shader is on its materials
+    faces = {tuple(_bits(entry).tolist()) for entry in ours.entries}
+    assert {tuple(_bits(entry).tolist()) for entry in theirs.entries} == faces
+    assert {tuple(bits) for bits in exported["bits"].values()} == faces
+    stage = USD.Usd.Stage.Open(str(tmp_path / "blender.usdc"))
+    materials = [USD.UsdShade.Material(p) for p in stage.Traverse() if p.IsA(USD.UsdShade.Material)]
+    assert materials and all(m.ComputeSurfaceSource("legacygl")[0].GetIdAttr().Get() == "LegacyGL_Material"
+                             for m in materials)
+    imported = _in_blender("blender-import", tmp_path / "blender.usdc")
+    assert {tuple(bits) for bits in imported["bits"].values()} == faces

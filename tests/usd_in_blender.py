@@ -5,13 +5,20 @@
     python usd_in_blender.py read-scene FILE   -> JSON {"version": [...], "setups": n, "triangles": n}
     python usd_in_blender.py write-scene SCRIPT USD
     python usd_in_blender.py validate FILE     -> JSON {"version": [...], "problems": [...]}
+    python usd_in_blender.py render-pair SCRIPT USD OUTDIR
+        renders SCRIPT imported as a script and USD imported by File › Import › Legacy GL USD
+        (Cycles, GL-exact) to OUTDIR/script.png and OUTDIR/usd.png
+    python usd_in_blender.py blender-export USD OUT
+        imports USD (ours), then Blender's own exporter (bpy.ops.wm.usd_export) writes OUT
+    python usd_in_blender.py blender-import FILE -> JSON {"bits": {material: [uint32...]}}
+        Blender's own importer (bpy.ops.wm.usd_import) reads FILE; the GL materials' parameters
 """
 from __future__ import annotations
 
 import json
 import sys
 
-import bpy  # noqa: F401 (Blender's build of USD is loaded with it)
+import bpy  # Blender's build of USD is loaded with it
 import numpy as np
 
 from legacy_gl.addon.materials.normalised_json import read_table as read_json
@@ -47,9 +54,44 @@ def main(command: str, *paths: str) -> dict:
     elif command == "write-scene":
         from legacy_gl.addon.script.importer import import_script
         write_scene(import_script(paths[0]).frame, paths[1], "scene.c", usd=usd)
+    elif command in ("render-pair", "blender-export", "blender-import"):
+        answer.update(_in_bpy(command, *paths))
     elif command == "validate":
         answer["problems"] = validation_errors(usd, paths[0])
     return answer
+
+
+def _material_bits(material) -> list[int]:
+    from legacy_gl.nodes.blender_setup import lighting_setup
+    setup, _ = lighting_setup(material, None)
+    faces = [setup.front, setup.back]
+    values = [v for face in faces for colour in ("ambient", "diffuse", "specular", "emission")
+              for v in getattr(face, colour)] + [face.shininess for face in faces]
+    return np.array(values, dtype=np.float32).view(np.uint32).tolist()
+
+
+def _in_bpy(command: str, *paths: str) -> dict:
+    from pathlib import Path
+
+    from legacy_gl.operators import pipeline, scene_builder
+    pipeline.empty_file()
+    if command == "render-pair":
+        script, usd_file, folder = paths
+        scene_builder.import_into(bpy.context.scene, script)
+        pipeline.render_png(bpy.context.scene, "cycles", Path(folder) / "script.png")
+        pipeline.empty_file()
+        result = bpy.ops.import_scene.legacy_gl_usd(filepath=usd_file)
+        assert result == {"FINISHED"}, result
+        pipeline.render_png(bpy.context.scene, "cycles", Path(folder) / "usd.png")
+        return {"objects": len(bpy.context.scene.objects)}
+    if command == "blender-export":
+        source, target = paths
+        assert bpy.ops.import_scene.legacy_gl_usd(filepath=source) == {"FINISHED"}
+        assert bpy.ops.wm.usd_export(filepath=target, export_materials=True) == {"FINISHED"}
+        return {"bits": {m.name: _material_bits(m) for m in bpy.data.materials if m.legacy_gl.is_gl}}
+    [source] = paths
+    assert bpy.ops.wm.usd_import(filepath=source) == {"FINISHED"}
+    return {"bits": {m.name: _material_bits(m) for m in bpy.data.materials if m.legacy_gl.is_gl}}
 
 
 if __name__ == "__main__":

@@ -56,9 +56,10 @@ def save_atomically(stage, path: Path) -> None:
             temporary.unlink()
 
 
-def open_ours(usd, path: Path, content: str | None = None):
-    """The stage in ``path``, or TableError naming the file and the cause (unreadable, not ours,
-    another version, not a ``content`` file)."""
+def open_ours(usd, path: Path, content: str | None = None, any_writer: bool = False):
+    """(stage, our metadata) of ``path``, or TableError naming the file and the cause (unreadable,
+    not ours, another version, not a ``content`` file). ``any_writer``: a stage another tool
+    wrote (Blender's exporter, through our hook) is taken too, with metadata {}."""
     path = Path(path)
     where = SourceLocation(str(path))
     if not path.is_file():
@@ -71,6 +72,8 @@ def open_ours(usd, path: Path, content: str | None = None):
     if stage is None:
         raise TableError(where, "USD cannot read it")
     data = stage.GetRootLayer().customLayerData.get("legacygl")
+    if any_writer and data is None and content is None:
+        return stage, {}
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise TableError(where, f"not a {FORMAT} file (its root layer has no customLayerData legacygl)")
     if data.get("version") != FORMAT_VERSION:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from ..materials.table import MaterialTable, SourceLocation, TableError
 from . import pxr_modules
-from .material_prims import MaterialRecord, read_material, write_material
+from .material_prims import MaterialRecord, is_ours, read_material, write_material
 from .stage_files import new_stage, open_ours, prim_name, save_atomically
 
 
@@ -26,14 +26,14 @@ def write_table(table: MaterialTable, path: Path, usd=None) -> None:
 
 
 def materials_of(usd, stage, file: str) -> MaterialTable:
-    """Every Material of ours under the default prim; malformed ones are ``problems``."""
+    """Every Material of ours on the stage (our shader or our user properties); malformed ones are
+    ``problems``."""
     data = stage.GetRootLayer().customLayerData.get("legacygl", {})
     table = MaterialTable([], provenance=str(data.get("provenance", "")))
     seen: set[str] = set()
-    for prim in stage.GetDefaultPrim().GetDescendants() if hasattr(stage.GetDefaultPrim(), "GetDescendants") \
-            else stage.Traverse():
+    for prim in stage.Traverse():
         material = usd.UsdShade.Material(prim)
-        if not material:
+        if not material or not is_ours(usd, material):
             continue
         try:
             record = read_material(usd, material, file)
@@ -49,10 +49,12 @@ def materials_of(usd, stage, file: str) -> MaterialTable:
 
 
 def read_table(path: Path, usd=None) -> MaterialTable:
-    """The materials of a table or scene file; raises TableError when the file is not ours."""
+    """The materials of a table or scene file of ours, or of any USD file whose materials carry
+    ours (Blender's exporter with our hook); raises TableError when there are none."""
     usd = usd or pxr_modules.modules()
-    stage, _ = open_ours(usd, path)
+    stage, data = open_ours(usd, path, any_writer=True)
     table = materials_of(usd, stage, str(path))
     if not table.entries and not table.problems:
-        raise TableError(SourceLocation(str(path)), "holds no materials")
+        raise TableError(SourceLocation(str(path)), "holds no materials of Legacy GL Lighting"
+                         + ("" if data else " (and is not a legacy-gl-usd file)"))
     return table
