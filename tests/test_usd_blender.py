@@ -95,3 +95,28 @@ def test_blender_s_own_usd_exporter_and_importer_carry_the_gl_parameters_through
                              for m in materials)
     imported = _in_blender("blender-import", tmp_path / "blender.usdc")
     assert {tuple(bits) for bits in imported["bits"].values()} == faces
+
+
+def test_blender_s_stock_importer_shows_the_gl_look_from_display_color(tmp_path):
+    """Without the add-on: Blender's own USD importer, each mesh shaded by its displayColor."""
+    from legacy_gl.addon.reference.compare import compare_images
+    from legacy_gl.addon.reference.harness import render_reference
+    from legacy_gl.addon.reference.images import read_png
+    script = ROOT / "examples/light.c"
+    write_scene(import_script(str(script)).frame, tmp_path / "light.usdc", "light.c")
+    answer = _in_blender("stock-render", tmp_path / "light.usdc", tmp_path / "stock.png", 500, 500)
+    assert answer["meshes"] == 1
+    error = compare_images(read_png(tmp_path / "stock.png"), render_reference(script))
+    assert error.within_1 >= 0.999 and error.mean_abs <= 0.1, error.summary()
+
+
+def test_file_export_writes_with_blender_s_pxr_what_the_command_line_writes(tmp_path):
+    script = ROOT / "tests/scenes/colormaterial.c"
+    _in_blender("our-export", script, tmp_path / "exported.usda")
+    assert validation_errors(USD, tmp_path / "exported.usda") == []
+    write_scene(import_script(str(script)).frame, tmp_path / "cli.usda", "colormaterial.c")
+    assert read_table(tmp_path / "exported.usda").entries == read_table(tmp_path / "cli.usda").entries
+    exported, name = read_scene(tmp_path / "exported.usda")
+    assert name == "colormaterial.c"
+    for a, b in zip(describe(exported).batches, describe(read_scene(tmp_path / "cli.usda")[0]).batches):
+        assert a.setup == b.setup and np.array_equal(a.eye_positions, b.eye_positions)

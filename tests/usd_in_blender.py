@@ -12,6 +12,11 @@
         imports USD (ours), then Blender's own exporter (bpy.ops.wm.usd_export) writes OUT
     python usd_in_blender.py blender-import FILE -> JSON {"bits": {material: [uint32...]}}
         Blender's own importer (bpy.ops.wm.usd_import) reads FILE; the GL materials' parameters
+    python usd_in_blender.py our-export SCRIPT OUT
+        imports SCRIPT (File › Import › Legacy GL script), then File › Export › Legacy GL USD writes OUT
+    python usd_in_blender.py stock-render USD OUT.png WIDTH HEIGHT
+        without the add-on: Blender's own importer reads USD, every mesh is shaded by its
+        displayColor (an Attribute node into Emission), Raw colour, rendered with Cycles
 """
 from __future__ import annotations
 
@@ -54,7 +59,9 @@ def main(command: str, *paths: str) -> dict:
     elif command == "write-scene":
         from legacy_gl.addon.script.importer import import_script
         write_scene(import_script(paths[0]).frame, paths[1], "scene.c", usd=usd)
-    elif command in ("render-pair", "blender-export", "blender-import"):
+    elif command == "stock-render":
+        answer.update(_stock_render(*paths))
+    elif command in ("render-pair", "blender-export", "blender-import", "our-export"):
         answer.update(_in_bpy(command, *paths))
     elif command == "validate":
         answer["problems"] = validation_errors(usd, paths[0])
@@ -68,6 +75,45 @@ def _material_bits(material) -> list[int]:
     values = [v for face in faces for colour in ("ambient", "diffuse", "specular", "emission")
               for v in getattr(face, colour)] + [face.shininess for face in faces]
     return np.array(values, dtype=np.float32).view(np.uint32).tolist()
+
+
+def _stock_render(source: str, output: str, width: str, height: str) -> dict:
+    """What any Blender shows of our USD: its stock importer and the baked displayColor."""
+    from legacy_gl.operators import render_settings  # plain render settings; nothing is registered
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    assert not hasattr(bpy.types.Material, "legacy_gl"), "the add-on must not be registered"
+    assert bpy.ops.wm.usd_import(filepath=source) == {"FINISHED"}
+    scene = bpy.context.scene
+    shader = bpy.data.materials.new("displayColor")
+    tree = shader.node_tree if shader.node_tree else None
+    if tree is None:
+        shader.use_nodes = True
+        tree = shader.node_tree
+    tree.nodes.clear()
+    attribute = tree.nodes.new("ShaderNodeAttribute")
+    attribute.attribute_name = "displayColor"
+    emission = tree.nodes.new("ShaderNodeEmission")
+    out = tree.nodes.new("ShaderNodeOutputMaterial")
+    tree.links.new(attribute.outputs["Color"], emission.inputs["Color"])
+    tree.links.new(emission.outputs["Emission"], out.inputs["Surface"])
+    meshes = [obj for obj in scene.objects if obj.type == "MESH"]
+    for obj in meshes:
+        assert "displayColor" in obj.data.color_attributes or "displayColor" in obj.data.attributes
+        obj.data.materials.clear()
+        obj.data.materials.append(shader)
+    scene.camera = next(obj for obj in scene.objects if obj.type == "CAMERA")
+    corrected = False
+    if scene.camera.data.type == "ORTHO":
+        # USD gives apertures in tenths of a scene unit (Gf's frustum of our camera is GL's glOrtho
+        # window); Blender 5.0's importer takes an orthographic aperture as scene units.
+        scene.camera.data.ortho_scale *= 0.1
+        corrected = True
+    render_settings.configure_colour_management(scene)
+    render_settings.configure_output(scene, int(width), int(height))
+    render_settings.configure_engine(scene, "cycles")
+    scene.render.filepath = str(output)
+    bpy.ops.render.render(write_still=True)
+    return {"meshes": len(meshes), "ortho_scale_corrected": corrected}
 
 
 def _in_bpy(command: str, *paths: str) -> dict:
@@ -84,6 +130,11 @@ def _in_bpy(command: str, *paths: str) -> dict:
         assert result == {"FINISHED"}, result
         pipeline.render_png(bpy.context.scene, "cycles", Path(folder) / "usd.png")
         return {"objects": len(bpy.context.scene.objects)}
+    if command == "our-export":
+        script, target = paths
+        assert bpy.ops.import_scene.legacy_gl(filepath=script) == {"FINISHED"}
+        assert bpy.ops.export_scene.legacy_gl_usd(filepath=target) == {"FINISHED"}
+        return {}
     if command == "blender-export":
         source, target = paths
         assert bpy.ops.import_scene.legacy_gl_usd(filepath=source) == {"FINISHED"}
