@@ -14,7 +14,7 @@ COMMANDS = {
     "import": ("legacy_gl.cli.commands.import_scene", "interpret a scene's C file and summarise its frame"),
     "check": ("legacy_gl.cli.commands.check", "check an imported scene against Mesa running the same program"),
     "package": ("legacy_gl.cli.commands.package", "build the extension's .zip for Blender's Install from Disk"),
-    "convert": ("legacy_gl.cli.commands.convert", "convert a GL material table into another form (-o OUT.json)"),
+    "convert": ("legacy_gl.cli.commands.convert", "convert material tables, scene scripts and USD files (-o OUT.json|.usda|.usdc)"),
     "render": ("legacy_gl.cli.commands.render", "import a scene's C file into Blender and render it headless"),
 }
 

@@ -7,6 +7,14 @@ from pathlib import Path
 from .shader_registry import register_shader_definitions
 
 
+def _site(site) -> str:
+    if site.IsProperty():
+        return str(site.GetProperty().GetPath())
+    if site.IsPrim():
+        return str(site.GetPrim().GetPath())
+    return str(site.GetLayer().identifier) if site.GetLayer() else "the stage"
+
+
 def validation_errors(usd, path: Path) -> list[str]:
     """Each error (and warning) as ``validator: message at sites``; [] for a valid file."""
     from importlib import import_module
@@ -20,8 +28,7 @@ def validation_errors(usd, path: Path) -> list[str]:
     for error in context.Validate(stage):
         if error.GetType() == validation.ValidationErrorType.None_:
             continue
-        sites = ", ".join(str(site.GetPrim().GetPath()) if site.GetPrim() else str(site.GetLayer())
-                          for site in error.GetSites())
+        sites = ", ".join(_site(site) for site in error.GetSites())
         problems.append(f"{error.GetValidator().GetMetadata().name if error.GetValidator() else '?'}: "
                         f"{error.GetType()}: {error.GetMessage()} at {sites}")
     return problems
