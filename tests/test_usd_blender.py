@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 
 from legacy_gl.addon.materials.normalised_json import write_table as write_json
 from legacy_gl.addon.scene.description import describe
@@ -97,15 +98,16 @@ def test_blender_s_own_usd_exporter_and_importer_carry_the_gl_parameters_through
     assert {tuple(bits) for bits in imported["bits"].values()} == faces
 
 
-def test_blender_s_stock_importer_shows_the_gl_look_from_display_color(tmp_path):
+@pytest.mark.parametrize("name, meshes", [("light.c", 1), ("movelight.c", 2)])  # movelight: + its lines
+def test_blender_s_stock_importer_shows_the_gl_look_from_display_color(tmp_path, name, meshes):
     """Without the add-on: Blender's own USD importer, each mesh shaded by its displayColor."""
     from legacy_gl.addon.reference.compare import compare_images
     from legacy_gl.addon.reference.harness import render_reference
     from legacy_gl.addon.reference.images import read_png
-    script = ROOT / "examples/light.c"
-    write_scene(import_script(str(script)).frame, tmp_path / "light.usdc", "light.c")
-    answer = _in_blender("stock-render", tmp_path / "light.usdc", tmp_path / "stock.png", 500, 500)
-    assert answer["meshes"] == 1
+    script = ROOT / "examples" / name
+    write_scene(import_script(str(script)).frame, tmp_path / "scene.usdc", name)
+    answer = _in_blender("stock-render", tmp_path / "scene.usdc", tmp_path / "stock.png", 500, 500)
+    assert answer["meshes"] == meshes
     error = compare_images(read_png(tmp_path / "stock.png"), render_reference(script))
     assert error.within_1 >= 0.999 and error.mean_abs <= 0.1, error.summary()
 

@@ -28,6 +28,7 @@ from ..scene.description import Frame, SceneDescription, describe
 from ..scene.draw_order import plan_depths
 from ..scene.frame_json import FrameFormatError, frame_from_json, frame_to_json
 from ..scene.light_plan import light_placement
+from ..scene.line_geometry import line_and_point_corners
 from . import pxr_modules
 from .material_prims import MaterialRecord, write_material
 from .schema import LIGHT_ATTRIBUTES, LIGHT_FIELDS, attribute
@@ -195,10 +196,7 @@ def _write_mesh(usd, stage, path, batch, description, corners, material, facing_
 def scene_stage(frame: Frame, name: str, usd, provenance: str = ""):
     """The stage of one frame; returns (stage, warnings)."""
     description = describe(frame)
-    warnings = []
-    if description.unlit_primitives:
-        warnings.append(f"{len(description.unlit_primitives)} points and lines are kept for the Blender import "
-                        "(legacygl:frame) but not drawn as USD geometry")
+    warnings: list[str] = []
     stage, root = new_stage(usd, name, "scene", provenance)
     prim = stage.GetPrimAtPath(root)
     prim.CreateAttribute(attribute("sceneName"), usd.Sdf.ValueTypeNames.String, custom=True).Set(name)
@@ -258,7 +256,38 @@ def scene_stage(frame: Frame, name: str, usd, provenance: str = ""):
             material_for(vertex_setup, label, line)
         mesh_path = geometry.AppendChild(prim_name(usd, label, taken_meshes))
         _write_mesh(usd, stage, mesh_path, batch, description, corners, material, facing, order)
+    _write_points_and_lines(usd, stage, geometry.AppendChild("PointsAndLines"), description, depths)
     return stage, warnings
+
+
+def _write_points_and_lines(usd, stage, path, description: SceneDescription, depths) -> None:
+    """Points and lines as the thin quads the Blender build draws (one pixel across, from GL's
+    camera; ``line_geometry``), coloured by displayColor as GL lit (or did not light) them."""
+    positions, colours = [], []
+    for primitive in description.unlit_primitives:
+        corners = line_and_point_corners(primitive, description, depths.unlit_depths.get(id(primitive)))
+        if corners is not None:
+            positions.append(corners[0])
+            colours.append(corners[1])
+    if not positions:
+        return
+    points = np.concatenate(positions).astype(np.float32)
+    shown = np.clip(np.concatenate(colours), 0.0, 1.0)
+    mesh = usd.UsdGeom.Mesh.Define(stage, path)
+    count = len(points) // 3
+    mesh.CreatePointsAttr(_vt(usd, "Vec3fArray", points))
+    mesh.CreateFaceVertexCountsAttr(_vt(usd, "IntArray", np.full(count, 3, dtype=np.int32)))
+    mesh.CreateFaceVertexIndicesAttr(_vt(usd, "IntArray", np.arange(3 * count, dtype=np.int32)))
+    mesh.CreateExtentAttr(usd.Vt.Vec3fArray([usd.Gf.Vec3f(*map(float, points.min(axis=0))),
+                                             usd.Gf.Vec3f(*map(float, points.max(axis=0)))]))
+    mesh.CreateSubdivisionSchemeAttr(usd.UsdGeom.Tokens.none)
+    mesh.CreateDoubleSidedAttr(True)
+    types = usd.Sdf.ValueTypeNames
+    _face_varying(usd, mesh.GetPrim(), "displayColor", types.Color3fArray,
+                  _vt(usd, "Vec3fArray", shown[:, :3].astype(np.float32)))
+    _face_varying(usd, mesh.GetPrim(), "displayOpacity", types.FloatArray,
+                  _vt(usd, "FloatArray", shown[:, 3].astype(np.float32)))
+    mesh.GetPrim().CreateAttribute(attribute("drawn"), types.Token, custom=True).Set("pointsAndLines")
 
 
 def write_scene(frame: Frame, path: Path, name: str, usd=None, provenance: str = "") -> list[str]:
