@@ -225,3 +225,40 @@ def test_a_scene_s_table_is_its_materials(tmp_path):
     [batch] = describe(frame).batches
     assert entry["front"]["shininess"] == batch.setup.front.shininess
     assert entry["source"] == {"file": "light.c", "line": 36}
+
+
+def test_a_write_that_fails_leaves_no_file_and_the_old_one_as_it_was(tmp_path):
+    from legacy_gl.addon.usd.stage_files import save_atomically
+
+    class Layer:
+        def Export(self, name):  # writes half a file, then fails, as a full disk would
+            with open(name, "w") as handle:
+                handle.write("#usda 1.0\n(")
+            raise OSError("no space left on device")
+
+    class Stage:
+        def GetRootLayer(self):
+            return Layer()
+
+    (tmp_path / "old.usda").write_text("as it was")
+    for name in ("new.usda", "old.usda"):
+        with pytest.raises(OSError, match="no space"):
+            save_atomically(Stage(), tmp_path / name)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["old.usda"]
+    assert (tmp_path / "old.usda").read_text() == "as it was"
+
+
+def test_keys_and_clicks_are_replayed_before_the_frame_is_written(tmp_path):
+    script = ROOT / "examples/movelight.c"
+    done = _convert(script, "-o", tmp_path / "m.usda", "--clicks", "2")
+    assert done.returncode == 0, done.stderr
+    frame, _ = read_scene(tmp_path / "m.usda")
+    expected = describe(import_script(str(script), clicks=2).frame)
+    unclicked = describe(import_script(str(script)).frame)
+    lights = [light.position for batch in describe(frame).batches for _, light in batch.setup.enabled_lights]
+    assert lights == [light.position for batch in expected.batches for _, light in batch.setup.enabled_lights]
+    assert lights != [light.position for batch in unclicked.batches for _, light in batch.setup.enabled_lights]
+    stage = _stage(tmp_path / "m.usda")
+    written = [tuple(p.GetAttribute("legacygl:eyePosition").Get()) for p in stage.Traverse()
+               if p.HasAPI(USD.UsdLux.LightAPI)]
+    assert written == lights
