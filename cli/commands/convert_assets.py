@@ -67,7 +67,7 @@ def convert_asset(source: str, output: str, keys: str = "", clicks: int = 0, che
 
 def _on_dask(address: str, jobs: list[tuple]) -> list[dict]:
     from distributed import Client
-    with Client(address, timeout=30) as client:
+    with Client(address, timeout=20) as client:
         futures = [client.submit(convert_asset, *job, pure=False) for job in jobs]
         results = []
         for job, future in zip(jobs, futures):
@@ -121,7 +121,11 @@ def run_many(args, known_suffixes: set[str]) -> int:
             for source, output in zip(inputs, output_paths(inputs, folder, suffix))]
     started = time.perf_counter()
     if args.scheduler:
-        results = _on_dask(args.scheduler, jobs)
+        try:
+            results = _on_dask(args.scheduler, jobs)
+        except (OSError, TimeoutError, ValueError) as error:
+            print(f"legacygl convert: cannot use the Dask scheduler at {args.scheduler}: {error}", file=sys.stderr)
+            return 2
     else:
         results = _on_processes(max(1, args.jobs or os.cpu_count() or 1), jobs)
     elapsed = time.perf_counter() - started
