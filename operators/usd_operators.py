@@ -45,7 +45,36 @@ def export_usd(scene, path: str | Path, keys: str = "", clicks: int = 0) -> list
         (frame, name), warnings = read_scene(Path(source), usd=usd), []
     else:
         raise TableError(_where(path), "this scene was not imported from a Legacy GL script or USD file")
-    return warnings + write_scene(frame, Path(path), name, usd=usd)
+    warnings = warnings + write_scene(frame, Path(path), name, usd=usd)
+    edited = _edited_materials(scene, Path(source).name, frame)
+    if edited:
+        warnings.append(f"{', '.join(edited)}: edited in Blender since the import; the export holds "
+                        f"{Path(source).name}'s values (saved .blend files keep the edits)")
+    return warnings
+
+
+def _material_part(setup):
+    """What a GL material holds of a setup (its lights are objects of their own)."""
+    return (setup.lighting, setup.front, setup.back, setup.model, setup.color_material, setup.normalize,
+            setup.rescale_normal)
+
+
+def _edited_materials(scene, collection_name: str, frame) -> list[str]:
+    """The GL materials of the source's collection whose values no setup of the frame has."""
+    from ..addon.scene.description import describe
+    from ..nodes.blender_setup import lighting_setup
+    collection = bpy.data.collections.get(collection_name)
+    if collection is None:
+        return []
+    drawn = {_material_part(setup) for batch in describe(frame).batches for setup in batch.vertex_setups}
+    edited = set()
+    for obj in collection.all_objects:
+        for slot in getattr(obj, "material_slots", ()):
+            material = slot.material
+            if material is not None and material.legacy_gl.is_gl and not material.legacy_gl.material_per_corner:
+                if _material_part(lighting_setup(material, None)[0]) not in drawn:
+                    edited.add(material.name)
+    return sorted(edited)
 
 
 def _where(path):

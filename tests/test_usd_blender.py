@@ -114,7 +114,9 @@ def test_blender_s_stock_importer_shows_the_gl_look_from_display_color(tmp_path,
 
 def test_file_export_writes_with_blender_s_pxr_what_the_command_line_writes(tmp_path):
     script = ROOT / "tests/scenes/colormaterial.c"
-    _in_blender("our-export", script, tmp_path / "exported.usda")
+    warnings = _in_blender("our-export", script, tmp_path / "exported.usda")
+    assert not any("edited in Blender" in w for w in warnings["unedited"])
+    assert any("edited in Blender" in w for w in warnings["edited"])  # an edit is not exported silently
     assert validation_errors(USD, tmp_path / "exported.usda") == []
     write_scene(import_script(str(script)).frame, tmp_path / "cli.usda", "colormaterial.c")
     assert read_table(tmp_path / "exported.usda").entries == read_table(tmp_path / "cli.usda").entries

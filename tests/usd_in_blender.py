@@ -134,7 +134,12 @@ def _in_bpy(command: str, *paths: str) -> dict:
         script, target = paths
         assert bpy.ops.import_scene.legacy_gl(filepath=script) == {"FINISHED"}
         assert bpy.ops.export_scene.legacy_gl_usd(filepath=target) == {"FINISHED"}
-        return {}
+        from legacy_gl.operators.usd_operators import export_usd
+        unedited = export_usd(bpy.context.scene, target + ".again.usda")
+        material = next(m for m in bpy.data.materials if m.legacy_gl.is_gl)
+        material.legacy_gl.front.shininess = 3.0
+        edited = export_usd(bpy.context.scene, target + ".again.usda")
+        return {"unedited": unedited, "edited": edited}
     if command == "blender-export":
         source, target = paths
         assert bpy.ops.import_scene.legacy_gl_usd(filepath=source) == {"FINISHED"}
