@@ -66,7 +66,8 @@ def test_blender_s_pxr_writes_and_usd_core_reads_the_same_bits(tmp_path):
         assert a.setup == b.setup and np.array_equal(a.eye_positions, b.eye_positions)
 
 
-def test_a_scene_rendered_from_its_usd_matches_it_rendered_from_its_script_and_mesa(tmp_path):
+@pytest.mark.parametrize("engine", ["cycles", "eevee"])
+def test_a_scene_rendered_from_its_usd_matches_it_rendered_from_its_script_and_mesa(tmp_path, engine):
     from legacy_gl.addon.reference.compare import compare_images
     from legacy_gl.addon.reference.harness import render_reference
     from legacy_gl.addon.reference.images import read_png
@@ -74,7 +75,7 @@ def test_a_scene_rendered_from_its_usd_matches_it_rendered_from_its_script_and_m
     done = subprocess.run([sys.executable, "-m", "legacy_gl.cli", "convert", str(script), "-o",
                            str(tmp_path / "twoside.usdc")], capture_output=True, text=True, timeout=300, cwd=ROOT)
     assert done.returncode == 0, done.stderr
-    _in_blender("render-pair", script, tmp_path / "twoside.usdc", tmp_path)
+    _in_blender("render-pair", script, tmp_path / "twoside.usdc", tmp_path, engine)
     from_script, from_usd = read_png(tmp_path / "script.png"), read_png(tmp_path / "usd.png")
     mesa = render_reference(script)
     for error in (compare_images(from_usd, from_script), compare_images(from_usd, mesa)):

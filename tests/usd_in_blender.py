@@ -5,9 +5,9 @@
     python usd_in_blender.py read-scene FILE   -> JSON {"version": [...], "setups": n, "triangles": n}
     python usd_in_blender.py write-scene SCRIPT USD
     python usd_in_blender.py validate FILE     -> JSON {"version": [...], "problems": [...]}
-    python usd_in_blender.py render-pair SCRIPT USD OUTDIR
+    python usd_in_blender.py render-pair SCRIPT USD OUTDIR ENGINE
         renders SCRIPT imported as a script and USD imported by File › Import › Legacy GL USD
-        (Cycles, GL-exact) to OUTDIR/script.png and OUTDIR/usd.png
+        (GL-exact, ENGINE cycles or eevee) to OUTDIR/script.png and OUTDIR/usd.png
     python usd_in_blender.py blender-export USD OUT
         imports USD (ours), then Blender's own exporter (bpy.ops.wm.usd_export) writes OUT
     python usd_in_blender.py blender-import FILE -> JSON {"bits": {material: [uint32...]}}
@@ -122,13 +122,13 @@ def _in_bpy(command: str, *paths: str) -> dict:
     from legacy_gl.operators import pipeline, scene_builder
     pipeline.empty_file()
     if command == "render-pair":
-        script, usd_file, folder = paths
+        script, usd_file, folder, engine = paths
         scene_builder.import_into(bpy.context.scene, script)
-        pipeline.render_png(bpy.context.scene, "cycles", Path(folder) / "script.png")
+        pipeline.render_png(bpy.context.scene, engine, Path(folder) / "script.png")
         pipeline.empty_file()
         result = bpy.ops.import_scene.legacy_gl_usd(filepath=usd_file)
         assert result == {"FINISHED"}, result
-        pipeline.render_png(bpy.context.scene, "cycles", Path(folder) / "usd.png")
+        pipeline.render_png(bpy.context.scene, engine, Path(folder) / "usd.png")
         return {"objects": len(bpy.context.scene.objects)}
     if command == "our-export":
         script, target = paths
