@@ -2,7 +2,8 @@
 
 Import rebuilds the scene a USD file of ours holds from the frame it carries
 (``addon/usd/scene_usd.read_scene``): the description, and so the Blender scene, is the one
-its script gave, built as a script import builds it. A file that cannot be read is reported
+its script gave, built as a script import builds it. A material table's file gives its GL
+materials. A file that cannot be read is reported
 (``file: cause``) and leaves the Blender file as it was. Export writes the scene the current
 Blender scene was imported from (its ``legacy_gl.source``: a script, interpreted again with
 the dialog's keys and clicks, or a USD file of ours), as ``./legacygl convert`` does.
@@ -23,13 +24,41 @@ USD_GLOB = "*.usda;*.usdc;*.usd"
 
 
 def import_usd(scene, path: str | Path, shading: str = "AUTO"):
-    """Builds the scene of a USD file of ours into ``scene``; raises TableError for a file that is not one."""
+    """Builds the scene of a USD file of ours into ``scene`` (a BuiltScene), or for a material
+    table makes its GL materials (a list); raises TableError for a file that is neither."""
     from ..addon.scene.description import describe
+    from ..addon.usd.scene_sources import usd_content
     from ..addon.usd.scene_usd import read_scene
     from . import scene_builder
     from .usd_pxr import blender_usd
-    frame, _name = read_scene(Path(path), usd=blender_usd())
+    usd = blender_usd()
+    if usd_content(Path(path)) == "table":
+        return import_table(Path(path), usd)
+    frame, _name = read_scene(Path(path), usd=usd)
     return scene_builder.build_scene(scene, describe(frame), str(path), shading)
+
+
+def import_table(path: Path, usd) -> list:
+    """One GL material per entry (``Material.legacy_gl`` bit for bit), shown by its closest
+    Principled BSDF until Object › Apply GL Lighting shades the objects it is given GL-exact."""
+    from ..addon.gl.state import LightingSetup
+    from ..addon.usd.table_usd import read_table
+    from .conversions import convert_to_principled
+    from .gl_materials import fill_properties
+    table = read_table(path, usd=usd)
+    made = []
+    try:
+        for entry in table.entries:
+            material = bpy.data.materials.new(entry.name)
+            made.append(material)
+            setup = LightingSetup(lighting=entry.lighting, front=entry.front, back=entry.back_material)
+            fill_properties(material, setup, False, {})
+            convert_to_principled(material)
+    except BaseException:
+        for material in made:  # a failed import leaves the file as it was
+            bpy.data.materials.remove(material)
+        raise
+    return made
 
 
 def export_usd(scene, path: str | Path, keys: str = "", clicks: int = 0) -> list[str]:
@@ -108,7 +137,11 @@ class IMPORT_SCENE_OT_legacy_gl_usd(bpy.types.Operator, ImportHelper):
                 self.report({"ERROR"}, f"{path}: {type(error).__name__}: {error}")
                 continue
             imported += 1
-            self.report({"INFO"}, f"Imported {len(built.objects)} objects into collection {built.collection.name!r}")
+            if isinstance(built, list):
+                self.report({"INFO"}, f"Imported {len(built)} GL materials from {os.path.basename(path)}")
+            else:
+                self.report({"INFO"}, f"Imported {len(built.objects)} objects into collection "
+                                      f"{built.collection.name!r}")
         return {"FINISHED"} if imported else {"CANCELLED"}
 
 

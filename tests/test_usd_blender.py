@@ -125,3 +125,13 @@ def test_file_export_writes_with_blender_s_pxr_what_the_command_line_writes(tmp_
     assert name == "colormaterial.c"
     for a, b in zip(describe(exported).batches, describe(read_scene(tmp_path / "cli.usda")[0]).batches):
         assert a.setup == b.setup and np.array_equal(a.eye_positions, b.eye_positions)
+
+
+def test_file_import_of_a_table_makes_its_gl_materials_bit_for_bit(tmp_path):
+    table = _random_table(8, seed=21)
+    write_table(table, tmp_path / "t.usdc")
+    answer = _in_blender("table-import", tmp_path / "t.usdc")
+    assert sorted(answer["bits"]) == sorted(entry.name for entry in table.entries)
+    for entry in table.entries:
+        assert answer["bits"][entry.name] == _bits(entry).tolist()
+        assert answer["lighting"][entry.name] == entry.lighting

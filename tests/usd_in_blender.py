@@ -14,6 +14,8 @@
         Blender's own importer (bpy.ops.wm.usd_import) reads FILE; the GL materials' parameters
     python usd_in_blender.py our-export SCRIPT OUT
         imports SCRIPT (File › Import › Legacy GL script), then File › Export › Legacy GL USD writes OUT
+    python usd_in_blender.py table-import USD -> JSON {"bits": ..., "lighting": ...}
+        File › Import › Legacy GL USD of a material table: its GL materials
     python usd_in_blender.py stock-render USD OUT.png WIDTH HEIGHT
         without the add-on: Blender's own importer reads USD, every mesh is shaded by its
         displayColor (an Attribute node into Emission), Raw colour, rendered with Cycles
@@ -61,7 +63,7 @@ def main(command: str, *paths: str) -> dict:
         write_scene(import_script(paths[0]).frame, paths[1], "scene.c", usd=usd)
     elif command == "stock-render":
         answer.update(_stock_render(*paths))
-    elif command in ("render-pair", "blender-export", "blender-import", "our-export"):
+    elif command in ("render-pair", "blender-export", "blender-import", "our-export", "table-import"):
         answer.update(_in_bpy(command, *paths))
     elif command == "validate":
         answer["problems"] = validation_errors(usd, paths[0])
@@ -140,6 +142,11 @@ def _in_bpy(command: str, *paths: str) -> dict:
         material.legacy_gl.front.shininess = 3.0
         edited = export_usd(bpy.context.scene, target + ".again.usda")
         return {"unedited": unedited, "edited": edited}
+    if command == "table-import":
+        [source] = paths
+        assert bpy.ops.import_scene.legacy_gl_usd(filepath=source) == {"FINISHED"}
+        return {"bits": {m.name: _material_bits(m) for m in bpy.data.materials if m.legacy_gl.is_gl},
+                "lighting": {m.name: m.legacy_gl.lighting for m in bpy.data.materials if m.legacy_gl.is_gl}}
     if command == "blender-export":
         source, target = paths
         assert bpy.ops.import_scene.legacy_gl_usd(filepath=source) == {"FINISHED"}
