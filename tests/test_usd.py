@@ -262,3 +262,18 @@ def test_keys_and_clicks_are_replayed_before_the_frame_is_written(tmp_path):
     written = [tuple(p.GetAttribute("legacygl:eyePosition").Get()) for p in stage.Traverse()
                if p.HasAPI(USD.UsdLux.LightAPI)]
     assert written == lights
+
+
+def test_a_scene_whose_material_was_edited_after_writing_is_refused_not_rebuilt_without_the_edit(tmp_path):
+    frame = import_script(str(ROOT / "examples/light.c")).frame
+    write_scene(frame, tmp_path / "s.usda", "light.c")
+    assert read_scene(tmp_path / "s.usda")[1] == "light.c"
+    text = (tmp_path / "s.usda").read_text()
+    assert text.count("float inputs:frontShininess = 50") == 1
+    (tmp_path / "s.usda").write_text(text.replace("float inputs:frontShininess = 50", "float inputs:frontShininess = 7"))
+    done = _convert(tmp_path / "s.usda", "-o", tmp_path / "again.usdc")
+    assert done.returncode == 2 and "light_c_36_material" in done.stderr and "edited" in done.stderr
+    assert not (tmp_path / "again.usdc").exists()
+    done = _convert(tmp_path / "s.usda", "-o", tmp_path / "table.json")  # the table reads what the file says
+    assert done.returncode == 0 and json.loads((tmp_path / "table.json").read_text())[
+        "materials"][0]["front"]["shininess"] == 7.0

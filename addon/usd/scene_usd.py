@@ -30,7 +30,7 @@ from ..scene.frame_json import FrameFormatError, frame_from_json, frame_to_json
 from ..scene.light_plan import light_placement
 from ..scene.line_geometry import line_and_point_corners
 from . import pxr_modules
-from .material_prims import MaterialRecord, write_material
+from .material_prims import MaterialRecord, PrimLocation, is_ours, read_material, write_material
 from .schema import LIGHT_ATTRIBUTES, LIGHT_FIELDS, attribute
 from .stage_files import new_stage, open_ours, prim_name, save_atomically
 
@@ -314,5 +314,30 @@ def read_scene(path: Path, usd=None) -> tuple[Frame, str]:
         raise TableError(where, f"{attribute('frame')}: {error}") from None
     identities = root.GetAttribute(attribute("setupIdentities"))
     frame = with_identities(frame, list(identities.Get()) if identities and identities.HasAuthoredValue() else None)
-    name = root.GetAttribute(attribute("sceneName"))
-    return frame, str(name.Get()) if name and name.HasAuthoredValue() else root.GetName()
+    name_attr = root.GetAttribute(attribute("sceneName"))
+    name = str(name_attr.Get()) if name_attr and name_attr.HasAuthoredValue() else root.GetName()
+    _check_materials_match_frame(usd, stage, frame, name, str(path))
+    return frame, name
+
+
+def _records(usd, stage, file: str) -> dict[str, MaterialRecord]:
+    found = {}
+    for prim in stage.Traverse():
+        material = usd.UsdShade.Material(prim)
+        if material and is_ours(usd, material):
+            found[str(prim.GetPath())] = read_material(usd, material, file)
+    return found
+
+
+def _check_materials_match_frame(usd, stage, frame: Frame, name: str, file: str) -> None:
+    """Everything rebuilt from a scene file comes from its frame; a material whose GL parameters
+    were changed after writing would silently be lost, so it is refused (TableError)."""
+    written = _records(usd, stage, file)
+    expected = _records(usd, scene_stage(frame, name, usd)[0], file)
+    for path in sorted(set(written) | set(expected)):
+        if written.get(path) != expected.get(path):
+            cause = ("is not in the frame the file holds" if path not in expected else
+                     "is missing" if path not in written else
+                     "has GL parameters other than the frame the file holds (edited after it was written?)")
+            raise TableError(PrimLocation(file, 0, 0, path), f"the material {cause}; the scene is rebuilt "
+                             "from legacygl:frame, so the edit would be lost")

@@ -91,7 +91,10 @@ def convert_one(source: Path, output: Path, keys: str = "", clicks: int = 0) -> 
     from ...addon.script.runtime.interface import ScriptError
     in_suffix, out_suffix = source.suffix.lower(), output.suffix.lower()
     try:
-        if _is_scene(source) and (out_suffix in SCENE_WRITERS or out_suffix in TABLE_WRITERS):
+        # A script is a scene whatever the output; a USD scene is rebuilt only into a scene (its
+        # table is read from its materials, as the file holds them).
+        script_to_table = in_suffix == ".c" and out_suffix in TABLE_WRITERS
+        if _is_scene(source) and (out_suffix in SCENE_WRITERS or script_to_table):
             frame, warnings, name = _load(SCENE_READERS[in_suffix])(source, keys, clicks)
             if out_suffix in SCENE_WRITERS:
                 warnings += _load(SCENE_WRITERS[out_suffix])(frame, output, name)
