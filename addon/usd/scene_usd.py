@@ -1,15 +1,13 @@
 """A converted scene (one frame of a GL program) as a USD stage, and its frame read back.
 
-What other tools draw: one Mesh per batch (every triangle owns its corners, as GL rasterises
-them) with face-varying normals and the baked GL-exact lighting as face-varying
-``primvars:displayColor``/``displayOpacity`` (the side GL shows from its camera, flat or
-Gouraud as the script's glShadeModel says), UsdLux lights, the camera, and per setup a
-Material (``material_prims``). What a GL-exact rebuild needs, as ours: the per-corner data
-(``primvars:legacygl:*``: where each corner is lit, its current colour, lit front and back
-colour, 1/w, clipped corners' sources and weights, per-corner materials), the drawing order
-(``legacygl:drawOrder`` per face) and batch state, each light's exact parameters, and the
-frame itself as validated JSON (``legacygl:frame``, ``addon/scene/frame_json.py``), from
-which the Blender import rebuilds the very description the script gave.
+The stage (``stage_files``): per batch a Mesh (``mesh_prims``: face-varying normals, the baked
+GL-exact lighting as displayColor/displayOpacity, our corner data and drawing order), per
+lighting setup a Material (``material_prims``), the enabled GL lights and the camera
+(``lights_and_camera``), points and lines as thin quads. And the frame itself as validated JSON
+(``legacygl:frame``, ``addon/scene/frame_json.py``) with which of its setups were one object
+(``legacygl:setupIdentities``): ``read_scene`` gives back the very frame the script gave, from
+which the Blender import builds what a script import builds. A file whose materials no longer
+match its frame is refused for that, since the rebuild would lose the edit.
 """
 from __future__ import annotations
 
@@ -19,33 +17,19 @@ from pathlib import Path
 
 import numpy as np
 
-from ..gl.enums import GL_CW, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK
+from ..gl.enums import GL_FLAT
 from ..gl.state import LightingSetup, LightSource
 from ..materials.table import SourceLocation, TableError
-from ..scene.camera_plan import camera_settings
 from ..scene.corner_data import corner_data, front_facing, kept_triangles
-from ..scene.description import Frame, SceneDescription, describe
+from ..scene.description import Frame, describe
 from ..scene.draw_order import plan_depths
 from ..scene.frame_json import FrameFormatError, frame_from_json, frame_to_json
-from ..scene.light_plan import light_placement
-from ..scene.line_geometry import line_and_point_corners
 from . import pxr_modules
+from .lights_and_camera import write_camera, write_light
 from .material_prims import MaterialRecord, PrimLocation, is_ours, read_material, write_material
-from .schema import LIGHT_ATTRIBUTES, LIGHT_FIELDS, attribute
+from .mesh_prims import write_mesh, write_points_and_lines
+from .schema import attribute
 from .stage_files import new_stage, open_ours, prim_name, save_atomically
-
-_FOCAL_LENGTH = 50.0      # a perspective camera's focal length; only its ratio to the aperture matters
-_APERTURE_UNIT = 0.1      # USD's apertures (orthographic) are in tenths of a scene unit
-
-
-def _matrix(usd, column_major: np.ndarray):
-    """Our (4, 4) matrices act on column vectors; Gf's on row vectors."""
-    return usd.Gf.Matrix4d(np.asarray(column_major, dtype=np.float64).T.tolist())
-
-
-def _set_transform(usd, xformable, matrix: np.ndarray) -> None:
-    xformable.AddTransformOp().Set(_matrix(usd, matrix))
-
 
 def setup_identities(frame: Frame) -> list[int]:
     """Which setups of the frame's primitives are one object (describe() groups batches by setup
@@ -64,133 +48,6 @@ def with_identities(frame: Frame, identities: list[int] | None) -> Frame:
     chosen = iter([shared.setdefault(setup if identities is None else identities[i], setup)
                    for i, setup in enumerate(flat)])
     return replace(frame, primitives=[replace(p, setups=[next(chosen) for _ in p.setups]) for p in frame.primitives])
-
-
-def _rotation_with_minus_z(direction: np.ndarray) -> np.ndarray:
-    """A rotation whose -Z axis is ``direction`` (a UsdLux light shines along its -Z)."""
-    z = -direction / np.linalg.norm(direction)
-    helper = np.array((1.0, 0.0, 0.0)) if abs(z[0]) < 0.9 else np.array((0.0, 1.0, 0.0))
-    x = np.cross(helper, z)
-    x /= np.linalg.norm(x)
-    return np.stack([x, np.cross(z, x), z], axis=1)
-
-
-def _write_light(usd, stage, path, index: int, light: LightSource, eye_to_world: np.ndarray):
-    placement, positional = light_placement(light, eye_to_world)
-    colour = np.clip(np.asarray(light.diffuse[:3], dtype=np.float64), 0.0, None)
-    brightest = float(colour.max())
-    if positional:
-        lux = usd.UsdLux.SphereLight.Define(stage, path)
-        lux.CreateTreatAsPointAttr(True)
-        if light.is_spot:
-            direction = eye_to_world[:3, :3] @ np.asarray(light.spot_direction, dtype=np.float64)
-            if np.linalg.norm(direction) > 0.0:
-                placement[:3, :3] = _rotation_with_minus_z(direction)
-            shaping = usd.UsdLux.ShapingAPI.Apply(lux.GetPrim())
-            shaping.CreateShapingConeAngleAttr(float(light.spot_cutoff))
-    else:
-        lux = usd.UsdLux.DistantLight.Define(stage, path)
-    lux.CreateColorAttr(usd.Gf.Vec3f(*(colour / brightest if brightest > 0 else (1.0, 1.0, 1.0))))
-    lux.CreateIntensityAttr(brightest)
-    _set_transform(usd, lux, placement)
-    prim = lux.GetPrim()
-    for name, type_name in LIGHT_ATTRIBUTES.items():
-        value = index if name == "index" else getattr(light, LIGHT_FIELDS[name])
-        sdf_type = getattr(usd.Sdf.ValueTypeNames, type_name[0].upper() + type_name[1:])
-        if isinstance(value, tuple):
-            value = getattr(usd.Gf, f"Vec{len(value)}d")(*value)
-        prim.CreateAttribute(attribute(name), sdf_type, custom=True).Set(value)
-    return prim
-
-
-def _write_camera(usd, stage, path, description: SceneDescription, clip_range):
-    settings = camera_settings(description.projection, description.viewport, description.window_size, clip_range)
-    camera = usd.UsdGeom.Camera.Define(stage, path)
-    width, height = description.window_size
-    aspect = (height * settings.pixel_aspect[1]) / (width * settings.pixel_aspect[0])
-    if settings.perspective:
-        camera.CreateProjectionAttr(usd.UsdGeom.Tokens.perspective)
-        camera.CreateFocalLengthAttr(_FOCAL_LENGTH)
-        horizontal = _FOCAL_LENGTH / settings.lens_over_sensor
-    else:
-        camera.CreateProjectionAttr(usd.UsdGeom.Tokens.orthographic)
-        horizontal = settings.ortho_scale / _APERTURE_UNIT
-    camera.CreateHorizontalApertureAttr(horizontal)
-    camera.CreateVerticalApertureAttr(horizontal * aspect)
-    camera.CreateHorizontalApertureOffsetAttr(settings.shift_x * horizontal)
-    camera.CreateVerticalApertureOffsetAttr(settings.shift_y * horizontal)
-    camera.CreateClippingRangeAttr(usd.Gf.Vec2f(settings.clip_start, settings.clip_end))
-    standoff = np.eye(4)
-    standoff[2, 3] = settings.eye_offset
-    _set_transform(usd, camera, description.eye_to_world @ standoff)
-    return camera
-
-
-def _face_varying(usd, mesh_prim, name: str, type_name, values):
-    primvar = usd.UsdGeom.PrimvarsAPI(mesh_prim).CreatePrimvar(name, type_name, usd.UsdGeom.Tokens.faceVarying)
-    primvar.Set(values)
-    return primvar
-
-
-def _vt(usd, kind: str, array: np.ndarray):
-    return getattr(usd.Vt, kind).FromNumpy(np.ascontiguousarray(array))
-
-
-def _write_mesh(usd, stage, path, batch, description, corners, material, facing_front: np.ndarray,
-                draw_order: np.ndarray):
-    mesh = usd.UsdGeom.Mesh.Define(stage, path)
-    prim = mesh.GetPrim()
-    count = corners.triangle_count
-    points = corners.positions.astype(np.float32)
-    mesh.CreatePointsAttr(_vt(usd, "Vec3fArray", points))
-    mesh.CreateFaceVertexCountsAttr(_vt(usd, "IntArray", np.full(count, 3, dtype=np.int32)))
-    mesh.CreateFaceVertexIndicesAttr(_vt(usd, "IntArray", np.arange(3 * count, dtype=np.int32)))
-    mesh.CreateExtentAttr(usd.Vt.Vec3fArray([usd.Gf.Vec3f(*map(float, points.min(axis=0))),
-                                             usd.Gf.Vec3f(*map(float, points.max(axis=0)))]))
-    mesh.CreateSubdivisionSchemeAttr(usd.UsdGeom.Tokens.none)
-    mesh.CreateDoubleSidedAttr(True)   # GL draws both faces of what it does not cull (culled faces are left out)
-    mesh.CreateOrientationAttr(usd.UsdGeom.Tokens.leftHanded if batch.front_face == GL_CW
-                               else usd.UsdGeom.Tokens.rightHanded)
-    mesh.CreateNormalsAttr(_vt(usd, "Vec3fArray", corners.normals.astype(np.float32)))
-    mesh.SetNormalsInterpolation(usd.UsdGeom.Tokens.faceVarying)
-    # The side GL shows from its camera: the back colour on back-facing triangles (two-sided).
-    shown = corners.lit
-    if corners.lit_back is not None:
-        shown = np.where(np.repeat(facing_front, 3)[:, None], corners.lit, corners.lit_back)
-    shown = np.clip(shown, 0.0, 1.0)
-    types = usd.Sdf.ValueTypeNames
-    _face_varying(usd, prim, "displayColor", types.Color3fArray, _vt(usd, "Vec3fArray", shown[:, :3].astype(np.float32)))
-    _face_varying(usd, prim, "displayOpacity", types.FloatArray, _vt(usd, "FloatArray", shown[:, 3].astype(np.float32)))
-    # Ours, exact (double where the importer computes in float64).
-    _face_varying(usd, prim, "legacygl:litPosition", types.Double3Array, _vt(usd, "Vec3dArray", corners.lit_positions))
-    _face_varying(usd, prim, "legacygl:color", types.Double4Array, _vt(usd, "Vec4dArray", corners.colors))
-    _face_varying(usd, prim, "legacygl:lit", types.Double4Array, _vt(usd, "Vec4dArray", corners.lit))
-    if corners.lit_back is not None:
-        _face_varying(usd, prim, "legacygl:litBack", types.Double4Array, _vt(usd, "Vec4dArray", corners.lit_back))
-    if corners.inverse_w is not None:
-        _face_varying(usd, prim, "legacygl:inverseW", types.DoubleArray, _vt(usd, "DoubleArray", corners.inverse_w))
-    if corners.clip_sources is not None:
-        _face_varying(usd, prim, "legacygl:clipSources", types.Int3Array,
-                      _vt(usd, "Vec3iArray", corners.clip_sources.astype(np.int32)))
-        _face_varying(usd, prim, "legacygl:clipWeights", types.Double3Array, _vt(usd, "Vec3dArray", corners.clip_weights))
-    for name, values in (corners.materials or {}).items():
-        values = np.asarray(values, dtype=np.float64)
-        kind = {1: "DoubleArray", 4: "Vec4dArray"}[1 if values.ndim == 1 else values.shape[1]]
-        type_name = types.DoubleArray if values.ndim == 1 else types.Double4Array
-        _face_varying(usd, prim, f"legacygl:material:{name}", type_name, _vt(usd, kind, values))
-    usd.UsdGeom.PrimvarsAPI(prim).CreatePrimvar("legacygl:drawOrder", types.IntArray,
-                                                usd.UsdGeom.Tokens.uniform).Set(
-        _vt(usd, "IntArray", draw_order.astype(np.int32)))
-    for name, type_name, value in (
-            ("shadeModel", types.Token, "flat" if batch.shade_model == GL_FLAT else "smooth"),
-            ("frontFace", types.Token, "cw" if batch.front_face == GL_CW else "ccw"),
-            ("cullFace", types.Token, {None: "none", GL_FRONT: "front", GL_FRONT_AND_BACK: "front_and_back"}.get(
-                batch.cull_face, "back")),
-            ("depthTest", types.Bool, bool(batch.depth_test)),
-            ("drawnAt", types.StringArray, [":".join(map(str, s)) for s in batch.sources if s])):
-        prim.CreateAttribute(attribute(name), type_name, custom=True).Set(value)
-    usd.UsdShade.MaterialBindingAPI.Apply(prim).Bind(material)
-    return mesh
 
 
 def scene_stage(frame: Frame, name: str, usd, provenance: str = ""):
@@ -212,7 +69,7 @@ def scene_stage(frame: Frame, name: str, usd, provenance: str = ""):
         usd.Gf.Vec4d(*description.clear_color))
     eye_to_world = description.eye_to_world
     depths = plan_depths(description)
-    _write_camera(usd, stage, root.AppendChild("Camera"), description, depths.clip_range)
+    write_camera(usd, stage, root.AppendChild("Camera"), description, depths.clip_range)
 
     lights_scope = usd.UsdGeom.Scope.Define(stage, root.AppendChild("Lights")).GetPath()
     materials_scope = usd.UsdGeom.Scope.Define(stage, root.AppendChild("Materials")).GetPath()
@@ -232,7 +89,7 @@ def scene_stage(frame: Frame, name: str, usd, provenance: str = ""):
             for index, light in setup.enabled_lights:
                 if (index, light) not in light_prims:
                     light_path = lights_scope.AppendChild(prim_name(usd, f"GL_LIGHT{index}", taken_lights))
-                    light_prims[index, light] = _write_light(usd, stage, light_path, index, light, eye_to_world)
+                    light_prims[index, light] = write_light(usd, stage, light_path, index, light, eye_to_world)
                 targets.append(light_prims[index, light].GetPath())
             material.GetPrim().CreateRelationship(attribute("lights"), custom=True).SetTargets(targets)
             materials[setup] = material
@@ -255,39 +112,9 @@ def scene_stage(frame: Frame, name: str, usd, provenance: str = ""):
         for vertex_setup in dict.fromkeys(batch.vertex_setups):
             material_for(vertex_setup, label, line)
         mesh_path = geometry.AppendChild(prim_name(usd, label, taken_meshes))
-        _write_mesh(usd, stage, mesh_path, batch, description, corners, material, facing, order)
-    _write_points_and_lines(usd, stage, geometry.AppendChild("PointsAndLines"), description, depths)
+        write_mesh(usd, stage, mesh_path, batch, description, corners, material, facing, order)
+    write_points_and_lines(usd, stage, geometry.AppendChild("PointsAndLines"), description, depths)
     return stage, warnings
-
-
-def _write_points_and_lines(usd, stage, path, description: SceneDescription, depths) -> None:
-    """Points and lines as the thin quads the Blender build draws (one pixel across, from GL's
-    camera; ``line_geometry``), coloured by displayColor as GL lit (or did not light) them."""
-    positions, colours = [], []
-    for primitive in description.unlit_primitives:
-        corners = line_and_point_corners(primitive, description, depths.unlit_depths.get(id(primitive)))
-        if corners is not None:
-            positions.append(corners[0])
-            colours.append(corners[1])
-    if not positions:
-        return
-    points = np.concatenate(positions).astype(np.float32)
-    shown = np.clip(np.concatenate(colours), 0.0, 1.0)
-    mesh = usd.UsdGeom.Mesh.Define(stage, path)
-    count = len(points) // 3
-    mesh.CreatePointsAttr(_vt(usd, "Vec3fArray", points))
-    mesh.CreateFaceVertexCountsAttr(_vt(usd, "IntArray", np.full(count, 3, dtype=np.int32)))
-    mesh.CreateFaceVertexIndicesAttr(_vt(usd, "IntArray", np.arange(3 * count, dtype=np.int32)))
-    mesh.CreateExtentAttr(usd.Vt.Vec3fArray([usd.Gf.Vec3f(*map(float, points.min(axis=0))),
-                                             usd.Gf.Vec3f(*map(float, points.max(axis=0)))]))
-    mesh.CreateSubdivisionSchemeAttr(usd.UsdGeom.Tokens.none)
-    mesh.CreateDoubleSidedAttr(True)
-    types = usd.Sdf.ValueTypeNames
-    _face_varying(usd, mesh.GetPrim(), "displayColor", types.Color3fArray,
-                  _vt(usd, "Vec3fArray", shown[:, :3].astype(np.float32)))
-    _face_varying(usd, mesh.GetPrim(), "displayOpacity", types.FloatArray,
-                  _vt(usd, "FloatArray", shown[:, 3].astype(np.float32)))
-    mesh.GetPrim().CreateAttribute(attribute("drawn"), types.Token, custom=True).Set("pointsAndLines")
 
 
 def write_scene(frame: Frame, path: Path, name: str, usd=None, provenance: str = "") -> list[str]:
