@@ -88,6 +88,7 @@ def test_blender_s_own_usd_exporter_and_importer_carry_the_gl_parameters_through
     exported = _in_blender("blender-export", tmp_path / "ours.usda", tmp_path / "blender.usdc")
     ours = read_table(tmp_path / "ours.usda")
     theirs = read_table(tmp_path / "blender.usdc")  # Blender wrote it; our shader is on its materials
+    assert validation_errors(USD, tmp_path / "blender.usdc") == []
     faces = {tuple(_bits(entry).tolist()) for entry in ours.entries}
     assert {tuple(_bits(entry).tolist()) for entry in theirs.entries} == faces
     assert {tuple(bits) for bits in exported["bits"].values()} == faces
