@@ -44,6 +44,11 @@ MODULE_MARKERS = {
     "test_triangulate": ("mesa",),
     "test_vertex_arrays": ("mesa",),
     "test_lighting_random": ("mesa",),
+    "test_material_sheet": ("blender", "mesa", "slow"),
+    "test_obj_assets": ("blender", "mesa", "slow"),
+    "test_table_operators": ("blender", "slow"),
+    "test_table_readers": (),
+    "test_table_header_gcc": ("mesa",),  # against gcc, the reference's compiler
     "test_usd": (),  # usd-core only; the one test against Mesa asks for the mesa fixture
     "test_usd_blender": ("blender", "mesa", "slow"),
     "test_usd_assets": ("slow",),

@@ -1,37 +1,28 @@
 """``./legacygl convert INPUT... -o OUTPUT``: material tables, scenes and assets into another form.
 
 The input's reader is chosen by its suffix, the output's writer by its suffix. Entries a reader
-had to skip are reported as ``file:line: cause`` on stderr and the rest is converted; an input
-that cannot be read at all exits 2 and writes nothing.
+had to skip are reported as ``file:line: cause`` on stderr and the rest is converted, as are the
+reader's warnings (parts taken from GL's defaults); an input that cannot be read at all (or a
+table the output's form cannot hold) exits 2 and writes nothing. ``--shininess-unit`` goes to
+the readers that take ``shininess_unit_option`` (CSV, JSON, C headers) and is refused for others.
 
 A scene script (``.c``) is interpreted (``--keys``/``--clicks`` replayed first) and written as a
-USD stage (``addon/usd/scene_usd.py``), or as the table of its materials; a USD file of ours is
-rewritten (a scene from the frame it holds) or read as its material table. Several inputs, or a
+USD stage (``addon/usd/scene_usd.py``), or as the table of its materials; a USD scene of ours is
+rewritten from the frame it holds, and its table read from its materials. Several inputs, or a
 folder, convert in parallel (``convert_assets.py``; ``--scheduler`` on a Dask cluster) into the
 folder ``-o`` names, with a summary.
 """
 from __future__ import annotations
 
 import importlib
+import inspect
 import sys
 from pathlib import Path
 
+from ...addon.materials import table_forms
 from .event_arguments import add_event_arguments
 
-# suffix -> "module:function"; a table reader takes a Path and returns a MaterialTable.
-TABLE_READERS = {
-    ".json": "legacy_gl.addon.materials.normalised_json:read_table",
-    ".usda": "legacy_gl.addon.usd.table_usd:read_table",
-    ".usdc": "legacy_gl.addon.usd.table_usd:read_table",
-    ".usd": "legacy_gl.addon.usd.table_usd:read_table",
-}
-# suffix -> "module:function"; a table writer takes (MaterialTable, Path).
-TABLE_WRITERS = {
-    ".json": "legacy_gl.addon.materials.normalised_json:write_table",
-    ".usda": "legacy_gl.addon.usd.table_usd:write_table",
-    ".usdc": "legacy_gl.addon.usd.table_usd:write_table",
-    ".usd": "legacy_gl.addon.usd.table_usd:write_table",
-}
+# Table readers and writers: addon/materials/table_forms.py (USD among them).
 # suffix -> "module:function"; a scene reader takes (Path, keys, clicks) and returns (Frame, warnings, name).
 SCENE_READERS = {
     ".c": "legacy_gl.addon.usd.scene_sources:script_frame",
@@ -45,7 +36,7 @@ SCENE_WRITERS = {
     ".usdc": "legacy_gl.addon.usd.scene_usd:write_scene",
     ".usd": "legacy_gl.addon.usd.scene_usd:write_scene",
 }
-# A scene written as a table: the table of its materials.
+# A script written as a table: the table of its materials.
 SCENE_TABLE = "legacy_gl.addon.usd.scene_sources:scene_table"
 
 
@@ -63,9 +54,12 @@ def add_arguments(parser) -> None:
                         help="a table, scene script or USD file; several, or a folder, convert in parallel")
     parser.add_argument("-o", "--output", type=Path, required=True,
                         help="where to write it, its suffix picking the form; with several inputs a folder")
+    parser.add_argument("--shininess-unit", choices=("gl", "fraction"), default=None,
+                        help="the unit of the table's shininess: GL's 0-128 or a fraction of 128 (CSV, JSON, "
+                             "C headers; must agree with a declaration in the file)")
+    add_event_arguments(parser)
     parser.add_argument("--format", default=".usda",
                         help="with several inputs: the suffix of each output (default .usda)")
-    add_event_arguments(parser)
     parser.add_argument("--jobs", type=int, default=None, help="with several inputs: parallel processes")
     parser.add_argument("--scheduler", default=None,
                         help="with several inputs: run on the Dask distributed scheduler at ADDRESS")
@@ -73,19 +67,48 @@ def add_arguments(parser) -> None:
                         help="with several inputs: each script's error against Mesa in the summary")
 
 
+def known_inputs() -> set[str]:
+    return set(SCENE_READERS) | set(table_forms.READERS)
+
+
 def _is_scene(path: Path) -> bool:
     """A scene script, or a USD file of ours that holds a scene."""
     suffix = path.suffix.lower()
     if suffix == ".c":
         return True
-    if suffix in (".usda", ".usdc", ".usd"):
+    if suffix in SCENE_WRITERS:
         from ...addon.usd.scene_sources import usd_content
         return usd_content(path) == "scene"
     return False
 
 
-def convert_one(source: Path, output: Path, keys: str = "", clicks: int = 0) -> list[str]:
-    """Converts one input; returns the report lines (warnings first, "warning: " prefixed), or
+def _convert_table(source: Path, output: Path, shininess_unit: str | None) -> list[str]:
+    read, write = table_forms.reader_for(source), table_forms.writer_for(output)
+    if read is None or write is None:
+        unknown = source if read is None else output
+        known = sorted(known_inputs() if read is None else set(table_forms.WRITERS) | set(SCENE_WRITERS))
+        raise ConversionError(f"{unknown}: no converter for {unknown.suffix or 'files without a suffix'}"
+                              f" (known: {', '.join(known)})")
+    options = {}
+    if shininess_unit:
+        if "shininess_unit_option" not in inspect.signature(read).parameters:
+            raise ConversionError(f"--shininess-unit does not apply to {source.suffix} files")
+        options["shininess_unit_option"] = shininess_unit
+    table = read(source, **options)
+    lines = [f"warning: {warning}" for warning in table.warnings]
+    lines += [f"skipped: {problem}" for problem in table.problems]
+    from ...addon.materials.table import TableError
+    try:
+        write(table, output)
+    except TableError as error:
+        raise ConversionError(f"{output}: {error}") from None
+    return lines + [f"{output}: {len(table.entries)} materials"
+                    + (f", {len(table.problems)} skipped" if table.problems else "")]
+
+
+def convert_one(source: Path, output: Path, keys: str = "", clicks: int = 0,
+                shininess_unit: str | None = None) -> list[str]:
+    """Converts one input; returns the report lines ("warning: " and "skipped: " ones first), or
     raises ConversionError. Nothing is written on failure (every writer writes atomically)."""
     from ...addon.materials.table import TableError
     from ...addon.script.runtime.interface import ScriptError
@@ -93,37 +116,29 @@ def convert_one(source: Path, output: Path, keys: str = "", clicks: int = 0) -> 
     try:
         # A script is a scene whatever the output; a USD scene is rebuilt only into a scene (its
         # table is read from its materials, as the file holds them).
-        script_to_table = in_suffix == ".c" and out_suffix in TABLE_WRITERS
+        script_to_table = in_suffix == ".c" and table_forms.writer_for(output) is not None
         if _is_scene(source) and (out_suffix in SCENE_WRITERS or script_to_table):
+            if shininess_unit:
+                raise ConversionError(f"--shininess-unit does not apply to {source.suffix} files")
             frame, warnings, name = _load(SCENE_READERS[in_suffix])(source, keys, clicks)
             if out_suffix in SCENE_WRITERS:
                 warnings += _load(SCENE_WRITERS[out_suffix])(frame, output, name)
                 return [f"warning: {w}" for w in warnings] + [f"{output}: the scene of {name}"]
             table = _load(SCENE_TABLE)(frame, name)
-            _load(TABLE_WRITERS[out_suffix])(table, output)
+            table_forms.writer_for(output)(table, output)
             return [f"warning: {w}" for w in warnings] + [f"{output}: {len(table.entries)} materials"]
-        reader = TABLE_READERS.get(in_suffix)
-        writer = TABLE_WRITERS.get(out_suffix)
-        if reader is None or writer is None:
-            unknown = source if reader is None else output
-            known = sorted(set(TABLE_READERS) | set(SCENE_READERS) if reader is None else TABLE_WRITERS)
-            raise ConversionError(f"{unknown}: no converter for {unknown.suffix or 'files without a suffix'}"
-                                  f" (known: {', '.join(known)})")
-        table = _load(reader)(source)
-        lines = [f"skipped: {problem}" for problem in table.problems]
-        _load(writer)(table, output)
-        return lines + [f"{output}: {len(table.entries)} materials"
-                        + (f", {len(table.problems)} skipped" if table.problems else "")]
+        return _convert_table(source, output, shininess_unit)
     except (OSError, UnicodeDecodeError) as error:
         raise ConversionError(f"{source}: {error}") from None
     except (TableError, ScriptError) as error:
         raise ConversionError(str(error)) from None
 
 
-def convert_or_report(source: Path, output: Path, keys: str = "", clicks: int = 0) -> tuple[bool, list[str], str | None]:
+def convert_or_report(source: Path, output: Path, keys: str = "", clicks: int = 0,
+                      shininess_unit: str | None = None) -> tuple[bool, list[str], str | None]:
     """``convert_one`` for a worker: (converted, report lines, error message or None)."""
     try:
-        return True, convert_one(source, output, keys, clicks), None
+        return True, convert_one(source, output, keys, clicks, shininess_unit), None
     except ConversionError as error:
         return False, [], str(error)
 
@@ -131,9 +146,10 @@ def convert_or_report(source: Path, output: Path, keys: str = "", clicks: int = 
 def run(args) -> int:
     if len(args.inputs) > 1 or args.inputs[0].is_dir():
         from .convert_assets import run_many
-        return run_many(args, set(SCENE_READERS) | set(TABLE_READERS))
+        return run_many(args, known_inputs())
     try:
-        lines = convert_one(args.inputs[0], args.output, args.keys, args.clicks)
+        lines = convert_one(args.inputs[0], args.output, args.keys, args.clicks,
+                            getattr(args, "shininess_unit", None))
     except ConversionError as error:
         print(f"legacygl convert: {error}", file=sys.stderr)
         return 2
