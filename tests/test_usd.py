@@ -277,3 +277,35 @@ def test_a_scene_whose_material_was_edited_after_writing_is_refused_not_rebuilt_
     done = _convert(tmp_path / "s.usda", "-o", tmp_path / "table.json")  # the table reads what the file says
     assert done.returncode == 0 and json.loads((tmp_path / "table.json").read_text())[
         "materials"][0]["front"]["shininess"] == 7.0
+
+
+def test_an_obj_asset_s_frame_is_the_frame_of_the_gl_program_drawing_it(tmp_path):
+    from legacy_gl.addon.usd.obj_frame import obj_frame
+    assets = ROOT / "tests/materials"
+    frame, warnings = obj_frame(assets / "asset.obj", assets / "asset_lights.json")
+    assert any("clamped at 128" in w for w in warnings)
+    program = describe(import_script(str(assets / "asset.c")).frame)  # make_asset.py's program for Mesa
+    ours = describe(frame)
+    assert (ours.window_size, ours.viewport, ours.clear_color) == (program.window_size, program.viewport,
+                                                                  program.clear_color)
+    assert np.array_equal(ours.view, program.view) and np.array_equal(ours.projection, program.projection)
+    assert len(ours.batches) == len(program.batches) == 3
+    for a, b in zip(ours.batches, program.batches):
+        assert a.setup == b.setup and np.array_equal(a.eye_positions, b.eye_positions)
+        assert np.array_equal(a.eye_normals, b.eye_normals) and np.array_equal(a.colors, b.colors)
+        assert np.array_equal(a.triangles, b.triangles)
+    done = _convert(assets / "asset.obj", "--lights", assets / "asset_lights.json", "-o", tmp_path / "a.usdc")
+    assert done.returncode == 0, done.stderr
+    assert validation_errors(USD, tmp_path / "a.usdc") == []
+    assert read_scene(tmp_path / "a.usdc")[1] == "asset.obj"
+
+
+@pytest.mark.parametrize("line, cause, where", [
+    ("f 1 2 3", "without a normal", "5:3"), ("l 1 2", "lines are not modelled", "5:1"),
+    ("f 1//1 2//1 9//1", "index 9 names no element", "5:13"),
+    ("usemtl nowhere\nf 1//1 2//1 3//1", "no MTL of the OBJ defines it", "5:8")])
+def test_an_obj_the_frame_cannot_hold_exactly_exits_2_at_its_position(tmp_path, line, cause, where):
+    (tmp_path / "m.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n" + line + "\n")
+    done = _convert(tmp_path / "m.obj", "-o", tmp_path / "m.usda")
+    assert done.returncode == 2 and cause in done.stderr and f"m.obj:{where}:" in done.stderr, done.stderr
+    assert not (tmp_path / "m.usda").exists()

@@ -100,15 +100,24 @@ def test_blender_s_own_usd_exporter_and_importer_carry_the_gl_parameters_through
     assert {tuple(bits) for bits in imported["bits"].values()} == faces
 
 
-@pytest.mark.parametrize("name, meshes", [("light.c", 1), ("movelight.c", 2)])  # movelight: + its lines
-def test_blender_s_stock_importer_shows_the_gl_look_from_display_color(tmp_path, name, meshes):
-    """Without the add-on: Blender's own USD importer, each mesh shaded by its displayColor."""
+@pytest.mark.parametrize("name, meshes, size", [("examples/light.c", 1, 500),
+                                                ("examples/movelight.c", 2, 500),   # + its lines
+                                                ("tests/materials/asset.obj", 3, 160)])
+def test_blender_s_stock_importer_shows_the_gl_look_from_display_color(tmp_path, name, meshes, size):
+    """Without the add-on: Blender's own USD importer, each mesh shaded by its displayColor; an
+    OBJ asset against Mesa running the GL program that draws it (make_asset.py's asset.c)."""
     from legacy_gl.addon.reference.compare import compare_images
     from legacy_gl.addon.reference.harness import render_reference
     from legacy_gl.addon.reference.images import read_png
-    script = ROOT / "examples" / name
-    write_scene(import_script(str(script)).frame, tmp_path / "scene.usdc", name)
-    answer = _in_blender("stock-render", tmp_path / "scene.usdc", tmp_path / "stock.png", 500, 500)
+    from legacy_gl.addon.usd.obj_frame import obj_frame
+    source = ROOT / name
+    if source.suffix == ".obj":
+        frame = obj_frame(source, source.with_name("asset_lights.json"))[0]
+        script = source.with_suffix(".c")
+    else:
+        frame, script = import_script(str(source)).frame, source
+    write_scene(frame, tmp_path / "scene.usdc", source.name)
+    answer = _in_blender("stock-render", tmp_path / "scene.usdc", tmp_path / "stock.png", size, size)
     assert answer["meshes"] == meshes
     error = compare_images(read_png(tmp_path / "stock.png"), render_reference(script))
     assert error.within_1 >= 0.999 and error.mean_abs <= 0.1, error.summary()

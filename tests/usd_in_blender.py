@@ -104,6 +104,15 @@ def _stock_render(source: str, output: str, width: str, height: str) -> dict:
         obj.data.materials.clear()
         obj.data.materials.append(shader)
     scene.camera = next(obj for obj in scene.objects if obj.type == "CAMERA")
+    # The clear colour: a stock importer has no use for it; read here with Blender's pxr.
+    from pxr import Usd
+    stage = Usd.Stage.Open(source)
+    clear = stage.GetDefaultPrim().GetAttribute("legacygl:clearColor").Get()
+    world = bpy.data.worlds.new("clear colour")
+    if world.node_tree is None:
+        world.use_nodes = True
+    world.node_tree.nodes["Background"].inputs["Color"].default_value = (*clear[:3], 1.0)
+    scene.world = world
     corrected = False
     if scene.camera.data.type == "ORTHO":
         # USD gives apertures in tenths of a scene unit (Gf's frustum of our camera is GL's glOrtho

@@ -17,6 +17,17 @@ def script_frame(path: Path, keys: str = "", clicks: int = 0):
     return result.frame, warnings, Path(path).name
 
 
+def obj_scene(path: Path, keys: str = "", clicks: int = 0, lights: Path | None = None, mtl_ns: str = "clamp"):
+    """(Frame, warnings, name) of an OBJ + MTL asset drawn under a lights JSON (``obj_frame``);
+    an OBJ has no events, so keys and clicks are refused."""
+    from ..materials.table import SourceLocation, TableError
+    from .obj_frame import obj_frame
+    if keys or clicks:
+        raise TableError(SourceLocation(str(path)), "an OBJ asset has no events to replay (--keys, --clicks)")
+    frame, warnings = obj_frame(Path(path), lights, mtl_ns)
+    return frame, warnings, Path(path).name
+
+
 def usd_frame(path: Path, keys: str = "", clicks: int = 0):
     """(Frame, [], the script's name) of a scene file of ours (its events were replayed when it
     was written)."""

@@ -26,6 +26,7 @@ from .event_arguments import add_event_arguments
 # suffix -> "module:function"; a scene reader takes (Path, keys, clicks) and returns (Frame, warnings, name).
 SCENE_READERS = {
     ".c": "legacy_gl.addon.usd.scene_sources:script_frame",
+    ".obj": "legacy_gl.addon.usd.scene_sources:obj_scene",  # also takes lights= and mtl_ns=
     ".usda": "legacy_gl.addon.usd.scene_sources:usd_frame",
     ".usdc": "legacy_gl.addon.usd.scene_sources:usd_frame",
     ".usd": "legacy_gl.addon.usd.scene_sources:usd_frame",
@@ -58,6 +59,11 @@ def add_arguments(parser) -> None:
                         help="the unit of the table's shininess: GL's 0-128 or a fraction of 128 (CSV, JSON, "
                              "C headers; must agree with a declaration in the file)")
     add_event_arguments(parser)
+    parser.add_argument("--lights", type=Path, default=None,
+                        help="an OBJ asset: the lights JSON it is drawn under (addon/materials/lights_json.py)")
+    parser.add_argument("--mtl-ns", default="clamp",
+                        choices=("clamp", "scale", "assimp", "passthrough", "blender-roughness"),
+                        help="an OBJ asset: how its MTL's Ns becomes GL shininess (default clamp)")
     parser.add_argument("--format", default=".usda",
                         help="with several inputs: the suffix of each output (default .usda)")
     parser.add_argument("--jobs", type=int, default=None, help="with several inputs: parallel processes")
@@ -72,9 +78,9 @@ def known_inputs() -> set[str]:
 
 
 def _is_scene(path: Path) -> bool:
-    """A scene script, or a USD file of ours that holds a scene."""
+    """A scene script, an OBJ asset, or a USD file of ours that holds a scene."""
     suffix = path.suffix.lower()
-    if suffix == ".c":
+    if suffix in (".c", ".obj"):
         return True
     if suffix in SCENE_WRITERS:
         from ...addon.usd.scene_sources import usd_content
@@ -107,20 +113,25 @@ def _convert_table(source: Path, output: Path, shininess_unit: str | None) -> li
 
 
 def convert_one(source: Path, output: Path, keys: str = "", clicks: int = 0,
-                shininess_unit: str | None = None) -> list[str]:
+                shininess_unit: str | None = None, asset_options: dict | None = None) -> list[str]:
     """Converts one input; returns the report lines ("warning: " and "skipped: " ones first), or
-    raises ConversionError. Nothing is written on failure (every writer writes atomically)."""
+    raises ConversionError. Nothing is written on failure (every writer writes atomically).
+    ``asset_options``: ``lights`` and ``mtl_ns`` for the scene readers that take them (OBJ)."""
+    from ...addon.materials.lights_json import LightsError
     from ...addon.materials.table import TableError
     from ...addon.script.runtime.interface import ScriptError
     in_suffix, out_suffix = source.suffix.lower(), output.suffix.lower()
     try:
         # A script is a scene whatever the output; a USD scene is rebuilt only into a scene (its
         # table is read from its materials, as the file holds them).
-        script_to_table = in_suffix == ".c" and table_forms.writer_for(output) is not None
+        script_to_table = in_suffix in (".c", ".obj") and table_forms.writer_for(output) is not None
         if _is_scene(source) and (out_suffix in SCENE_WRITERS or script_to_table):
             if shininess_unit:
                 raise ConversionError(f"--shininess-unit does not apply to {source.suffix} files")
-            frame, warnings, name = _load(SCENE_READERS[in_suffix])(source, keys, clicks)
+            read = _load(SCENE_READERS[in_suffix])
+            accepted = inspect.signature(read).parameters
+            options = {key: value for key, value in (asset_options or {}).items() if key in accepted}
+            frame, warnings, name = read(source, keys, clicks, **options)
             if out_suffix in SCENE_WRITERS:
                 warnings += _load(SCENE_WRITERS[out_suffix])(frame, output, name)
                 return [f"warning: {w}" for w in warnings] + [f"{output}: the scene of {name}"]
@@ -130,17 +141,22 @@ def convert_one(source: Path, output: Path, keys: str = "", clicks: int = 0,
         return _convert_table(source, output, shininess_unit)
     except (OSError, UnicodeDecodeError) as error:
         raise ConversionError(f"{source}: {error}") from None
-    except (TableError, ScriptError) as error:
+    except (TableError, ScriptError, LightsError) as error:
         raise ConversionError(str(error)) from None
 
 
 def convert_or_report(source: Path, output: Path, keys: str = "", clicks: int = 0,
-                      shininess_unit: str | None = None) -> tuple[bool, list[str], str | None]:
+                      shininess_unit: str | None = None, asset_options: dict | None = None
+                      ) -> tuple[bool, list[str], str | None]:
     """``convert_one`` for a worker: (converted, report lines, error message or None)."""
     try:
-        return True, convert_one(source, output, keys, clicks, shininess_unit), None
+        return True, convert_one(source, output, keys, clicks, shininess_unit, asset_options), None
     except ConversionError as error:
         return False, [], str(error)
+
+
+def asset_options(args) -> dict:
+    return {"lights": getattr(args, "lights", None), "mtl_ns": getattr(args, "mtl_ns", "clamp")}
 
 
 def run(args) -> int:
@@ -149,7 +165,7 @@ def run(args) -> int:
         return run_many(args, known_inputs())
     try:
         lines = convert_one(args.inputs[0], args.output, args.keys, args.clicks,
-                            getattr(args, "shininess_unit", None))
+                            getattr(args, "shininess_unit", None), asset_options(args))
     except ConversionError as error:
         print(f"legacygl convert: {error}", file=sys.stderr)
         return 2

@@ -50,7 +50,7 @@ def _mesa_error(source: Path, keys: str, clicks: int) -> dict:
 
 
 def convert_asset(source: str, output: str, keys: str = "", clicks: int = 0, check: bool = False,
-                  shininess_unit: str | None = None) -> dict:
+                  shininess_unit: str | None = None, asset_options: dict | None = None) -> dict:
     """Converts one asset (in a worker); never raises: a failure is the result's ``error``."""
     module_name, function_name = CONVERTER.split(":")
     convert = getattr(importlib.import_module(module_name), function_name)
@@ -58,7 +58,7 @@ def convert_asset(source: str, output: str, keys: str = "", clicks: int = 0, che
     result = {"input": source, "output": output, "ok": False, "error": None, "lines": [], "mesa": None}
     try:
         result["ok"], result["lines"], result["error"] = convert(Path(source), Path(output), keys, clicks,
-                                                                 shininess_unit)
+                                                                 shininess_unit, asset_options)
         if result["ok"] and check and Path(source).suffix.lower() == ".c":
             result["mesa"] = _mesa_error(Path(source), keys, clicks)
     except Exception as error:  # noqa: BLE001 - one asset's failure of any kind must not stop the others
@@ -119,7 +119,10 @@ def run_many(args, known_suffixes: set[str]) -> int:
         print(f"legacygl convert: {folder}: with several inputs, -o names a folder", file=sys.stderr)
         return 2
     folder.mkdir(parents=True, exist_ok=True)
-    jobs = [(str(source), str(output), args.keys, args.clicks, args.check, getattr(args, "shininess_unit", None))
+    options = {"lights": None if getattr(args, "lights", None) is None else str(args.lights),
+               "mtl_ns": getattr(args, "mtl_ns", "clamp")}
+    jobs = [(str(source), str(output), args.keys, args.clicks, args.check, getattr(args, "shininess_unit", None),
+             options)
             for source, output in zip(inputs, output_paths(inputs, folder, suffix))]
     started = time.perf_counter()
     if args.scheduler:
