@@ -50,15 +50,17 @@ def with_identities(frame: Frame, identities: list[int] | None) -> Frame:
     return replace(frame, primitives=[replace(p, setups=[next(chosen) for _ in p.setups]) for p in frame.primitives])
 
 
-def scene_stage(frame: Frame, name: str, usd, provenance: str = ""):
-    """The stage of one frame; returns (stage, warnings)."""
+def scene_stage(frame: Frame, name: str, usd, provenance: str = "", materials_only: bool = False):
+    """The stage of one frame; returns (stage, warnings). ``materials_only``: the same materials
+    and lights at the same paths, without geometry and frame (what a read checks against)."""
     description = describe(frame)
     warnings: list[str] = []
     stage, root = new_stage(usd, name, "scene", provenance)
     prim = stage.GetPrimAtPath(root)
     prim.CreateAttribute(attribute("sceneName"), usd.Sdf.ValueTypeNames.String, custom=True).Set(name)
-    prim.CreateAttribute(attribute("frame"), usd.Sdf.ValueTypeNames.String, custom=True).Set(
-        json.dumps(frame_to_json(frame), separators=(",", ":")))
+    if not materials_only:
+        prim.CreateAttribute(attribute("frame"), usd.Sdf.ValueTypeNames.String, custom=True).Set(
+            json.dumps(frame_to_json(frame), separators=(",", ":")))
     prim.CreateAttribute(attribute("setupIdentities"), usd.Sdf.ValueTypeNames.IntArray, custom=True).Set(
         setup_identities(frame))
     prim.CreateAttribute(attribute("windowSize"), usd.Sdf.ValueTypeNames.Int2, custom=True).Set(
@@ -96,24 +98,28 @@ def scene_stage(frame: Frame, name: str, usd, provenance: str = ""):
         return materials[setup]
 
     for batch in description.batches:
-        flat = batch.shade_model == GL_FLAT
-        corners = corner_data(batch, description, flat=flat, triangle_depths=depths.triangle_depths.get(id(batch)))
-        if corners.triangle_count == 0:
+        kept = kept_triangles(batch, description) if len(batch.triangles) else np.zeros(0, dtype=bool)
+        if not kept.any():
             continue
-        kept = kept_triangles(batch, description)
-        added = corners.triangle_count - int(kept.sum())  # degenerate triangles carrying cut-away vertices
-        facing = np.concatenate([front_facing(batch, description)[kept], np.ones(added, dtype=bool)])
-        order = np.asarray(batch.draw_order if batch.draw_order is not None else np.zeros(len(kept)))[kept]
-        order = np.concatenate([order, np.full(added, -1)])
         source = batch.sources[0] if batch.sources and batch.sources[0] else None
         label = f"{name}_{source[1]}" if source else name
         line = int(source[1]) if source else 0
         material = material_for(batch.setup, label, line)
-        for vertex_setup in dict.fromkeys(batch.vertex_setups):
+        # Distinct by identity first: hashing a frozen setup walks all its lights and materials.
+        for vertex_setup in {id(setup): setup for setup in batch.vertex_setups}.values():
             material_for(vertex_setup, label, line)
+        if materials_only:
+            continue
+        flat = batch.shade_model == GL_FLAT
+        corners = corner_data(batch, description, flat=flat, triangle_depths=depths.triangle_depths.get(id(batch)))
+        added = corners.triangle_count - int(kept.sum())  # degenerate triangles carrying cut-away vertices
+        facing = np.concatenate([front_facing(batch, description)[kept], np.ones(added, dtype=bool)])
+        order = np.asarray(batch.draw_order if batch.draw_order is not None else np.zeros(len(kept)))[kept]
+        order = np.concatenate([order, np.full(added, -1)])
         mesh_path = geometry.AppendChild(prim_name(usd, label, taken_meshes))
         write_mesh(usd, stage, mesh_path, batch, description, corners, material, facing, order)
-    write_points_and_lines(usd, stage, geometry.AppendChild("PointsAndLines"), description, depths)
+    if not materials_only:
+        write_points_and_lines(usd, stage, geometry.AppendChild("PointsAndLines"), description, depths)
     return stage, warnings
 
 
@@ -160,7 +166,7 @@ def _check_materials_match_frame(usd, stage, frame: Frame, name: str, file: str)
     """Everything rebuilt from a scene file comes from its frame; a material whose GL parameters
     were changed after writing would silently be lost, so it is refused (TableError)."""
     written = _records(usd, stage, file)
-    expected = _records(usd, scene_stage(frame, name, usd)[0], file)
+    expected = _records(usd, scene_stage(frame, name, usd, materials_only=True)[0], file)
     for path in sorted(set(written) | set(expected)):
         if written.get(path) != expected.get(path):
             cause = ("is not in the frame the file holds" if path not in expected else
