@@ -33,16 +33,25 @@ def _in_blender(*arguments) -> dict:
     return answer
 
 
+def _convert_without_bpy(*arguments) -> None:
+    """``convert`` in a fresh process that never imports bpy (usd-core's pxr), checked there."""
+    code = ("import sys; from legacy_gl.cli.main import main; code = main(sys.argv[1:]); "
+            "assert 'bpy' not in sys.modules and sys.modules['pxr'].__file__.find('/bpy/') < 0; sys.exit(code)")
+    done = subprocess.run([sys.executable, "-c", code, "convert", *map(str, arguments)], capture_output=True,
+                          text=True, timeout=300, cwd=ROOT)
+    assert done.returncode == 0, done.stderr[-3000:]
+
+
 def test_usd_core_writes_and_blender_s_pxr_reads_the_same_bits(tmp_path):
-    assert "bpy" not in sys.modules
     table = _random_table(30, seed=11)
+    write_json(table, tmp_path / "t.json")
     for suffix in (".usda", ".usdc"):
-        write_table(table, tmp_path / f"t{suffix}")
+        _convert_without_bpy(tmp_path / "t.json", "-o", tmp_path / f"t{suffix}")
         answer = _in_blender("read-table", tmp_path / f"t{suffix}")
         assert answer["problems"] == []
         assert answer["bits"] == {entry.name: _bits(entry).tolist() for entry in table.entries}
+    _convert_without_bpy(ROOT / "tests/scenes/clipteapot.c", "-o", tmp_path / "s.usdc")
     frame = import_script(str(ROOT / "tests/scenes/clipteapot.c")).frame
-    write_scene(frame, tmp_path / "s.usdc", "clipteapot.c")
     answer = _in_blender("read-scene", tmp_path / "s.usdc")
     description = describe(frame)
     assert answer["name"] == "clipteapot.c" and answer["batches"] == len(description.batches)
