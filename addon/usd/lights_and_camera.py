@@ -13,7 +13,7 @@ import numpy as np
 from ..gl.state import LightSource
 from ..scene.camera_plan import camera_settings
 from ..scene.description import SceneDescription
-from ..scene.light_plan import light_placement
+from ..scene.light_plan import SPOT, light_placement
 from .prim_values import set_transform
 from .schema import LIGHT_ATTRIBUTES, LIGHT_FIELDS, attribute
 
@@ -21,34 +21,23 @@ _FOCAL_LENGTH = 50.0      # a perspective camera's focal length; only its ratio 
 _APERTURE_UNIT = 0.1      # USD's apertures (orthographic) are in tenths of a scene unit
 
 
-
-def _rotation_with_minus_z(direction: np.ndarray) -> np.ndarray:
-    """A rotation whose -Z axis is ``direction`` (a UsdLux light shines along its -Z)."""
-    z = -direction / np.linalg.norm(direction)
-    helper = np.array((1.0, 0.0, 0.0)) if abs(z[0]) < 0.9 else np.array((0.0, 1.0, 0.0))
-    x = np.cross(helper, z)
-    x /= np.linalg.norm(x)
-    return np.stack([x, np.cross(z, x), z], axis=1)
-
-
 def write_light(usd, stage, path, index: int, light: LightSource, eye_to_world: np.ndarray):
-    placement, positional = light_placement(light, eye_to_world)
+    # light_plan's placement: a DistantLight's +Z towards the light, a spot's -Z along its direction
+    # (UsdLux lights shine along -Z, as Blender's do).
+    placement = light_placement(light, eye_to_world)
     colour = np.clip(np.asarray(light.diffuse[:3], dtype=np.float64), 0.0, None)
     brightest = float(colour.max())
-    if positional:
+    if placement.positional:
         lux = usd.UsdLux.SphereLight.Define(stage, path)
         lux.CreateTreatAsPointAttr(True)
-        if light.is_spot:
-            direction = eye_to_world[:3, :3] @ np.asarray(light.spot_direction, dtype=np.float64)
-            if np.linalg.norm(direction) > 0.0:
-                placement[:3, :3] = _rotation_with_minus_z(direction)
+        if placement.blender_type == SPOT:
             shaping = usd.UsdLux.ShapingAPI.Apply(lux.GetPrim())
             shaping.CreateShapingConeAngleAttr(float(light.spot_cutoff))
     else:
         lux = usd.UsdLux.DistantLight.Define(stage, path)
     lux.CreateColorAttr(usd.Gf.Vec3f(*(colour / brightest if brightest > 0 else (1.0, 1.0, 1.0))))
     lux.CreateIntensityAttr(brightest)
-    set_transform(usd, lux, placement)
+    set_transform(usd, lux, placement.matrix)
     prim = lux.GetPrim()
     for name, type_name in LIGHT_ATTRIBUTES.items():
         value = index if name == "index" else getattr(light, LIGHT_FIELDS[name])
