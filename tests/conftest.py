@@ -55,6 +55,9 @@ MODULE_MARKERS = {
     "test_table_operators": ("blender", "slow"),
     "test_table_readers": (),
     "test_table_header_gcc": ("mesa",),  # against gcc, the reference's compiler
+    "test_usd": (),  # usd-core only; the one test against Mesa asks for the mesa fixture
+    "test_usd_blender": ("blender", "mesa", "slow"),
+    "test_usd_assets": ("slow",),
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),

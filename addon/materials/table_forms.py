@@ -16,11 +16,17 @@ READERS = {
     ".csv": "csv_table:read_table",
     ".h": "c_header:read_table",
     ".mtl": "mtl:read_mtl",
+    ".usda": "usd_form:read_table",
+    ".usdc": "usd_form:read_table",
+    ".usd": "usd_form:read_table",
 }
 # suffix -> "module:function" in this package; a writer takes (MaterialTable, Path).
 WRITERS = {
     ".json": "normalised_json:write_table",
     ".csv": "csv_table:write_table",
+    ".usda": "usd_form:write_table",
+    ".usdc": "usd_form:write_table",
+    ".usd": "usd_form:write_table",
 }
 
 
