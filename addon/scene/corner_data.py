@@ -99,12 +99,22 @@ def corner_eye_positions(batch: Batch, corners: np.ndarray, description: SceneDe
     Through the camera's projection, so a batch drawn under another projection (an overlay)
     lands where GL put it. Vertices on or behind the eye plane keep their eye position."""
     window, visible = snapped_window(batch, description.viewport)
+    if corner_depths is None:
+        # A corner's position depends on its vertex alone: work per vertex, then hand each corner
+        # its vertex's (a third of the work for triangles that share vertices).
+        return _eye_from_window(batch.eye_positions, window, visible, description)[corners]
     window, visible = window[corners], visible[corners]
-    if corner_depths is not None:
-        window[:, 2] = corner_depths
-    eye = np.asarray(batch.eye_positions, dtype=np.float64)[corners]
+    window[:, 2] = corner_depths
+    return _eye_from_window(np.asarray(batch.eye_positions)[corners], window, visible, description)
+
+
+def _eye_from_window(eye: np.ndarray, window: np.ndarray, visible: np.ndarray,
+                     description: SceneDescription) -> np.ndarray:
+    eye = np.asarray(eye, dtype=np.float64)
     result = eye[:, :3] / eye[:, 3:4]
-    if visible.any():
+    if visible.all():
+        result = unproject(window, renderable_projection(description.projection), description.viewport)
+    elif visible.any():
         result[visible] = unproject(window[visible], renderable_projection(description.projection),
                                     description.viewport)
     return result
@@ -135,18 +145,29 @@ def with_secondary(primary: np.ndarray, secondary: np.ndarray | None) -> np.ndar
     return summed
 
 
+def setup_groups(setups: list) -> tuple[list, np.ndarray]:
+    """The distinct setup objects of a per-vertex list (in order of first use), and (V,) the
+    index of each vertex's: vertices share setup objects, so they are told apart by identity."""
+    ids = np.fromiter(map(id, setups), dtype=np.int64, count=len(setups))
+    if len(ids) == 0 or (ids == ids[0]).all():
+        return list(setups[:1]), np.zeros(len(ids), dtype=np.int64)
+    _, first, inverse = np.unique(ids, return_index=True, return_inverse=True)
+    order = np.argsort(first, kind="stable")  # first use first, as the vertex loop met them
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    return [setups[i] for i in first[order]], rank[inverse]
+
+
 def lit_vertex_colors(batch: Batch) -> tuple[np.ndarray, np.ndarray | None]:
     """(V, 4) front and (V, 4) back colours (back only where some setup lights two-sided)."""
     count = batch.eye_positions.shape[0]
     front = np.zeros((count, 4))
     back = None
-    groups: dict[int, list[int]] = {}
-    setups = {}
-    for index, setup in enumerate(batch.vertex_setups):
-        groups.setdefault(id(setup), []).append(index)
-        setups[id(setup)] = setup
+    distinct, inverse = setup_groups(batch.vertex_setups)
+    groups = {id(setup): np.flatnonzero(inverse == index) for index, setup in enumerate(distinct)}
+    setups = {id(setup): setup for setup in distinct}
     for key, indices in groups.items():
-        setup, rows = setups[key], np.asarray(indices)
+        setup, rows = setups[key], indices
         if not setup.lighting:
             front[rows] = np.clip(batch.colors[rows], 0.0, 1.0)
             continue
@@ -207,8 +228,13 @@ def corner_data(batch: Batch, description: SceneDescription, flat: bool,
     # GL lights a vertex at its eye position's x, y, z, not divided by w (glVertex4).
     eye_xyz = np.asarray(batch.eye_positions, dtype=np.float64)[:, :3]
     world = (np.c_[eye_xyz, np.ones(len(eye_xyz))] @ description.eye_to_world.T)[:, :3]
-    eye = corner_eye_positions(batch, corners, description, corner_depths)
-    mesh_world = np.c_[eye, np.ones(len(eye))] @ description.eye_to_world.T
+    if corner_depths is None:  # per vertex, then per corner (see corner_eye_positions)
+        window, visible = snapped_window(batch, description.viewport)
+        eye = _eye_from_window(batch.eye_positions, window, visible, description)
+        mesh_world = (np.c_[eye, np.ones(len(eye))] @ description.eye_to_world.T)[corners]
+    else:
+        eye = corner_eye_positions(batch, corners, description, corner_depths)
+        mesh_world = np.c_[eye, np.ones(len(eye))] @ description.eye_to_world.T
     triangle_count = len(triangles)
     if mixing is not None and len(mixing[0]):
         # The cut-away source vertices, as corners of degenerate triangles (at one kept corner's point).
@@ -223,8 +249,10 @@ def corner_data(batch: Batch, description: SceneDescription, flat: bool,
     inverse_w = None if np.all(w == 1.0) else 1.0 / w
     materials = None
     setups = batch.block_setups if per_fragment and batch.block_setups else batch.vertex_setups
-    if materials_vary([setups[i] for i in source], batch.setup):
-        materials = corner_materials(setups, source)
+    distinct, inverse = setup_groups(setups)
+    used = np.unique(inverse[source]) if len(distinct) > 1 else range(min(len(source), 1))
+    if materials_vary([distinct[i] for i in used], batch.setup):
+        materials = corner_materials(distinct, inverse[source])
     return CornerData(positions=mesh_world[:, :3], lit_positions=world[source], normals=normals[source],
                       colors=batch.colors[source], lit=front[source],
                       lit_back=None if back is None else back[source], triangle_count=triangle_count,

@@ -21,15 +21,18 @@ def materials_vary(setups: list[LightingSetup], reference: LightingSetup) -> boo
 
 
 def corner_materials(setups: list[LightingSetup], corners: np.ndarray) -> dict[str, np.ndarray]:
-    """{attribute name: (C, 3) or (C,) values} of each corner's vertex's material."""
+    """{attribute name: (C, 3) or (C,) values} of each corner's vertex's material
+    (``corners``: each corner's index into ``setups``)."""
+    # Built once per setup used, then handed to the corners: corners share a few setups.
+    used, inverse = np.unique(np.asarray(corners, dtype=np.int64), return_inverse=True)
     values: dict[str, np.ndarray] = {}
     for side in MATERIAL_SIDES:
-        materials = [getattr(setups[index], side) for index in corners]
+        materials = [getattr(setups[index], side) for index in used.tolist()]
         for term in COLOUR_TERMS:
             values[corner_material_attribute(side, term)] = np.array(
-                [getattr(m, term)[:3] for m in materials], dtype=np.float64).reshape(-1, 3)
+                [getattr(m, term)[:3] for m in materials], dtype=np.float64).reshape(-1, 3)[inverse]
         values[corner_material_attribute(side, "alpha")] = np.array([m.diffuse[3] for m in materials],
-                                                                    dtype=np.float64)
+                                                                    dtype=np.float64)[inverse]
         values[corner_material_attribute(side, "shininess")] = np.array([m.shininess for m in materials],
-                                                                        dtype=np.float64)
+                                                                        dtype=np.float64)[inverse]
     return values

@@ -107,6 +107,18 @@ def _batch_key(primitive: Primitive, setup: LightingSetup) -> tuple:
             primitive.depth_test, primitive.projection.tobytes())
 
 
+def _unclipped_parts_name_themselves(parts: dict) -> None:
+    """An unclipped part's vertices interpolate themselves alone: sources itself, weights (1, 0, 0)."""
+    offset = 0
+    for index, eye in enumerate(parts["eye"]):
+        count = len(eye)
+        if parts["clip_sources"][index] is None:
+            parts["clip_sources"][index] = np.repeat(np.arange(count)[:, None], 3, axis=1) + offset
+            parts["clip_weights"][index] = np.tile([1.0, 0.0, 0.0], (count, 1))
+            parts["clip_slack"][index] = np.zeros((count, 3))
+        offset += count
+
+
 def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
     """Groups a frame's filled primitives into batches of GL-split triangles.
 
@@ -130,10 +142,14 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
         projection = primitive.projection
         eye = eye_positions(primitive.modelview, primitive.positions)
         normals = np.empty((count, 3))
-        for index, setup in enumerate(primitive.setups):
-            rows = primitive.setup_index == index
-            normals[rows] = eye_normals(setup, primitive.modelview, primitive.normals[rows])
-        vertex_setups = [primitive.setups[i] for i in primitive.setup_index]
+        if len(primitive.setups) == 1:  # the common case: one setup for the whole primitive
+            normals[:] = eye_normals(primitive.setups[0], primitive.modelview, primitive.normals)
+            vertex_setups = primitive.setups * count
+        else:
+            for index, setup in enumerate(primitive.setups):
+                rows = primitive.setup_index == index
+                normals[rows] = eye_normals(setup, primitive.modelview, primitive.normals[rows])
+            vertex_setups = [primitive.setups[i] for i in primitive.setup_index.tolist()]
         colors = primitive.colors
         sources = weights = slack = None
         if primitive.clip_planes is not None:
@@ -168,10 +184,10 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             parts["eye"].append(eye)
             parts["normals"].append(normals)
             parts["colors"].append(colors)
-            identity = np.repeat(np.arange(count)[:, None], 3, axis=1)
-            parts["clip_sources"].append((identity if sources is None else sources) + offset)
-            parts["clip_weights"].append(np.tile([1.0, 0.0, 0.0], (count, 1)) if weights is None else weights)
-            parts["clip_slack"].append(np.zeros((count, 3)) if slack is None else slack)
+            # Unclipped parts name themselves (made only if some part of the batch was clipped).
+            parts["clip_sources"].append(None if sources is None else sources + offset)
+            parts["clip_weights"].append(weights)
+            parts["clip_slack"].append(slack)
             parts["clipped"] |= sources is not None
             parts["setups"] += vertex_setups
             parts["block_setups"] += [vertex_setups[0]] * count
@@ -183,6 +199,8 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
     batches = []
     for parts in grouped.values():
         primitive = parts["primitive"]
+        if parts["clipped"]:
+            _unclipped_parts_name_themselves(parts)
         batches.append(Batch(
             setup=parts["setup"], shade_model=primitive.shade_model, front_face=primitive.front_face,
             cull_face=primitive.cull_face, projection=primitive.projection,

@@ -26,36 +26,33 @@ FILLED_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_Q
 
 def triangulate(mode: int, count: int) -> tuple[np.ndarray, np.ndarray]:
     """(T, 3) vertex indices of the triangles GL draws for ``count`` vertices, and (T,)
-    the provoking vertex of each. Modes that draw no area (points, lines) give none."""
-    triangles: list[tuple[int, int, int]] = []
-    provoking: list[int] = []
+    the provoking vertex of each. Modes that draw no area (points, lines) give none.
+    Index arithmetic on whole arrays (a million-vertex strip costs milliseconds)."""
+    count = max(int(count), 0)
     if mode == GL_TRIANGLES:
-        for i in range(0, count - 2, 3):
-            triangles.append((i, i + 1, i + 2))
-            provoking.append(i + 2)
-    elif mode == GL_TRIANGLE_STRIP:
-        for i in range(count - 2):
-            triangles.append((i, i + 1, i + 2) if i % 2 == 0 else (i + 1, i, i + 2))
-            provoking.append(i + 2)
-    elif mode == GL_TRIANGLE_FAN:
-        for i in range(1, count - 1):
-            triangles.append((0, i, i + 1))
-            provoking.append(i + 1)
-    elif mode == GL_QUADS:
-        for i in range(0, count - 3, 4):
-            triangles += [(i, i + 1, i + 3), (i + 1, i + 2, i + 3)]
-            provoking += [i + 3, i + 3]
-    elif mode == GL_QUAD_STRIP:
-        for i in range(0, count - 3, 2):
-            # quad (i, i+1, i+3, i+2), provoking vertex i+3
-            triangles += [(i + 2, i, i + 3), (i, i + 1, i + 3)]
-            provoking += [i + 3, i + 3]
-    elif mode == GL_POLYGON:
-        for i in range(1, count - 1):
-            triangles.append((i, i + 1, 0))
-            provoking.append(0)
-    return (np.asarray(triangles, dtype=np.int64).reshape(-1, 3),
-            np.asarray(provoking, dtype=np.int64))
+        first = np.arange(0, 3 * (count // 3), 3, dtype=np.int64)
+        return first[:, None] + np.arange(3, dtype=np.int64), first + 2
+    if mode == GL_TRIANGLE_STRIP:
+        # Triangle i is (i, i+1, i+2), its first two swapped on odd i so that every one winds alike.
+        i = np.arange(max(count - 2, 0), dtype=np.int64)
+        odd = i & 1
+        return np.stack([i + odd, i + 1 - odd, i + 2], axis=1), i + 2
+    if mode == GL_TRIANGLE_FAN:
+        i = np.arange(1, max(count - 1, 1), dtype=np.int64)
+        return np.stack([np.zeros_like(i), i, i + 1], axis=1), i + 1
+    if mode == GL_QUADS:
+        i = np.arange(0, 4 * (count // 4), 4, dtype=np.int64)
+        pairs = np.stack([i, i + 1, i + 3, i + 1, i + 2, i + 3], axis=1)
+        return pairs.reshape(-1, 3), np.repeat(i + 3, 2)
+    if mode == GL_QUAD_STRIP:
+        # quad (i, i+1, i+3, i+2), provoking vertex i+3
+        i = np.arange(0, 2 * (max(count - 2, 0) // 2), 2, dtype=np.int64)
+        pairs = np.stack([i + 2, i, i + 3, i, i + 1, i + 3], axis=1)
+        return pairs.reshape(-1, 3), np.repeat(i + 3, 2)
+    if mode == GL_POLYGON:
+        i = np.arange(1, max(count - 1, 1), dtype=np.int64)
+        return np.stack([i, i + 1, np.zeros_like(i)], axis=1), np.zeros_like(i)
+    return np.zeros((0, 3), dtype=np.int64), np.zeros(0, dtype=np.int64)
 
 
 def rasterised_triangles(mode: int, count: int) -> tuple[np.ndarray, np.ndarray]:

@@ -54,9 +54,19 @@ def batch_digest(batch) -> str:
                  "clip_weight_slack"):
         digest.add(getattr(batch, name))
     digest.add(batch.setup)
-    digest.add(list(batch.vertex_setups))
-    digest.add(list(batch.block_setups))
+    for setups in (batch.vertex_setups, batch.block_setups):
+        add_setups(digest, setups)
     return digest.hex()
+
+
+def add_setups(digest: Digest, setups: list) -> None:
+    """The distinct setups by value, in order of first use, and each vertex's (by identity)."""
+    number: dict[int, int] = {}
+    for setup in setups:
+        if id(setup) not in number:
+            number[id(setup)] = len(number)
+            digest.add(setup)
+    digest.add(np.fromiter((number[id(setup)] for setup in setups), dtype=np.int64, count=len(setups)))
 
 
 def corner_digest(corners) -> str:
@@ -81,8 +91,10 @@ def main() -> None:
             digest.add(triangulate.rasterised_triangles(mode, count))
             digest.add(triangulate.line_segments(mode, count))
     print(f"triangulate {digest.hex()}")
-    for path, keys, clicks in SCENES:
-        if len(sys.argv) > 1 and path.stem not in sys.argv[1:]:
+    chosen = sys.argv[1:]  # scene names (all when none), or further .c files
+    extra = [(Path(name), "", 0) for name in chosen if name.endswith(".c")]
+    for path, keys, clicks in SCENES + extra:
+        if chosen and path.stem not in chosen and (path, "", 0) not in extra:
             continue
         frame = import_script(str(path), keys=keys, clicks=clicks, approximate=True).frame
         for label, split in (("drawn", triangulate.rasterised_triangles), ("feedback", triangulate.triangulate)):
