@@ -85,15 +85,30 @@ def _source_label(batch: Batch, script_name: str) -> str:
     return script_name
 
 
+def _select_every_edge(mesh) -> None:
+    """Every vertex and face of a new mesh is selected; so are its edges. (bpy 5.0.1's
+    calc_edges leaves ".select_edge" an INT32_2D layer whose values, read as selection, vary
+    from run to run; a boolean layer, all set, makes the saved file the same every time.)"""
+    selection = mesh.attributes.get(".select_edge")
+    if selection is not None:
+        mesh.attributes.remove(selection)
+    mesh.attributes.new(".select_edge", "BOOLEAN", "EDGE").data.foreach_set(
+        "value", np.ones(len(mesh.edges), dtype=bool))
+
+
 def _write_mesh(mesh, corners: CornerData) -> None:
+    # Whole arrays through the mesh's attributes: "position" and ".corner_vert" take them at
+    # memory speed, where MeshVertex.co and MeshLoop.vertex_index go item by item.
     count = corners.triangle_count
+    positions = corners.positions.astype(np.float32)
     mesh.vertices.add(3 * count)
-    mesh.vertices.foreach_set("co", corners.positions.astype(np.float32).ravel())
+    mesh.attributes["position"].data.foreach_set("vector", positions.ravel())
     mesh.loops.add(3 * count)
-    mesh.loops.foreach_set("vertex_index", np.arange(3 * count, dtype=np.int32))
+    mesh.attributes[".corner_vert"].data.foreach_set("value", np.arange(3 * count, dtype=np.int32))
     mesh.polygons.add(count)
     mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * count, 3, dtype=np.int32))
     mesh.update(calc_edges=True)
+    _select_every_edge(mesh)
     vectors = {NORMAL_ATTRIBUTE: corners.normals, POSITION_ATTRIBUTE: corners.lit_positions}
     if corners.inverse_w is not None:  # Phong interpolates these as GL does its varyings (see below)
         vectors.update({name + OVER_W_SUFFIX: values * corners.inverse_w[:, None]
@@ -123,7 +138,11 @@ def _write_mesh(mesh, corners: CornerData) -> None:
                 "value", corners.clip_sources[:, k].astype(np.int32))
         mesh.attributes.new(CLIP_WEIGHTS_ATTRIBUTE, "FLOAT_VECTOR", "CORNER").data.foreach_set(
             "vector", corners.clip_weights.astype(np.float32).ravel())
-    mesh.validate(clean_customdata=False)
+    # Every corner is a vertex of its own and every face a triangle of three of them, so
+    # Mesh.validate finds nothing to fix but non-finite positions (which it zeroes); it costs
+    # seconds at a million triangles, so it runs only where it has something to do.
+    if not np.isfinite(positions).all():
+        mesh.validate(clean_customdata=False)
 
 
 @dataclass
