@@ -672,6 +672,29 @@ int main(void) {
     return 0;
 }
 ''',
+    # The inlined division and remainder by a positive constant (compile_expr), and the
+    # float32 rounding of every float operation (memory.float32_rounder) at its edges.
+    'constant_divisors_and_float32_rounding': r'''#include <stdio.h>
+#include <limits.h>
+#include <float.h>
+int main(void) {
+    int values[] = { -2147483647 - 1, -2147483647, -7, -6, -1, 0, 1, 6, 7, 2147483647 };
+    unsigned u = 4294967295u; long l = -9000000000L; short s = -32768; char c = -128; unsigned char uc = 255;
+    float big = FLT_MAX, tiny = FLT_MIN, halfway = 16777217.0f;
+    float f = 1.0f, g = 3.0f, h = 1e-30f, k = -1e30f;
+    int i;
+    for (i = 0; i < 10; i++) {
+        int v = values[i];
+        printf("%d %d %d %d %d %d %d\n", v / 1, v / 2, v % 2, v / 3, v % 3, v / 2147483647, v % 1000);
+    }
+    printf("%u %u %ld %ld %d %d %d %d\n", u / 3, u % 7, l / 4, l % 9, s / 5, s % 5, c / 3, uc % 10);
+    printf("%.9g %.9g %.9g %.9g\n", big * 2.0f, -big * 2.0f, big + big / 16777216.0f, big + big / 33554432.0f);
+    printf("%.9g %.9g %.9g %.9g\n", tiny / 3.0f, tiny / 16777216.0f, tiny / 33554432.0f, tiny * tiny);
+    printf("%.9g %.9g %.9g %.9g\n", halfway, f / g, h * h, k * -k);
+    printf("%.9g %.9g\n", (float)(i + 16777217), (float)(l * 1000001));
+    return 0;
+}
+''',
 }
 
 

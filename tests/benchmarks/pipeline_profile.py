@@ -42,25 +42,28 @@ STAGES = ("interpreter", "describe", "triangulate", "corners", "mesh", "nodes", 
 
 
 class StageClock:
-    """Seconds per stage; ``wrap`` times a function wherever the pipeline calls it."""
+    """Seconds per stage, wall clock and this process's CPU time (all its threads: on a shared
+    machine the CPU time of a single-threaded stage is the steadier figure); ``wrap`` times a
+    function wherever the pipeline calls it."""
 
     def __init__(self):
         self.seconds: dict[str, float] = defaultdict(float)
+        self.cpu: dict[str, float] = defaultdict(float)
 
     def wrap(self, stage: str, function):
         def timed(*args, **kwargs):
-            started = time.perf_counter()
-            try:
+            with self.stage(stage):
                 return function(*args, **kwargs)
-            finally:
-                self.seconds[stage] += time.perf_counter() - started
         return timed
 
     @contextlib.contextmanager
     def stage(self, stage: str):
-        started = time.perf_counter()
-        yield
-        self.seconds[stage] += time.perf_counter() - started
+        started, cpu = time.perf_counter(), time.process_time()
+        try:
+            yield
+        finally:
+            self.seconds[stage] += time.perf_counter() - started
+            self.cpu[stage] += time.process_time() - cpu
 
 
 @contextlib.contextmanager
@@ -68,12 +71,19 @@ def profiled(enabled: bool, title: str):
     if not enabled:
         yield
         return
+    from legacy_gl.addon.script.c import program
     profile = cProfile.Profile()
+    run_with_big_stack = program.run_with_big_stack
+
+    def in_script_thread(function, *args):  # the script runs in a thread of its own
+        return run_with_big_stack(lambda: profile.runcall(function), *args)
+    program.run_with_big_stack = in_script_thread
     profile.enable()
     try:
         yield
     finally:
         profile.disable()
+        program.run_with_big_stack = run_with_big_stack
         print(f"--- cProfile: {title} ---")
         stats = pstats.Stats(profile, stream=sys.stdout)
         stats.sort_stats("cumulative").print_stats(25)
@@ -102,6 +112,7 @@ def run_once(scene_path: Path, blender: bool, engine: str, profile: str | None, 
     with clock.stage("describe"), profiled(profile == "describe", "describe"):
         description = describe(result.frame, split=split)
     clock.seconds["describe"] -= clock.seconds["triangulate"]
+    clock.cpu["describe"] -= clock.cpu["triangulate"]
     if blender:
         import bpy
 
@@ -116,16 +127,15 @@ def run_once(scene_path: Path, blender: bool, engine: str, profile: str | None, 
             for stage, targets in wrapped.items():
                 for module, name in targets:
                     stack.enter_context(patched(module, name, clock.wrap(stage, getattr(module, name))))
-            started = time.perf_counter()
-            with profiled(profile == "build", "build_scene"):
+            with clock.stage("build"), profiled(profile == "build", "build_scene"):
                 scene_builder.build_scene(scene, description, scene_path, render_size=render_size)
-            built = time.perf_counter() - started
-        clock.seconds["other"] = built - sum(clock.seconds[s] for s in ("corners", "mesh", "nodes"))
+        for measure in (clock.seconds, clock.cpu):
+            measure["other"] = measure.pop("build") - sum(measure[s] for s in ("corners", "mesh", "nodes"))
         with clock.stage("render"), profiled(profile == "render", "render"):
             pipeline.render_png(scene, engine, output)
     vertices = sum(len(batch.eye_positions) for batch in description.batches)
     triangles = sum(len(batch.triangles) for batch in description.batches)
-    return {"seconds": dict(clock.seconds), "vertices": vertices, "triangles": triangles,
+    return {"seconds": dict(clock.seconds), "cpu": dict(clock.cpu), "vertices": vertices, "triangles": triangles,
             "batches": len(description.batches)}
 
 
@@ -153,14 +163,14 @@ def main() -> None:
             print(f"run {index + 1}: " + "  ".join(f"{s} {run['seconds'][s]:.2f}" for s in stages)
                   + f"  total {sum(run['seconds'].values()):.2f} s", flush=True)
     stages = [s for s in STAGES if s in runs[0]["seconds"]]
-    medians = {s: statistics.median(run["seconds"][s] for run in runs) for s in stages}
     first = runs[0]
     print(f"{options.scene.name}: {first['vertices']:,} vertices, {first['triangles']:,} triangles, "
-          f"{first['batches']} batches; median of {len(runs)} runs:")
-    for stage in stages:
-        print(f"  {stage:<12} {medians[stage]:7.2f} s")
-    total = statistics.median(sum(run["seconds"].values()) for run in runs)
-    print(f"  {'total':<12} {total:7.2f} s  (script to first image, Blender's start-up excluded)")
+          f"{first['batches']} batches; median of {len(runs)} runs, wall clock and (CPU time):")
+    for stage in stages + ["total"]:
+        wall, cpu = (statistics.median(sum(run[m].values()) if stage == "total" else run[m][stage] for run in runs)
+                     for m in ("seconds", "cpu"))
+        note = "  (script to first image, Blender's start-up excluded)" if stage == "total" else ""
+        print(f"  {stage:<12} {wall:7.2f} s  ({cpu:6.2f} s){note}")
     print(f"  peak memory  {peak_memory_mb():7.0f} MB (maximum resident set of this process)")
 
 

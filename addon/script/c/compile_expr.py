@@ -524,6 +524,10 @@ class ExpressionCompiler:
             b_raw = self.raw_operand(right, common, b, "+" if op in "+-" else "*", right_side=True, op=op)
             raw = f"{a_raw} {op} {b_raw}"
             return Val(wrap_code(raw, common), common, raw=raw, raw_level="+" if op in "+-" else "*")
+        if op in ("/", "%") and isinstance(right.const, int) and right.const > 0 and is_simple(a):
+            # By a positive constant: C truncates toward zero, inline (no call); never overflows.
+            python_op = "//" if op == "/" else "%"
+            return Val(f"({a} {python_op} {b} if {a} >= 0 else -(-{a} {python_op} {b}))", common)
         if op == "/":
             return Val(wrap_code(f"_idiv({a}, {b}, {position})", common), common)
         if op == "%":

@@ -282,7 +282,7 @@ class Program:
             "_Ptr": Ptr, "_padd": memory.ptr_add, "_pld": memory.ptr_load, "_pst": memory.ptr_store,
             "_pslice": memory.ptr_slice, "_pstslice": memory.ptr_store_slice,
             "_slice": lambda block, index, n: block[index:index + n], "_setslice": set_slice, "_sets": set_slot,
-            "_oob": out_of_bounds, "_f32": round_to_float32, "_f2i": memory.float_to_int, "_idiv": memory.int_div,
+            "_oob": out_of_bounds, "_f32": memory.float32_rounder(), "_f2i": memory.float_to_int, "_idiv": memory.int_div,
             "_imod": memory.int_mod, "_fdiv": memory.float_div, "_float": float, "_copy": list,
             "_peq": memory.pointer_equal, "_pcmp": memory.ptr_compare, "_pdiff": memory.ptr_diff,
             "_fcall": function_call, "_lcall": library_call, "_ri": result_int,

@@ -49,6 +49,20 @@ def float_to_int(x: float, bits: int, signed: bool, position: SourcePosition) ->
     return value & ((1 << bits) - 1)
 
 
+def float32_rounder():
+    """A function equal to ``round_to_float32`` and faster (the generated code calls it for
+    every float operation): a float32 cell of its own, written and read back. A C cast, as
+    ``struct``'s is, but without struct's overflow check: beyond float32's range the cast gives
+    the infinity that ``round_to_float32`` returns there. One per run (the cell is not shared
+    between threads)."""
+    cell = memoryview(bytearray(4)).cast("f")
+
+    def rounded(x) -> float:
+        cell[0] = x
+        return cell[0]
+    return rounded
+
+
 def int_div(a: int, b: int, position: SourcePosition) -> int:
     """C integer division (truncates toward zero); the caller wraps the result."""
     if b == 0:
