@@ -67,11 +67,30 @@ def material_arrays(setup: LightingSetup, side: str, colors: np.ndarray | None, 
     return arrays
 
 
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a · b over the last axis (of 3), kept: ``np.sum(a * b, axis=-1, keepdims=True)`` to the
+    bit (numpy sums 3 terms left to right too), without the product array and the reduction."""
+    return a[..., 0:1] * b[..., 0:1] + a[..., 1:2] * b[..., 1:2] + a[..., 2:3] * b[..., 2:3]
+
+
 def _normalized(vectors: np.ndarray) -> np.ndarray:
     """Unit vectors; a zero vector stays zero (it has no direction, and must not become NaN)."""
-    length = np.sqrt(np.sum(vectors * vectors, axis=-1, keepdims=True))
+    return _unit(vectors, np.sqrt(_dot(vectors, vectors)))
+
+
+def _unit(vectors: np.ndarray, length: np.ndarray) -> np.ndarray:
+    """``vectors`` divided by their ``length``; 0 where the length is 0 (or NaN)."""
+    positive = length > 0
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(length > 0, vectors / np.where(length > 0, length, 1), 0).astype(vectors.dtype)
+        unit = vectors / np.where(positive, length, 1)
+    np.copyto(unit, 0, where=~positive)
+    return unit.astype(vectors.dtype, copy=False)
+
+
+def _constant_rows(values: np.ndarray) -> np.ndarray:
+    """(1, K) where every row of ``values`` is the same broadcast row, else ``values``: a
+    material's constants multiply once, not once per vertex, to the same values."""
+    return values[:1] if values.ndim == 2 and values.strides[0] == 0 else values
 
 
 @dataclass
@@ -92,10 +111,10 @@ def light_geometry(light: LightSource, setup: LightingSetup, eye: np.ndarray, dt
         to_light = np.broadcast_to(_normalized(position[:3]), (count, 3))
     else:
         offset = position[:3] / position[3] - vertex
-        distance = np.sqrt(np.sum(offset * offset, axis=1, keepdims=True))
+        distance = np.sqrt(_dot(offset, offset))
         # A vertex exactly at the light has no direction to it: no diffuse or specular
         # (and no cone), as in Mesa; the distance still attenuates.
-        to_light = _normalized(offset)
+        to_light = _unit(offset, distance)
         if light.is_attenuated:
             denominator = (dtype(light.constant_attenuation) + dtype(light.linear_attenuation) * distance
                            + dtype(light.quadratic_attenuation) * distance * distance)
@@ -121,14 +140,15 @@ def _light_side(setup: LightingSetup, side: str, geometries: list[tuple[LightSou
                 normal: np.ndarray, colors: np.ndarray | None, dtype) -> tuple[np.ndarray, np.ndarray]:
     """Unclamped (ambient + emission + diffuse) RGBA and specular RGB for one face."""
     count = normal.shape[0]
-    material = material_arrays(setup, side, colors, count, dtype)
+    material = {name: _constant_rows(values)
+                for name, values in material_arrays(setup, side, colors, count, dtype).items()}
     shininess = dtype((setup.front if side == "front" else setup.back).shininess)
     scene_ambient = np.asarray(setup.model.ambient[:3], dtype=dtype)
     base = material["emission"][:, :3] + scene_ambient * material["ambient"][:, :3]
     specular_sum = np.zeros((count, 3), dtype=dtype)
     for light, geometry in geometries:
-        n_dot_l = np.sum(normal * geometry.to_light, axis=1, keepdims=True)
-        n_dot_h = np.sum(normal * geometry.half, axis=1, keepdims=True)
+        n_dot_l = _dot(normal, geometry.to_light)
+        n_dot_h = _dot(normal, geometry.half)
         diffuse_factor = np.maximum(n_dot_l, 0)
         with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
             if shininess == 0:
@@ -145,8 +165,8 @@ def _light_side(setup: LightingSetup, side: str, geometries: list[tuple[LightSou
         with np.errstate(invalid="ignore", over="ignore"):
             base = base + geometry.strength * (ambient + diffuse_factor * diffuse)
             specular_sum = specular_sum + geometry.strength * specular_factor * specular
-    alpha = material["diffuse"][:, 3:4]
-    return np.concatenate([base, alpha], axis=1), specular_sum
+    alpha = np.broadcast_to(material["diffuse"][:, 3:4], (count, 1))
+    return np.concatenate([np.broadcast_to(base, (count, 3)), alpha], axis=1), specular_sum
 
 
 def _clamp(color: np.ndarray) -> np.ndarray:
