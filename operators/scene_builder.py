@@ -86,9 +86,9 @@ def _source_label(batch: Batch, script_name: str) -> str:
 
 
 def _select_every_edge(mesh) -> None:
-    """Every vertex and face of a new mesh is selected; so are its edges. (bpy 5.0.1's
-    calc_edges leaves ".select_edge" an INT32_2D layer whose values, read as selection, vary
-    from run to run; a boolean layer, all set, makes the saved file the same every time.)"""
+    """Every vertex and face of a new mesh is selected; so are its edges (as Mesh.validate left
+    them, mostly: bpy 5.0.1's calc_edges made ".select_edge" an INT32_2D layer whose values,
+    read as selection, varied from run to run)."""
     selection = mesh.attributes.get(".select_edge")
     if selection is not None:
         mesh.attributes.remove(selection)
@@ -107,7 +107,14 @@ def _write_mesh(mesh, corners: CornerData) -> None:
     mesh.attributes[".corner_vert"].data.foreach_set("value", np.arange(3 * count, dtype=np.int32))
     mesh.polygons.add(count)
     mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * count, 3, dtype=np.int32))
-    mesh.update(calc_edges=True)
+    # The edges, written rather than found (calc_edges hashes every corner pair): triangle t
+    # has corners 3t, 3t+1, 3t+2, and corner k's edge runs to the next corner of its triangle.
+    first = np.arange(0, 3 * count, 3, dtype=np.int32)
+    mesh.edges.add(3 * count)
+    mesh.attributes[".edge_verts"].data.foreach_set(
+        "value", np.stack([first, first + 1, first + 1, first + 2, first, first + 2], axis=1).ravel())
+    mesh.attributes[".corner_edge"].data.foreach_set("value", np.arange(3 * count, dtype=np.int32))
+    mesh.update()
     _select_every_edge(mesh)
     vectors = {NORMAL_ATTRIBUTE: corners.normals, POSITION_ATTRIBUTE: corners.lit_positions}
     if corners.inverse_w is not None:  # Phong interpolates these as GL does its varyings (see below)
@@ -138,9 +145,10 @@ def _write_mesh(mesh, corners: CornerData) -> None:
                 "value", corners.clip_sources[:, k].astype(np.int32))
         mesh.attributes.new(CLIP_WEIGHTS_ATTRIBUTE, "FLOAT_VECTOR", "CORNER").data.foreach_set(
             "vector", corners.clip_weights.astype(np.float32).ravel())
-    # Every corner is a vertex of its own and every face a triangle of three of them, so
-    # Mesh.validate finds nothing to fix but non-finite positions (which it zeroes); it costs
-    # seconds at a million triangles, so it runs only where it has something to do.
+    # Every corner is a vertex of its own, every face a triangle of three of them and every
+    # edge one of a triangle's sides, so Mesh.validate finds nothing to fix but non-finite
+    # coordinates (which it zeroes; tests/test_mesh_writing.py); it costs seconds at a million
+    # triangles, so it runs only where it has something to do.
     if not np.isfinite(positions).all():
         mesh.validate(clean_customdata=False)
 

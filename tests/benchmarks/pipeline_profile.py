@@ -3,7 +3,7 @@
 Not collected by pytest (run it directly; it imports bpy unless --no-blender):
 
     .venv/bin/python tests/benchmarks/pipeline_profile.py [SCENE.c] [--repeat N] [--engine cycles|eevee]
-        [--no-blender] [--profile STAGE] [--size WxH]
+        [--no-blender] [--profile STAGE] [--size WxH] [--gn-evaluation]
 
 SCENE defaults to tests/benchmarks/strips_1m.c (1000 strips of 1000 vertices, 8 positional
 attenuated lights with specular). Each stage's time is printed per run, then the median of
@@ -17,7 +17,10 @@ The stages, in the order ``render`` runs them:
   mesh         writing the Blender meshes (``scene_builder._write_mesh``)
   nodes        materials, lights, node groups and drivers (``build_material``, ``install_node_shading``)
   other        the rest of ``build_scene`` (camera, world, collection)
-  render       the first frame (``pipeline.render_png``)
+  render       the first frame (``pipeline.render_png``; it evaluates the geometry-nodes lighting)
+
+``--gn-evaluation`` also times one evaluation of the built scene after the render (apart from
+the total), which is mostly the geometry-nodes lighting of every corner.
 
 ``--profile STAGE`` runs cProfile over one stage (interpreter, describe, build, render) of the
 first run and prints its 25 most expensive functions by cumulative and by own time.
@@ -100,12 +103,14 @@ def patched(module, name: str, replacement):
         setattr(module, name, original)
 
 
-def run_once(scene_path: Path, blender: bool, engine: str, profile: str | None, render_size, output: Path) -> dict:
+def run_once(scene_path: Path, blender: bool, engine: str, profile: str | None, render_size, output: Path,
+             gn_evaluation: bool = False) -> dict:
     from legacy_gl.addon.scene import triangulate
     from legacy_gl.addon.scene.description import describe
     from legacy_gl.addon.script.importer import import_script
 
     clock = StageClock()
+    extra: dict[str, float] = {}
     with clock.stage("interpreter"), profiled(profile == "interpreter", "interpreter"):
         result = import_script(str(scene_path))
     split = clock.wrap("triangulate", triangulate.rasterised_triangles)
@@ -133,10 +138,14 @@ def run_once(scene_path: Path, blender: bool, engine: str, profile: str | None, 
             measure["other"] = measure.pop("build") - sum(measure[s] for s in ("corners", "mesh", "nodes"))
         with clock.stage("render"), profiled(profile == "render", "render"):
             pipeline.render_png(scene, engine, output)
+        if gn_evaluation:  # outside the total: the render evaluated its own copy of the scene
+            started = time.perf_counter()
+            bpy.context.view_layer.update()
+            extra["gn evaluation"] = time.perf_counter() - started
     vertices = sum(len(batch.eye_positions) for batch in description.batches)
     triangles = sum(len(batch.triangles) for batch in description.batches)
     return {"seconds": dict(clock.seconds), "cpu": dict(clock.cpu), "vertices": vertices, "triangles": triangles,
-            "batches": len(description.batches)}
+            "batches": len(description.batches), "extra": extra}
 
 
 def peak_memory_mb() -> float:
@@ -151,13 +160,17 @@ def main() -> None:
     parser.add_argument("--size", default=None, help="render size WxH (default: the script's window)")
     parser.add_argument("--no-blender", action="store_true", help="interpreter and description only")
     parser.add_argument("--profile", choices=("interpreter", "describe", "build", "render"), default=None)
+    parser.add_argument("--gn-evaluation", action="store_true",
+                        help="after the render, time one evaluation of the scene (geometry-nodes lighting "
+                             "of every corner), apart from the total")
     options = parser.parse_args()
     render_size = tuple(int(v) for v in options.size.lower().split("x")) if options.size else None
     runs = []
     with tempfile.TemporaryDirectory() as folder:
         for index in range(options.repeat):
             run = run_once(options.scene, not options.no_blender, options.engine,
-                           options.profile if index == 0 else None, render_size, Path(folder) / "frame.png")
+                           options.profile if index == 0 else None, render_size, Path(folder) / "frame.png",
+                           options.gn_evaluation)
             runs.append(run)
             stages = [s for s in STAGES if s in run["seconds"]]
             print(f"run {index + 1}: " + "  ".join(f"{s} {run['seconds'][s]:.2f}" for s in stages)
@@ -171,6 +184,8 @@ def main() -> None:
                      for m in ("seconds", "cpu"))
         note = "  (script to first image, Blender's start-up excluded)" if stage == "total" else ""
         print(f"  {stage:<12} {wall:7.2f} s  ({cpu:6.2f} s){note}")
+    for name in runs[0]["extra"]:
+        print(f"  {name:<12} {statistics.median(run['extra'][name] for run in runs):7.2f} s  (apart from the total)")
     print(f"  peak memory  {peak_memory_mb():7.0f} MB (maximum resident set of this process)")
 
 
