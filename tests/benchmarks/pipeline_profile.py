@@ -139,6 +139,9 @@ def run_once(scene_path: Path, blender: bool, engine: str, profile: str | None, 
         with clock.stage("render"), profiled(profile == "render", "render"):
             pipeline.render_png(scene, engine, output)
         if gn_evaluation:  # outside the total: the render evaluated its own copy of the scene
+            for obj in scene.objects:
+                if obj.modifiers:
+                    obj.update_tag()  # its geometry-nodes lighting runs again at the next evaluation
             started = time.perf_counter()
             bpy.context.view_layer.update()
             extra["gn evaluation"] = time.perf_counter() - started
