@@ -16,6 +16,7 @@ COMMANDS = {
     "package": ("legacy_gl.cli.commands.package", "build the extension's .zip for Blender's Install from Disk"),
     "convert": ("legacy_gl.cli.commands.convert", "convert a GL material table into another form (-o OUT.json)"),
     "render": ("legacy_gl.cli.commands.render", "import a scene's C file into Blender and render it headless"),
+    "bench": ("legacy_gl.cli.commands.bench", "measure speed against error and write out/bench/REPORT.md"),
 }
 
 

@@ -1,0 +1,182 @@
+"""REPORT.md from a bench run's measurements (``runner.run_plan``)."""
+from __future__ import annotations
+
+import math
+
+from . import summary
+from .statistics import fitted_exponent, median, seconds, spread
+
+SUMMARY_COLUMNS = ("method", "engine", "renders", "median frame", "× Mesa", "first frame", "build",
+                   "worst within 1", "mean error", "worst mean")
+RENDER_COLUMNS = ("scene", "method", "engine", "size", "first frame", "median frame", "spread", "× Mesa",
+                  "within 1", "mean")
+MESA_COLUMNS = ("scene", "shade model", "size", "median frame", "spread", "first frame")
+LIGHTING_COLUMNS = ("scene", "vertices", "frame lit", "frame unlit", "lighting (lit − unlit)")
+IMPORT_COLUMNS = ("scene", "vertices", "lights", "interpreter", "describe", "build", "interpreter / vertex",
+                  "describe / vertex", "build / vertex", "first frame", "median frame", "peak memory")
+GROWTH_COLUMNS = ("stage", "exponent against vertices", "exponent against lights")
+LIVE_COLUMNS = ("scene", "corners", "method", "median update", "spread", "Mesa lighting", "× Mesa lighting")
+TARGET_COLUMNS = ("target", "measured", "verdict", "what bounds it")
+FIRST_FRAME_COLUMNS = ("step (fresh EEVEE process, in order)", "nodes", "build", "first frame", "warm frame",
+                       "first − warm")
+
+
+def table(columns, rows) -> str:
+    lines = ["| " + " | ".join(columns) + " |", "| " + " | ".join("---" for _ in columns) + " |"]
+    lines += ["| " + " | ".join(str(cell).replace("|", "/") for cell in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def _percent(share: float) -> str:
+    return "—" if share is None or math.isnan(share) else f"{math.floor(share * 10000) / 100:.2f} %"
+
+
+def _ratio(value: float) -> str:
+    return "—" if value is None or math.isnan(value) else f"{value:.1f}×"
+
+
+def _per_vertex(value: float, vertices: int) -> str:
+    return "—" if not vertices else f"{value / vertices * 1e6:.2f} µs"
+
+
+def _header(data: dict) -> list[str]:
+    m, v = data["machine"], data["versions"]
+    before, after = data["load_before"], data["load_after"]
+    return [
+        "# Benchmark: speed against error",
+        "",
+        f"Written by `./legacygl bench{' --quick' if data['quick'] else ''}` on {data['started']}, "
+        f"in {data['wall_s'] / 60:.1f} minutes. Every number below comes from this run; times are "
+        "medians of repeated runs with their min–max spread.",
+        "",
+        f"* Machine: {m['cpu']}, {m['cores']} cores ({m['usable_cores']} usable), {m['memory_gib']} GiB memory, "
+        f"{m['system']}; load average {before[0]:.2f} at the start, {after[0]:.2f} at the end "
+        "(other processes share these cores, and move the times).",
+        f"* Versions: Python {v['python']}, bpy {v.get('bpy', '—')}, numpy {v['numpy']}, "
+        f"matplotlib {v['matplotlib']}, Mesa `{v.get('version', '—')}` on `{v.get('renderer', '—')}`.",
+        *[f"* {note}" for note in data["notes"]],
+        "",
+    ]
+
+
+def _summary_section(data: dict) -> list[str]:
+    rows = [(e["method"], e["engine"], e["renders"], seconds(e["frame_s"]), _ratio(e["ratio"]),
+             seconds(e["first_s"]), seconds(e["build_s"]), _percent(e["within_1"]), f"{e['mean']:.3f}",
+             f"{e['worst_mean']:.3f}") for e in summary.per_method(data)]
+    return ["## Summary", "",
+            "Per method and engine over every scene and size of the matrix: the median frame (after the "
+            "first), its median ratio to Mesa's frame of the same scene, size and shade model, the "
+            "median first frame and scene build, the worst within-1 share (pixels away from silhouette "
+            "edges) and the mean error in 8-bit levels (mean over the renders, and the worst), each "
+            "against Mesa drawing the method's shade model (flat: GL_FLAT, Gouraud: GL_SMOOTH, Phong: "
+            "the per-fragment reference, Principled: the program as written).", "",
+            table(SUMMARY_COLUMNS, rows), "", "![time against error](time_vs_error.png)", ""]
+
+
+def _targets_section(data: dict) -> list[str]:
+    return ["## Targets of issue 14", "", table(TARGET_COLUMNS, summary.targets(data)), ""]
+
+
+def _renders_section(data: dict) -> list[str]:
+    rows = [(r["scene"], r["method"], r["engine"], f"{r['size'][0]}×{r['size'][1]}", seconds(r["first_s"]),
+             seconds(r["frame_s"]), spread(r["frames_s"]), _ratio(r["ratio"]), _percent(r["within_1"]),
+             f"{r['mean']:.3f}") for r in summary.render_rows(data)]
+    failed = [f"* {r['scene']} {r['method']} {r['engine']}: {r['error']}" for r in data["renders"] if "error" in r]
+    return ["## Time against error, every render", "", table(RENDER_COLUMNS, rows), "", *failed, ""]
+
+
+def _mesa_section(data: dict) -> list[str]:
+    rows = [(e["scene"], e["reference"], f"{e['size'][0]}×{e['size'][1]}", seconds(median(e["frames_s"])),
+             spread(e["frames_s"]), seconds(e["first_s"])) for e in data["mesa"].values() if e["lighting"]]
+    lighting = []
+    for name, scene in data["scenes"].items():
+        lit, unlit, difference = summary.mesa_lighting(data, name)
+        if not math.isnan(lit):
+            lighting.append((name, f"{scene['vertices']:,}" if scene["vertices"] else "—", seconds(lit),
+                             seconds(unlit), seconds(difference)))
+    return ["## Mesa in the same run", "",
+            "Each frame is one `display()` ended by `glFinish`, in a process already started and with its "
+            "window mapped (`cli/bench/timed_frames.c`); the first frame is listed apart. \"program\" is "
+            "the scene's own shade model.", "", table(MESA_COLUMNS, rows), "",
+            "Mesa's time to light the vertices: the frame with lighting less the same frame with "
+            "GL_LIGHTING never enabled (small scenes: within the noise of the frame).", "",
+            table(LIGHTING_COLUMNS, lighting), ""]
+
+
+def _import_section(data: dict) -> list[str]:
+    rows, seen = [], set()
+    growth = [r for r in data["growth"] if "error" not in r]
+    for r in growth:
+        scene = data["scenes"][r["scene"]]
+        render = r["renders"][0]
+        rows.append((r["scene"], f"{scene['vertices']:,}", scene["lights"], seconds(r["interpret_s"]),
+                     seconds(r["describe_s"]), seconds(r["build_s"]), _per_vertex(r["interpret_s"], scene["vertices"]),
+                     _per_vertex(r["describe_s"], scene["vertices"]), _per_vertex(r["build_s"], scene["vertices"]),
+                     seconds(render["first_s"]), seconds(median(render["frames_s"])), f"{r['peak_memory_mb']:.0f} MB"))
+        seen.add(r["scene"])
+    failed = [f"* {r['id']}: {r['error']}" for r in data["growth"] if "error" in r]
+    lines = ["## Import and scene building", "",
+             "GL-exact Gouraud through geometry nodes, Cycles, at the script's window; per vertex, not as "
+             "ratios. Peak memory is the Blender process's peak resident size so far (the jobs run in "
+             "ascending size, so the last row's is the peak of the largest scene).", "",
+             table(IMPORT_COLUMNS, rows), "", *failed, ""]
+    stages = {"interpreter": "interpret_s", "describe": "describe_s", "scene building": "build_s"}
+    by_role = {role: [r for r in growth if r["role"] == role] for role in ("vertices", "lights")}
+    def exponent(role, pick):
+        runs = by_role[role]
+        counts = [data["scenes"][r["scene"]]["vertices" if role == "vertices" else "lights"] for r in runs]
+        return fitted_exponent(counts, [pick(r) for r in runs])
+    picks = {name: (lambda r, key=key: r[key]) for name, key in stages.items()}
+    picks["first frame"] = lambda r: r["renders"][0]["first_s"]
+    picks["per frame"] = lambda r: median(r["renders"][0]["frames_s"])
+    growth_rows = [(name, _exponent(exponent("vertices", pick)), _exponent(exponent("lights", pick)))
+                   for name, pick in picks.items()]
+    lines += ["## How cost grows", "", "Fitted exponent k of time ∝ count^k (least squares on the log-log "
+              "points of the table above).", "", table(GROWTH_COLUMNS, growth_rows), "",
+              "![cost growth](cost_growth.png)", ""]
+    return lines
+
+
+def _exponent(value: float) -> str:
+    return "—" if math.isnan(value) else f"{value:.2f}"
+
+
+def _live_section(data: dict) -> list[str]:
+    rows = []
+    for r in data["live"]:
+        if "error" in r:
+            continue
+        _, _, lighting = summary.mesa_lighting(data, r["scene"])
+        update = median(r["updates_s"])
+        rows.append((r["scene"], f"{r['corners']:,}", r["id"].rsplit("-", 1)[1], seconds(update),
+                     spread(r["updates_s"]), seconds(lighting),
+                     _ratio(update / lighting) if lighting > 0 else "—"))
+    failed = [f"* {r['id']}: {r['error']}" for r in data["live"] if "error" in r]
+    return ["## Live editing", "",
+            "From moving a GL light's empty to the evaluated mesh holding the new colours "
+            "(`view_layer.update()`; numpy: the depsgraph handler writes the mesh and a second update "
+            "evaluates it), against Mesa lighting the same vertices.", "", table(LIVE_COLUMNS, rows), "",
+            *failed, ""]
+
+
+def _first_frame_section(data: dict) -> list[str]:
+    split = summary.first_frame_split(data)
+    if split is None:
+        return ["## EEVEE's first frame", "", "Not measured in this run" +
+                (" (--quick)." if data["quick"] else " (the process failed: see the run's output)."), ""]
+    rows = [(name, step["nodes"], seconds(step["build_s"]), seconds(step["first_s"]),
+             seconds(median(step["frames_s"])), seconds(step["first_s"] - median(step["frames_s"])))
+            for name, step in split["steps"].items()]
+    return ["## EEVEE's first frame", "",
+            f"light.c's first EEVEE frame in a fresh process: {seconds(split['cold_first_s'])} (warm "
+            f"{seconds(split['cold_warm_s'])}). Split, in one fresh process: a plain sphere with Blender's "
+            f"default material pays EEVEE's own pipeline ({seconds(split['pipeline_s'])}); light.c after it "
+            f"pays only our materials' shaders ({seconds(split['ours_s'])}); then Phong specialised and "
+            "all-on, each a new shader. Node counts are the working nodes of the scene's node groups.", "",
+            table(FIRST_FRAME_COLUMNS, rows), "", "![first frame](first_frame.png)", ""]
+
+
+def write_report(data: dict) -> str:
+    lines = [*_header(data), *_summary_section(data), *_targets_section(data), *_first_frame_section(data),
+             *_live_section(data), *_import_section(data), *_mesa_section(data), *_renders_section(data)]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,156 @@
+"""Derived figures shared by the report and the plots: per method and engine, Mesa's
+lighting time, the targets of issue 14."""
+from __future__ import annotations
+
+import math
+
+from .statistics import median, seconds
+
+
+def mesa_frame(data: dict, key: str) -> float:
+    entry = data["mesa"].get(key)
+    return median(entry["frames_s"]) if entry else math.nan
+
+
+def mesa_lighting(data: dict, scene: str) -> tuple[float, float, float]:
+    """Mesa's frame with lighting, without, and the difference (its time to light the vertices)."""
+    window = data["scenes"][scene]["window"]
+    lit = mesa_frame(data, f"{scene}|program|{window[0]}x{window[1]}|lit")
+    unlit = mesa_frame(data, f"{scene}|program|{window[0]}x{window[1]}|unlit")
+    return lit, unlit, lit - unlit
+
+
+def render_rows(data: dict) -> list[dict]:
+    rows = []
+    for row in data["renders"]:
+        if "error" in row:
+            continue
+        frame = median(row["frames_s"])
+        rows.append(dict(row, frame_s=frame, ratio=frame / mesa_frame(data, row["mesa"])))
+    return rows
+
+
+def per_method(data: dict) -> list[dict]:
+    """One entry per (method, engine) over every scene and size of the matrix: the median frame,
+    the median ratio to Mesa, the worst within-1 share and the mean error (mean of the rows)."""
+    groups: dict[tuple[str, str], list[dict]] = {}
+    for row in render_rows(data):
+        groups.setdefault((row["method"], row["engine"]), []).append(row)
+    entries = []
+    for (method, engine), rows in groups.items():
+        entries.append({"method": method, "engine": engine, "renders": len(rows),
+                        "frame_s": median([r["frame_s"] for r in rows]),
+                        "first_s": median([r["first_s"] for r in rows]),
+                        "ratio": median([r["ratio"] for r in rows]),
+                        "build_s": median([r["build_s"] for r in rows]),
+                        "within_1": min(r["within_1"] for r in rows),
+                        "mean": sum(r["mean"] for r in rows) / len(rows),
+                        "worst_mean": max(r["mean"] for r in rows)})
+    return sorted(entries, key=lambda e: (e["engine"], e["frame_s"]))
+
+
+def _growth_row(data: dict, scene: str):
+    return next((r for r in data["growth"] if r["scene"] == scene
+                 and "error" not in r), None)
+
+
+def _live(data: dict, scene: str, method: str):
+    return next((r for r in data["live"] if r["id"] == f"live-{scene}-{method}" and "error" not in r), None)
+
+
+def _first_steps(data: dict, which: str) -> dict:
+    results = data.get("first_frame", {}).get(which) or []
+    if not results or "error" in results[0]:
+        return {}
+    return {step["method"]: step for step in results[0]["steps"]}
+
+
+def first_frame_split(data: dict) -> dict | None:
+    """EEVEE's own pipeline (a plain scene's first frame less its warm frame) against our
+    materials' shaders (light.c's first frame less its warm frame, the pipeline already warm)."""
+    steps = _first_steps(data, "split")
+    if not steps:
+        return None
+    def compile_s(name):
+        step = steps.get(name)
+        return step["first_s"] - median(step["frames_s"]) if step else math.nan
+    cold = _first_steps(data, "cold").get("gouraud_gn")
+    return {"steps": steps, "pipeline_s": compile_s("plain"), "ours_s": compile_s("gouraud_gn"),
+            "phong_compile_s": compile_s("phong"), "all_on_compile_s": compile_s("phong_all_on"),
+            "cold_first_s": cold["first_s"] if cold else math.nan,
+            "cold_warm_s": median(cold["frames_s"]) if cold else math.nan}
+
+
+def _verdict(met: bool | None) -> str:
+    return "not measured" if met is None else ("met" if met else "missed")
+
+
+def targets(data: dict) -> list[tuple[str, str, str, str]]:
+    """(target, measured, verdict, what bounds it) for each target of issue 14."""
+    rows = []
+    million = next((name for name, s in data["scenes"].items() if s["vertices"] >= 1_000_000 and s["lights"] == 8),
+                   None)
+    # 1. per-vertex lighting through geometry nodes at 1M vertices, 8 lights, against Mesa's lighting.
+    live = _live(data, million, "GEOMETRY_NODES") if million else None
+    if live:
+        _, _, lighting = mesa_lighting(data, million)
+        update = median(live["updates_s"])
+        ratio = update / lighting if lighting > 0 else math.nan
+        corners = live["corners"]
+        vertices = data["scenes"][million]["vertices"]
+        rows.append(("geometry nodes light 1M vertices, 8 lights, within 2× Mesa's lighting time",
+                     f"{seconds(update)} against Mesa's {seconds(lighting)} (×{ratio:.1f})",
+                     _verdict(ratio <= 2), f"the group lights {corners:,} face corners for {vertices:,} vertices "
+                     f"({corners / vertices:.1f}× the work); lighting shared vertices once would remove that factor"))
+    else:
+        rows.append(("geometry nodes light 1M vertices, 8 lights, within 2× Mesa's lighting time", "—",
+                     _verdict(None), "needs the full run"))
+    # 2. EEVEE first frame of light.c.
+    split = first_frame_split(data)
+    if split:
+        rows.append(("EEVEE first frame of light.c under 10 s", f"{seconds(split['cold_first_s'])} "
+                     f"(warm {seconds(split['cold_warm_s'])})", _verdict(split["cold_first_s"] < 10),
+                     f"EEVEE's own pipeline {seconds(split['pipeline_s'])}, our materials' shaders "
+                     f"{seconds(split['ours_s'])}"))
+        spec_render = median(split["steps"]["phong"]["frames_s"])
+        all_render = median(split["steps"]["phong_all_on"]["frames_s"])
+        compile_gain = split["all_on_compile_s"] / split["phong_compile_s"] if split["phong_compile_s"] > 0 else math.nan
+        render_gain = all_render / spec_render
+        rows.append(("specialised Phong ≥ 1.5× faster to compile and to render than all-on (EEVEE, light.c)",
+                     f"compile {seconds(split['phong_compile_s'])} vs {seconds(split['all_on_compile_s'])} "
+                     f"(×{compile_gain:.2f}); render {seconds(spec_render)} vs {seconds(all_render)} "
+                     f"(×{render_gain:.2f})", _verdict(compile_gain >= 1.5 and render_gain >= 1.5),
+                     f"nodes {split['steps']['phong']['nodes']} vs {split['steps']['phong_all_on']['nodes']}; "
+                     "a render this small is bounded by EEVEE's fixed per-frame cost, not the shader"))
+    else:
+        rows.append(("EEVEE first frame of light.c under 10 s", "—", _verdict(None), "needs the full run"))
+        rows.append(("specialised Phong ≥ 1.5× faster to compile and to render than all-on", "—", _verdict(None),
+                     "needs the full run"))
+    # 4. Cycles GL-exact light.c at 500×500 against Mesa's frame.
+    light = next((r for r in render_rows(data) if r["scene"] == "light" and r["method"] == "gouraud_gn"
+                  and r["engine"] == "cycles" and r["size"] == [500, 500]), None)
+    if light:
+        rows.append(("Cycles GL-exact frame of light.c at 500×500 within 20× Mesa's frame",
+                     f"{seconds(light['frame_s'])} against {seconds(mesa_frame(data, light['mesa']))} "
+                     f"(×{light['ratio']:.1f})", _verdict(light["ratio"] <= 20),
+                     "Cycles' fixed per-render cost (scene sync, film, writing the PNG) against a "
+                     "sub-millisecond Mesa frame"))
+    else:
+        rows.append(("Cycles GL-exact frame of light.c at 500×500 within 20× Mesa's frame", "—", _verdict(None),
+                     "needs the full run"))
+    # 5. script to first image, 1M vertices and 8 lights.
+    growth = _growth_row(data, million) if million else None
+    if growth:
+        render = growth["renders"][0]
+        stages = {"interpreter": growth["interpret_s"], "describe": growth["describe_s"],
+                  "scene building": growth["build_s"], "first Cycles frame": render["first_s"]}
+        total = sum(stages.values())
+        slowest = max(stages, key=stages.get)
+        rows.append(("script to first image, 1M vertices and 8 lights, under 8 s (Blender's start-up excluded)",
+                     f"{seconds(total)}: " + ", ".join(f"{k} {seconds(v)}" for k, v in stages.items()),
+                     _verdict(total < 8), f"{slowest} ({stages[slowest] / total:.0%}); "
+                     f"peak memory {growth['peak_memory_mb']:.0f} MB"))
+    else:
+        rows.append(("script to first image, 1M vertices and 8 lights, under 8 s", "—", _verdict(None),
+                     "needs the full run"))
+    return rows
