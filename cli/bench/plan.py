@@ -22,7 +22,7 @@ class Plan:
     methods: tuple[str, ...]
     engines: tuple[str, ...]
     sizes: dict[str, list[tuple[int, int]]]  # scene name -> render sizes
-    repeats: int                        # timed frames after the first, per render
+    repeats: dict[str, int]             # engine -> timed frames after the first, per render
     growth: list[Scene]                 # cost growth against vertex count (8 lights)...
     light_growth: list[Scene]           # ... and light count
     live: list[Scene]                   # live editing (moving a light)
@@ -43,15 +43,17 @@ def quick_plan(folder: Path) -> Plan:
     small = scene_module.generated_scene(folder, 1000, 2, "spot+attenuation", window=(100, 100))
     bigger = scene_module.generated_scene(folder, 4000, 2, "spot+attenuation", window=(100, 100))
     return Plan(quick=True, matrix=[small], methods=("flat", "gouraud_gn"), engines=("cycles",),
-                sizes={small.name: _sizes(small, True)}, repeats=3, growth=[small, bigger], light_growth=[],
+                sizes={small.name: _sizes(small, True)}, repeats={"cycles": 3}, growth=[small, bigger], light_growth=[],
                 live=[small], first_frame=None, mesa_frames=5, live_repeats=3,
                 notes=["--quick: one generated scene, flat and GL-exact Gouraud (geometry nodes), Cycles only, "
                        "one resolution; growth from two sizes; no EEVEE, no million-vertex scene."])
 
 
 def full_plan(folder: Path) -> Plan:
-    family = [scene_module.generated_scene(folder, 10_000, lights, kind)
-              for lights in (1, 8) for kind in ("directional", "spot+attenuation")]
+    # 1 light without spot and attenuation, 8 with: the ends of the family at 10k vertices (EEVEE's
+    # frames take seconds here; 2 lights and the other combinations are in the growth sweep).
+    family = [scene_module.generated_scene(folder, 10_000, 1, "directional"),
+              scene_module.generated_scene(folder, 10_000, 8, "spot+attenuation")]
     matrix = scene_module.example_scenes() + family
     growth = [scene_module.generated_scene(folder, count, 8, "positional+attenuation", window=(500, 500))
               for count in (1000, 10_000, 100_000)] + [scene_module.issue_scene(folder)]
@@ -59,8 +61,11 @@ def full_plan(folder: Path) -> Plan:
                     for lights in (1, 2, 8)]
     light_c = matrix[0]
     return Plan(quick=False, matrix=matrix, methods=ALL_METHODS, engines=("cycles", "eevee"),
-                sizes={scene.name: _sizes(scene, False) for scene in matrix}, repeats=3, growth=growth,
+                sizes={scene.name: _sizes(scene, False) for scene in matrix}, repeats={"cycles": 3, "eevee": 2},
+                growth=growth,
                 light_growth=light_growth, live=[growth[2], growth[3]], first_frame=light_c,
-                notes=["The family's 1, 2 and 8 lights and both light kinds are in the time-against-error "
-                       "matrix at 10k vertices (1 and 8 lights); light count 1, 2, 8 and vertex count 1k to 1M "
-                       "are swept for cost growth with GL-exact Gouraud (geometry nodes) in Cycles."])
+                notes=["Time against error: the three examples and the generated family at 10k vertices with "
+                       "1 directional light and with 8 spot lights with attenuation, every method, both engines, "
+                       "at half and full window size. Cost growth: 1k to 1M vertices with 8 positional "
+                       "attenuated lights (1M: the scene of issue 14), and 1, 2, 8 directional lights at 100k, "
+                       "GL-exact Gouraud (geometry nodes) in Cycles."])

@@ -52,7 +52,7 @@ def cost_growth(data: dict, path: Path) -> None:
     pyplot = _pyplot()
     figure, panels = pyplot.subplots(1, 2, figsize=(11, 4.5), dpi=100)
     growth = [r for r in data["growth"] if "error" not in r]
-    for axes, role, label in ((panels[0], "vertices", "vertices (8 lights)"), (panels[1], "lights", "lights")):
+    for axes, role, label in ((panels[0], "vertices", "vertices"), (panels[1], "lights", "lights")):
         runs = sorted((r for r in growth if r["role"] == role),
                       key=lambda r: data["scenes"][r["scene"]][role])
         counts = [data["scenes"][r["scene"]][role] for r in runs]

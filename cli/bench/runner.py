@@ -78,7 +78,7 @@ def _render_jobs(plan: Plan, engine: str, out: Path) -> list[dict]:
         for method in plan.methods:
             jobs.append({"id": f"{scene.name}-{method}-{engine}", "kind": "render", "script": str(scene.path),
                          "keys": scene.keys, "clicks": scene.clicks, "method": method, "engine": engine,
-                         "sizes": [list(size) for size in plan.sizes[scene.name]], "repeats": plan.repeats,
+                         "sizes": [list(size) for size in plan.sizes[scene.name]], "repeats": plan.repeats[engine],
                          "output": str(out), "scene": scene.name})
     return jobs
 
@@ -90,7 +90,7 @@ def _growth_jobs(plan: Plan, out: Path) -> list[dict]:
         for scene in group:
             jobs.append({"id": f"growth-{role}-{scene.name}", "kind": "render", "script": str(scene.path),
                          "method": "gouraud_gn", "engine": "cycles", "sizes": [list(scene.window)],
-                         "repeats": plan.repeats, "output": str(out), "scene": scene.name, "role": role})
+                         "repeats": plan.repeats["cycles"], "output": str(out), "scene": scene.name, "role": role})
             if role == "vertices" and scene.name in live_names:
                 for method in ("GEOMETRY_NODES", "NUMPY"):
                     jobs.append({"id": f"live-{scene.name}-{method}", "kind": "live", "script": str(scene.path),
