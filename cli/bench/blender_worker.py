@@ -91,7 +91,8 @@ def node_counts() -> int:
     import bpy
 
     from ...nodes.graph import node_count
-    return sum(node_count(group) for group in bpy.data.node_groups)
+    # Only groups in use: reinstalling (all-on) leaves the specialised group behind, unused.
+    return sum(node_count(group) for group in bpy.data.node_groups if group.users > 0)
 
 
 def render(scene, engine: str, size, output: Path, method: str) -> float:
