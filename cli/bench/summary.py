@@ -120,8 +120,9 @@ def targets(data: dict) -> list[tuple[str, str, str, str]]:
                      f"compile {seconds(split['phong_compile_s'])} vs {seconds(split['all_on_compile_s'])} "
                      f"(×{compile_gain:.2f}); render {seconds(spec_render)} vs {seconds(all_render)} "
                      f"(×{render_gain:.2f})", _verdict(compile_gain >= 1.5 and render_gain >= 1.5),
-                     f"nodes {split['steps']['phong']['nodes']} vs {split['steps']['phong_all_on']['nodes']}; "
-                     "a render this small is bounded by EEVEE's fixed per-frame cost, not the shader"))
+                     f"node groups' working nodes {split['steps']['phong']['nodes']} vs "
+                     f"{split['steps']['phong_all_on']['nodes']}; a warm EEVEE frame of a plain sphere takes "
+                     f"{seconds(median(split['steps']['plain']['frames_s']))} here, a floor no shader removes"))
     else:
         rows.append(("EEVEE first frame of light.c under 10 s", "—", _verdict(None), "needs the full run"))
         rows.append(("specialised Phong ≥ 1.5× faster to compile and to render than all-on", "—", _verdict(None),
@@ -130,11 +131,19 @@ def targets(data: dict) -> list[tuple[str, str, str, str]]:
     light = next((r for r in render_rows(data) if r["scene"] == "light" and r["method"] == "gouraud_gn"
                   and r["engine"] == "cycles" and r["size"] == [500, 500]), None)
     if light:
+        half = next((r for r in render_rows(data) if r["scene"] == "light" and r["method"] == "gouraud_gn"
+                     and r["engine"] == "cycles" and r["size"] == [250, 250]), None)
+        if half:
+            fixed = light["frame_s"] < 1.5 * half["frame_s"]
+            bound = (f"the frame is {seconds(half['frame_s'])} at 250×250 and {seconds(light['frame_s'])} at "
+                     f"500×500: " + ("4× the pixels cost under 1.5× the time, so the per-render cost "
+                                     "(scene sync, film, writing the PNG) bounds it" if fixed else
+                                     "it grows with the pixels: Cycles' sampling bounds it"))
+        else:
+            bound = "—"
         rows.append(("Cycles GL-exact frame of light.c at 500×500 within 20× Mesa's frame",
                      f"{seconds(light['frame_s'])} against {seconds(mesa_frame(data, light['mesa']))} "
-                     f"(×{light['ratio']:.1f})", _verdict(light["ratio"] <= 20),
-                     "Cycles' fixed per-render cost (scene sync, film, writing the PNG) against a "
-                     "sub-millisecond Mesa frame"))
+                     f"(×{light['ratio']:.1f})", _verdict(light["ratio"] <= 20), bound))
     else:
         rows.append(("Cycles GL-exact frame of light.c at 500×500 within 20× Mesa's frame", "—", _verdict(None),
                      "needs the full run"))
