@@ -17,6 +17,9 @@ IMPORT_COLUMNS = ("scene", "vertices", "lights", "interpreter", "describe", "bui
 GROWTH_COLUMNS = ("stage", "exponent against vertices", "exponent against lights")
 LIVE_COLUMNS = ("scene", "corners", "method", "median update", "spread", "Mesa lighting", "× Mesa lighting")
 TARGET_COLUMNS = ("target", "measured", "verdict", "what bounds it")
+SPECIALISATION_COLUMNS = ("scene", "engine", "size", "nodes (specialised / all-on)", "build (specialised / all-on)",
+                          "first frame (specialised / all-on)", "median frame (specialised / all-on)",
+                          "frame gain")
 FIRST_FRAME_COLUMNS = ("step (fresh EEVEE process, in order)", "nodes", "build", "first frame", "warm frame",
                        "first − warm")
 
@@ -176,7 +179,30 @@ def _first_frame_section(data: dict) -> list[str]:
             table(FIRST_FRAME_COLUMNS, rows), "", "![first frame](first_frame.png)", ""]
 
 
+def _specialisation_section(data: dict) -> list[str]:
+    rows_by_key = {(r["scene"], r["engine"], tuple(r["size"]), r["method"]): r for r in summary.render_rows(data)}
+    rows = []
+    for (scene, engine, size, method), special in sorted(rows_by_key.items()):
+        all_on = rows_by_key.get((scene, engine, size, "phong_all_on"))
+        if method != "phong" or all_on is None:
+            continue
+        rows.append((scene, engine, f"{size[0]}×{size[1]}", f"{special['nodes']} / {all_on['nodes']}",
+                     f"{seconds(special['build_s'])} / {seconds(all_on['build_s'])}",
+                     f"{seconds(special['first_s'])} / {seconds(all_on['first_s'])}",
+                     f"{seconds(special['frame_s'])} / {seconds(all_on['frame_s'])}",
+                     _ratio(all_on["frame_s"] / special["frame_s"])))
+    if not rows:
+        return ["## What specialisation buys", "", "Not measured in this run (no Phong methods).", ""]
+    return ["## What specialisation buys", "",
+            "Phong with the group specialised to each material's lighting key against the all-on group, "
+            "in the time-against-error matrix (nodes: working nodes of the node groups in use; in a "
+            "process that already compiled other scenes' shaders, so EEVEE's first frame here is a "
+            "lower bound of compilation; the clean compile times are in \"EEVEE's first frame\").", "",
+            table(SPECIALISATION_COLUMNS, rows), ""]
+
+
 def write_report(data: dict) -> str:
     lines = [*_header(data), *_summary_section(data), *_targets_section(data), *_first_frame_section(data),
+             *_specialisation_section(data),
              *_live_section(data), *_import_section(data), *_mesa_section(data), *_renders_section(data)]
     return "\n".join(lines) + "\n"
