@@ -27,7 +27,7 @@ class Plan:
     light_growth: list[Scene]           # ... and light count
     live: list[Scene]                   # live editing (moving a light)
     first_frame: Scene | None           # EEVEE's first frame split (light.c), None: not measured
-    mesa_frames: int = 7
+    mesa_frames: int = 25  # frames take milliseconds: many, for a median that shared cores move little
     live_repeats: int = 5
     notes: list[str] = field(default_factory=list)
 
@@ -44,7 +44,7 @@ def quick_plan(folder: Path) -> Plan:
     bigger = scene_module.generated_scene(folder, 4000, 2, "spot+attenuation", window=(100, 100))
     return Plan(quick=True, matrix=[small], methods=("flat", "gouraud_gn"), engines=("cycles",),
                 sizes={small.name: _sizes(small, True)}, repeats={"cycles": 3}, growth=[small, bigger], light_growth=[],
-                live=[small], first_frame=None, mesa_frames=5, live_repeats=3,
+                live=[small], first_frame=None, mesa_frames=9, live_repeats=3,
                 notes=["--quick: one generated scene, flat and GL-exact Gouraud (geometry nodes), Cycles only, "
                        "one resolution; growth from two sizes; no EEVEE, no million-vertex scene."])
 

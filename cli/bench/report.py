@@ -121,7 +121,7 @@ def _import_section(data: dict) -> list[str]:
     lines = ["## Import and scene building", "",
              "GL-exact Gouraud through geometry nodes, Cycles, at the script's window; per vertex, not as "
              "ratios. Peak memory is the Blender process's peak resident size so far (the jobs run in "
-             "ascending size, so the last row's is the peak of the largest scene).", "",
+             "ascending size, 100k-vertex light sweep first, so the largest scene's row is its peak).", "",
              table(IMPORT_COLUMNS, rows), "", *failed, ""]
     stages = {"interpreter": "interpret_s", "describe": "describe_s", "scene building": "build_s"}
     by_role = {role: [r for r in growth if r["role"] == role] for role in ("vertices", "lights")}
@@ -171,8 +171,11 @@ def _first_frame_section(data: dict) -> list[str]:
              seconds(median(step["frames_s"])), seconds(step["first_s"] - median(step["frames_s"])))
             for name, step in split["steps"].items()]
     return ["## EEVEE's first frame", "",
-            f"light.c's first EEVEE frame in a fresh process: {seconds(split['cold_first_s'])} (warm "
-            f"{seconds(split['cold_warm_s'])}). Split, in one fresh process: a plain sphere with Blender's "
+            f"light.c's first EEVEE frame in a fresh process with an empty Mesa shader cache: "
+            f"{seconds(split['cold_first_s'])} (warm frame {seconds(split['cold_warm_s'])}); in another fresh "
+            f"process that finds the compiled shaders in Mesa's disk cache: "
+            f"{seconds(split['disk_cache_first_s'])}. Split, in one fresh process with an empty cache: a plain "
+            "sphere with Blender's "
             f"default material pays EEVEE's own pipeline ({seconds(split['pipeline_s'])}); light.c after it "
             f"pays only our materials' shaders ({seconds(split['ours_s'])}); then Phong specialised and "
             "all-on, each a new shader. Node counts are the working nodes of the scene's node groups.", "",

@@ -49,16 +49,21 @@ class MesaRuns:
         return key
 
 
-def _blender(jobs: list[dict], label: str, timeout: float) -> list[dict]:
-    """One Blender process for ``jobs``; its results, the partial ones if it dies or times out."""
+def _blender(jobs: list[dict], label: str, timeout: float, shader_cache: Path | None = None) -> list[dict]:
+    """One Blender process for ``jobs``; its results, the partial ones if it dies or times out.
+
+    Mesa keeps compiled shaders on disk (``~/.cache/mesa_shader_cache``), so an EEVEE process
+    after an earlier one skips most compilation. Each process gets an empty cache of its own, as
+    on a user's first run, unless ``shader_cache`` names one to reuse."""
     with tempfile.TemporaryDirectory(prefix="legacygl-bench-") as folder:
         jobs_path, results_path = Path(folder, "jobs.json"), Path(folder, "results.json")
         jobs_path.write_text(json.dumps(jobs))
+        env = dict(os.environ, MESA_SHADER_CACHE_DIR=str(shader_cache or Path(folder, "mesa-shader-cache")))
         started = time.perf_counter()
         try:
             completed = subprocess.run([sys.executable, "-m", "legacy_gl.cli.bench.blender_worker", str(jobs_path),
                                         str(results_path)], capture_output=True, text=True, timeout=timeout,
-                                       env=dict(os.environ))
+                                       env=env)
             problem = None if completed.returncode == 0 else f"status {completed.returncode}: {completed.stderr[-1500:]}"
         except subprocess.TimeoutExpired:
             problem = f"timed out after {timeout:g} s"
@@ -86,7 +91,9 @@ def _render_jobs(plan: Plan, engine: str, out: Path) -> list[dict]:
 def _growth_jobs(plan: Plan, out: Path) -> list[dict]:
     jobs = []
     live_names = {scene.name for scene in plan.live}
-    for role, group in (("vertices", plan.growth), ("lights", plan.light_growth)):
+    # Ascending peak memory: the light sweep (100k) first, then 1k to 1M vertices, so that the
+    # process's peak after the largest scene's render is that scene's.
+    for role, group in (("lights", plan.light_growth), ("vertices", plan.growth)):
         for scene in group:
             jobs.append({"id": f"growth-{role}-{scene.name}", "kind": "render", "script": str(scene.path),
                          "method": "gouraud_gn", "engine": "cycles", "sizes": [list(scene.window)],
@@ -113,6 +120,18 @@ def _first_frame_jobs(plan: Plan, out: Path) -> tuple[list[dict], list[dict]]:
     return [cold], [split]
 
 
+def _first_frames(plan: Plan, out: Path) -> dict:
+    """light.c's first EEVEE frame in a fresh process with an empty shader cache, again in a fresh
+    process with the cache that run left (Mesa's disk cache warm), and the split."""
+    cold_jobs, split_jobs = _first_frame_jobs(plan, out)
+    with tempfile.TemporaryDirectory(prefix="legacygl-bench-cache-") as cache:
+        cold = _blender(cold_jobs, "first frame (empty shader cache)", timeout=900, shader_cache=Path(cache))
+        again = _blender([dict(job, id="first-frame-disk-cache") for job in cold_jobs],
+                         "first frame (Mesa's disk cache warm)", timeout=900, shader_cache=Path(cache))
+    split = _blender(split_jobs, "first frame (split, empty shader cache)", timeout=1200)
+    return {"cold": cold, "disk_cache": again, "split": split}
+
+
 def run_plan(plan: Plan, out: Path) -> dict:
     started = time.perf_counter()
     data = {"quick": plan.quick, "machine": machine.machine(), "versions": machine.versions(),
@@ -135,6 +154,7 @@ def run_plan(plan: Plan, out: Path) -> dict:
     for scene in [*plan.growth, *plan.light_growth, *plan.live]:
         mesa.run(scene, "program", scene.window, lighting=True)
         mesa.run(scene, "program", scene.window, lighting=False)
+    _say(f"Mesa: {len(mesa.results)} runs of {plan.mesa_frames} timed frames")
 
     blender_results = []
     for engine in plan.engines:
@@ -144,10 +164,8 @@ def run_plan(plan: Plan, out: Path) -> dict:
     growth = _blender(_growth_jobs(plan, renders_dir), "growth", timeout=1500)
     first = {}
     if plan.first_frame is not None:
-        cold_jobs, split_jobs = _first_frame_jobs(plan, renders_dir)
-        _say("Blender, eevee: light.c's first frame in a fresh process, then the split")
-        first = {"cold": _blender(cold_jobs, "first frame (cold)", timeout=600),
-                 "split": _blender(split_jobs, "first frame (split)", timeout=900)}
+        _say("Blender, eevee: light.c's first frame in fresh processes, then the split")
+        first = _first_frames(plan, renders_dir)
 
     data["renders"] = _errors(blender_results, mesa)
     data["growth"] = [r for r in growth if r["id"].startswith("growth-")]

@@ -75,10 +75,12 @@ def first_frame_split(data: dict) -> dict | None:
         step = steps.get(name)
         return step["first_s"] - median(step["frames_s"]) if step else math.nan
     cold = _first_steps(data, "cold").get("gouraud_gn")
+    cached = _first_steps(data, "disk_cache").get("gouraud_gn")
     return {"steps": steps, "pipeline_s": compile_s("plain"), "ours_s": compile_s("gouraud_gn"),
             "phong_compile_s": compile_s("phong"), "all_on_compile_s": compile_s("phong_all_on"),
             "cold_first_s": cold["first_s"] if cold else math.nan,
-            "cold_warm_s": median(cold["frames_s"]) if cold else math.nan}
+            "cold_warm_s": median(cold["frames_s"]) if cold else math.nan,
+            "disk_cache_first_s": cached["first_s"] if cached else math.nan}
 
 
 def _verdict(met: bool | None) -> str:
@@ -108,8 +110,9 @@ def targets(data: dict) -> list[tuple[str, str, str, str]]:
     # 2. EEVEE first frame of light.c.
     split = first_frame_split(data)
     if split:
-        rows.append(("EEVEE first frame of light.c under 10 s", f"{seconds(split['cold_first_s'])} "
-                     f"(warm {seconds(split['cold_warm_s'])})", _verdict(split["cold_first_s"] < 10),
+        rows.append(("EEVEE first frame of light.c under 10 s", f"{seconds(split['cold_first_s'])} with an empty "
+                     f"shader cache, {seconds(split['disk_cache_first_s'])} with Mesa's disk cache warm (warm "
+                     f"frame {seconds(split['cold_warm_s'])})", _verdict(split["cold_first_s"] < 10),
                      f"EEVEE's own pipeline {seconds(split['pipeline_s'])}, our materials' shaders "
                      f"{seconds(split['ours_s'])}"))
         spec_render = median(split["steps"]["phong"]["frames_s"])
