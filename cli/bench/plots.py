@@ -18,26 +18,31 @@ def _pyplot():
 
 def time_vs_error(data: dict, path: Path) -> None:
     pyplot = _pyplot()
+    from matplotlib.ticker import NullFormatter
     entries = summary.per_method(data)
-    figure, axes = pyplot.subplots(figsize=(7, 5), dpi=100)
+    figure, axes = pyplot.subplots(figsize=(9, 5), dpi=100)
     points = [(e["frame_s"], e["mean"]) for e in entries]
     front = set(pareto_front(points))
+    colours = pyplot.get_cmap("tab10")
+    methods = sorted({e["method"] for e in entries})
     for index, (entry, (time_s, error)) in enumerate(zip(entries, points)):
-        marker = "o" if entry["engine"] == "cycles" else "s"
-        axes.scatter([time_s], [error], marker=marker, s=60 if index in front else 30,
-                     edgecolors="black" if index in front else "none")
-        axes.annotate(f"{entry['method']} ({entry['engine']})", (time_s, error), fontsize=7,
-                      textcoords="offset points", xytext=(4, 4))
-    ordered = sorted((points[i] for i in front))
-    if ordered:
-        axes.plot([p[0] for p in ordered], [p[1] for p in ordered], "k--", linewidth=1, label="Pareto front")
-        axes.legend(loc="upper right", fontsize=8)
+        on_front = index in front
+        axes.scatter([time_s], [error], marker="o" if entry["engine"] == "cycles" else "s",
+                     color=colours(methods.index(entry["method"])), s=90 if on_front else 45,
+                     edgecolors="black" if on_front else "none", linewidths=1.5,
+                     label=f"{entry['method']}, {entry['engine']}" + (" (Pareto)" if on_front else ""))
+    ordered = sorted(points[i] for i in front)
+    axes.plot([p[0] for p in ordered], [p[1] for p in ordered], "k--", linewidth=1, label="Pareto front")
     axes.set_xscale("log")
+    axes.xaxis.set_minor_formatter(NullFormatter())
     axes.set_yscale("symlog", linthresh=0.01)
+    axes.set_ylim(0, max(p[1] for p in points) * 3 if points else 1)
     axes.set_xlabel("median frame time (s), log scale")
-    axes.set_ylabel("mean error against Mesa (8-bit levels)")
-    axes.set_title("Time against error (circles Cycles, squares EEVEE)")
+    axes.set_ylabel("mean error against Mesa (8-bit levels), symlog")
+    axes.set_title("Time against error: one point per method and engine (circles Cycles, squares EEVEE)",
+                   fontsize=10)
     axes.grid(True, which="both", alpha=0.3)
+    axes.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     figure.tight_layout()
     figure.savefig(path)
     pyplot.close(figure)
@@ -65,6 +70,9 @@ def cost_growth(data: dict, path: Path) -> None:
             axes.plot(counts, times, "o-", label=f"{name}{tag}")
         axes.set_xscale("log")
         axes.set_yscale("log")
+        if counts:
+            axes.set_xticks(sorted(set(counts)), [f"{c:,}" for c in sorted(set(counts))])
+            axes.minorticks_off()
         axes.set_xlabel(label)
         axes.set_ylabel("seconds")
         axes.grid(True, which="both", alpha=0.3)

@@ -14,7 +14,8 @@ MESA_COLUMNS = ("scene", "shade model", "size", "median frame", "spread", "first
 LIGHTING_COLUMNS = ("scene", "vertices", "frame lit", "frame unlit", "lighting (lit − unlit)")
 IMPORT_COLUMNS = ("scene", "vertices", "lights", "interpreter", "describe", "build", "interpreter / vertex",
                   "describe / vertex", "build / vertex", "first frame", "median frame", "peak memory")
-GROWTH_COLUMNS = ("stage", "exponent against vertices", "exponent against lights")
+GROWTH_COLUMNS = ("stage", "exponent against vertices", "exponent, largest two vertex counts",
+                  "exponent against lights")
 LIVE_COLUMNS = ("scene", "corners", "method", "median update", "spread", "Mesa lighting", "× Mesa lighting")
 TARGET_COLUMNS = ("target", "measured", "verdict", "what bounds it")
 SPECIALISATION_COLUMNS = ("scene", "engine", "size", "nodes (specialised / all-on)", "build (specialised / all-on)",
@@ -125,17 +126,18 @@ def _import_section(data: dict) -> list[str]:
              table(IMPORT_COLUMNS, rows), "", *failed, ""]
     stages = {"interpreter": "interpret_s", "describe": "describe_s", "scene building": "build_s"}
     by_role = {role: [r for r in growth if r["role"] == role] for role in ("vertices", "lights")}
-    def exponent(role, pick):
-        runs = by_role[role]
-        counts = [data["scenes"][r["scene"]]["vertices" if role == "vertices" else "lights"] for r in runs]
+    def exponent(role, pick, largest=None):
+        runs = sorted(by_role[role], key=lambda r: data["scenes"][r["scene"]][role])[-(largest or 0):]
+        counts = [data["scenes"][r["scene"]][role] for r in runs]
         return fitted_exponent(counts, [pick(r) for r in runs])
     picks = {name: (lambda r, key=key: r[key]) for name, key in stages.items()}
     picks["first frame"] = lambda r: r["renders"][0]["first_s"]
     picks["per frame"] = lambda r: median(r["renders"][0]["frames_s"])
-    growth_rows = [(name, _exponent(exponent("vertices", pick)), _exponent(exponent("lights", pick)))
-                   for name, pick in picks.items()]
+    growth_rows = [(name, _exponent(exponent("vertices", pick)), _exponent(exponent("vertices", pick, 2)),
+                    _exponent(exponent("lights", pick))) for name, pick in picks.items()]
     lines += ["## How cost grows", "", "Fitted exponent k of time ∝ count^k (least squares on the log-log "
-              "points of the table above).", "", table(GROWTH_COLUMNS, growth_rows), "",
+              "points of the table above; fixed costs flatten the small scenes, so the largest two vertex "
+              "counts are fitted apart).", "", table(GROWTH_COLUMNS, growth_rows), "",
               "![cost growth](cost_growth.png)", ""]
     return lines
 
