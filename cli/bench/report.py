@@ -11,7 +11,8 @@ SUMMARY_COLUMNS = ("method", "engine", "renders", "median frame", "× Mesa", "fi
 RENDER_COLUMNS = ("scene", "method", "engine", "size", "first frame", "median frame", "spread", "× Mesa",
                   "within 1", "mean")
 MESA_COLUMNS = ("scene", "shade model", "size", "median frame", "spread", "first frame")
-LIGHTING_COLUMNS = ("scene", "vertices", "frame lit", "frame unlit", "lighting (lit − unlit)")
+LIGHTING_COLUMNS = ("scene", "vertices", "frame lit", "frame unlit", "lighting (lit − unlit)", "fastest lit",
+                    "fastest unlit", "lighting (fastest)")
 IMPORT_COLUMNS = ("scene", "vertices", "lights", "interpreter", "describe", "build", "interpreter / vertex",
                   "describe / vertex", "build / vertex", "first frame", "median frame", "peak memory")
 GROWTH_COLUMNS = ("stage", "exponent against vertices", "exponent, largest two vertex counts",
@@ -95,15 +96,18 @@ def _mesa_section(data: dict) -> list[str]:
     lighting = []
     for name, scene in data["scenes"].items():
         lit, unlit, difference = summary.mesa_lighting(data, name)
+        fastest = summary.mesa_lighting(data, name, pick=min)
         if not math.isnan(lit):
             lighting.append((name, f"{scene['vertices']:,}" if scene["vertices"] else "—", seconds(lit),
-                             seconds(unlit), seconds(difference)))
+                             seconds(unlit), seconds(difference), *map(seconds, fastest)))
     return ["## Mesa in the same run", "",
             "Each frame is one `display()` ended by `glFinish`, in a process already started and with its "
             "window mapped (`cli/bench/timed_frames.c`); the first frame is listed apart. \"program\" is "
             "the scene's own shade model.", "", table(MESA_COLUMNS, rows), "",
             "Mesa's time to light the vertices: the frame with lighting less the same frame with "
-            "GL_LIGHTING never enabled (small scenes: within the noise of the frame).", "",
+            "GL_LIGHTING never enabled, from the medians and from the fastest frames (the ones other "
+            "processes disturbed least; on shared cores a median of milliseconds can be moved by "
+            "tens of them, and small scenes' lighting is within that noise).", "",
             table(LIGHTING_COLUMNS, lighting), ""]
 
 

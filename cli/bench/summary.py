@@ -12,11 +12,14 @@ def mesa_frame(data: dict, key: str) -> float:
     return median(entry["frames_s"]) if entry else math.nan
 
 
-def mesa_lighting(data: dict, scene: str) -> tuple[float, float, float]:
-    """Mesa's frame with lighting, without, and the difference (its time to light the vertices)."""
+def mesa_lighting(data: dict, scene: str, pick=median) -> tuple[float, float, float]:
+    """Mesa's frame with lighting, without, and the difference (its time to light the vertices);
+    ``pick`` (median, or min: the frame other processes disturbed least) of each run's frames."""
     window = data["scenes"][scene]["window"]
-    lit = mesa_frame(data, f"{scene}|program|{window[0]}x{window[1]}|lit")
-    unlit = mesa_frame(data, f"{scene}|program|{window[0]}x{window[1]}|unlit")
+    runs = [data["mesa"].get(f"{scene}|program|{window[0]}x{window[1]}|{kind}") for kind in ("lit", "unlit")]
+    if not all(runs):
+        return math.nan, math.nan, math.nan
+    lit, unlit = (float(pick(run["frames_s"])) for run in runs)
     return lit, unlit, lit - unlit
 
 
@@ -96,12 +99,14 @@ def targets(data: dict) -> list[tuple[str, str, str, str]]:
     live = _live(data, million, "GEOMETRY_NODES") if million else None
     if live:
         _, _, lighting = mesa_lighting(data, million)
+        _, _, least = mesa_lighting(data, million, pick=min)
         update = median(live["updates_s"])
         ratio = update / lighting if lighting > 0 else math.nan
         corners = live["corners"]
         vertices = data["scenes"][million]["vertices"]
         rows.append(("geometry nodes light 1M vertices, 8 lights, within 2× Mesa's lighting time",
-                     f"{seconds(update)} against Mesa's {seconds(lighting)} (×{ratio:.1f})",
+                     f"{seconds(update)} against Mesa's {seconds(lighting)} (×{ratio:.1f}; fastest frames: "
+                     f"{seconds(min(live['updates_s']))} against {seconds(least)})",
                      _verdict(ratio <= 2), f"the group lights {corners:,} face corners for {vertices:,} vertices "
                      f"({corners / vertices:.1f}× the work); lighting shared vertices once would remove that factor"))
     else:
