@@ -119,7 +119,9 @@ def targets(data: dict) -> list[tuple[str, str, str, str]]:
                      f"shader cache, {seconds(split['disk_cache_first_s'])} with Mesa's disk cache warm (warm "
                      f"frame {seconds(split['cold_warm_s'])})", _verdict(split["cold_first_s"] < 10),
                      f"EEVEE's own pipeline {seconds(split['pipeline_s'])}, our materials' shaders "
-                     f"{seconds(split['ours_s'])}"))
+                     f"{seconds(split['ours_s'])}: "
+                     + ("EEVEE's pipeline bounds it (Mesa's disk shader cache removes most of it on later runs)"
+                        if split["pipeline_s"] > split["ours_s"] else "our shaders bound it: shrink them")))
         spec_render = median(split["steps"]["phong"]["frames_s"])
         all_render = median(split["steps"]["phong_all_on"]["frames_s"])
         compile_gain = split["all_on_compile_s"] / split["phong_compile_s"] if split["phong_compile_s"] > 0 else math.nan
