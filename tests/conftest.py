@@ -59,6 +59,7 @@ MODULE_MARKERS = {
     "test_usd": (),  # usd-core only; the one test against Mesa asks for the mesa fixture
     "test_usd_blender": ("blender", "mesa", "slow"),
     "test_usd_assets": ("slow",),
+    "test_bench": ("blender", "mesa", "slow"),
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),
