@@ -23,6 +23,8 @@ LIT_ATTRIBUTES = (LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
 # corners' lighting (addon/scene/corner_data.py): their indices (INT) and weights (FLOAT_VECTOR).
 CLIP_SOURCE_ATTRIBUTES = ("gl_clip_source_0", "gl_clip_source_1", "gl_clip_source_2")
 CLIP_WEIGHTS_ATTRIBUTE = "gl_clip_weights"
+# Fog (addon/lighting/fog.py): each corner's fog coordinate |z_eye| (FLOAT), where the batch is fogged.
+FOG_COORDINATE_ATTRIBUTE = "gl_fog_coordinate"
 
 MATERIAL_SIDES = ("front", "back")
 
@@ -39,6 +41,9 @@ def corner_material_attribute(side: str, value: str) -> str:
 EYE_OFFSET_PROPERTY = "gl_eye_offset"
 # On the world: the RGBA glClearColor set, as given (the world colour is its clamped value).
 CLEAR_COLOR_PROPERTY = "gl_clear_color"
+# On a material drawn with fog: GL's fog parameters, {"mode": GL_LINEAR/GL_EXP/GL_EXP2 (int),
+# "density", "start", "end" (float), "color" (RGBA)}; absent without fog.
+FOG_PROPERTY = "gl_fog"
 
 # -- enums: (identifier, name, description), in the order Blender stores their indices --------------
 COLOR_MATERIAL_FACE_ITEMS = (("NONE", "Off", "GL_COLOR_MATERIAL disabled"), ("FRONT", "Front", ""),

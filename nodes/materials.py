@@ -26,6 +26,7 @@ from ..addon.blender_contract import (CLIP_WEIGHTS_ATTRIBUTE, COLOR_ATTRIBUTE, I
 from ..addon.lighting.key import LightingKey, all_on_key
 from . import drivers
 from .blender_setup import material_key
+from .fog_stage import fogged_colour
 from .equation_group import group_key_text, shader_group, vertex_group
 from .graph import node_count  # noqa: F401 - callers count a group's nodes through this module
 from .vertex_colors import write_corner_colors
@@ -95,7 +96,8 @@ def _facing(tree, material: bpy.types.Material):
     return invert.outputs[0]
 
 
-def _emit(tree, color_socket) -> None:
+def _emit(tree, color_socket, material, rational: bool) -> None:
+    color_socket = fogged_colour(material, tree, color_socket, rational)  # unchanged without fog
     emission = _node(tree, "ShaderNodeEmission", "emission", (200, 0))
     emission.inputs["Strength"].default_value = 1.0
     tree.links.new(color_socket, emission.inputs["Color"])
@@ -170,7 +172,7 @@ def _install_phong(material, key: LightingKey, lights) -> None:
             tree.links.new(_facing(tree, material), socket)
     _drive(tree, lambda i: f'nodes["{node.name}"].inputs[{i}].default_value',
            [(s.name, s.type) for s in node.inputs], material, lights, _camera())
-    _emit(tree, node.outputs["Color"])
+    _emit(tree, node.outputs["Color"], material, rational)
 
 
 def _install_vertex_display(material, key: LightingKey) -> None:
@@ -184,7 +186,7 @@ def _install_vertex_display(material, key: LightingKey) -> None:
         tree.links.new(front, mix.inputs[6])
         tree.links.new(back, mix.inputs[7])
         color = mix.outputs[2]
-    _emit(tree, color)
+    _emit(tree, color, material, rational)
 
 
 def _modifier_name(material) -> str:

@@ -11,6 +11,7 @@ from ..addon.blender_contract import (COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES
                                       LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX, SHADING_MODES)
 from ..addon.gl.enums import GL_CW
 from ..addon.gl.state import LightingSetup, Material
+from ..nodes.fog_stage import fogged_colour, set_material_fog
 
 _FACE_NAMES = {face: name for name, face in COLOR_MATERIAL_FACES.items()}
 _MODE_NAMES = {mode: name for name, mode in COLOR_MATERIAL_MODES.items()}
@@ -86,7 +87,7 @@ def install_baked_shading(material, two_sided: bool, front_face: int, rational: 
     front = _colour_attribute(tree, LIT_ATTRIBUTE, rational)
     tree.links.new(emission.outputs["Emission"], output.inputs["Surface"])
     if not two_sided:
-        tree.links.new(front, emission.inputs["Color"])
+        tree.links.new(fogged_colour(material, tree, front, rational), emission.inputs["Color"])
         return
     back = _colour_attribute(tree, LIT_BACK_ATTRIBUTE, rational)
     geometry = _new_node(tree, "ShaderNodeNewGeometry", "geometry")
@@ -98,13 +99,14 @@ def install_baked_shading(material, two_sided: bool, front_face: int, rational: 
     first, second = (back, front) if front_face == GL_CW else (front, back)
     tree.links.new(first, mix.inputs["A"])
     tree.links.new(second, mix.inputs["B"])
-    tree.links.new(mix.outputs["Result"], emission.inputs["Color"])
+    tree.links.new(fogged_colour(material, tree, mix.outputs["Result"], rational), emission.inputs["Color"])
 
 
 def build_material(name: str, setup: LightingSetup, mode: str, front_face: int,
-                   light_objects: dict[int, object], two_sided: bool, rational: bool = False):
+                   light_objects: dict[int, object], two_sided: bool, rational: bool = False, fog=None):
     """A material with its GL properties and the baked shading (``mode``: FLAT, GOURAUD or
-    PHONG; ``two_sided``: the mesh has back colours, some vertex lit two-sided). Replace the
+    PHONG; ``two_sided``: the mesh has back colours, some vertex lit two-sided; ``fog``: the
+    ``Fog`` its geometry was drawn with, or None). Replace the
     shading with ``scene_builder.install_node_shading`` once the material's objects are in the scene."""
     import bpy
 
@@ -115,6 +117,7 @@ def build_material(name: str, setup: LightingSetup, mode: str, front_face: int,
         material.use_nodes = True
     fill_properties(material, setup, mode == "FLAT", light_objects)
     material.legacy_gl.front_face = "CW" if front_face == GL_CW else "CCW"
+    set_material_fog(material, fog)
     install_baked_shading(material, two_sided, front_face, rational)
     return material
 

@@ -16,7 +16,8 @@ from pathlib import Path
 import numpy as np
 
 from ..addon.blender_contract import (CLEAR_COLOR_PROPERTY, CLIP_SOURCE_ATTRIBUTES, CLIP_WEIGHTS_ATTRIBUTE,
-                                      COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
+                                      COLOR_ATTRIBUTE, FOG_COORDINATE_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE,
+                                      LIT_BACK_ATTRIBUTE,
                                       NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE, SHADING_ITEMS)
 from ..addon.gl.enums import GL_FLAT
 from ..addon.scene.corner_data import CornerData, corner_data
@@ -113,6 +114,12 @@ def _write_mesh(mesh, corners: CornerData) -> None:
     for name, values in colours.items():
         mesh.color_attributes.new(name, "FLOAT_COLOR", "CORNER").data.foreach_set(
             "color", values.astype(np.float32).ravel())
+    if corners.fog_coordinates is not None:  # a varying: over 1/w like the others where w != 1
+        fog = {FOG_COORDINATE_ATTRIBUTE: corners.fog_coordinates}
+        if corners.inverse_w is not None:
+            fog[FOG_COORDINATE_ATTRIBUTE + OVER_W_SUFFIX] = corners.fog_coordinates * corners.inverse_w
+        for name, values in fog.items():
+            mesh.attributes.new(name, "FLOAT", "CORNER").data.foreach_set("value", values.astype(np.float32))
     for name, values in (corners.materials or {}).items():
         vector = values.ndim == 2
         mesh.attributes.new(name, "FLOAT_VECTOR" if vector else "FLOAT", "CORNER").data.foreach_set(
@@ -139,7 +146,7 @@ class _BuildContext:
 
 
 def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: CornerData,
-                    context: _BuildContext) -> None:
+                    context: _BuildContext, fog=None) -> None:
     """A mesh object of ``corners`` with the material of ``setup`` (shared where equal)."""
     import bpy
     lights_by_index = {}
@@ -154,11 +161,11 @@ def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: Corn
         lights_by_index[index] = context.light_objects[key]
     rational = corners.inverse_w is not None
     per_corner = corners.materials is not None
-    material_key = (setup, mode, front_face, corners.lit_back is not None, rational, per_corner)
+    material_key = (setup, mode, front_face, corners.lit_back is not None, rational, per_corner, fog)
     if material_key not in context.materials:
         material = gl_materials.build_material(
             f"{label} GL material", setup, mode, front_face, lights_by_index,
-            two_sided=corners.lit_back is not None, rational=rational)
+            two_sided=corners.lit_back is not None, rational=rational, fog=fog)
         material.legacy_gl.material_per_corner = per_corner
         context.materials[material_key] = material
         context.modes[material.name] = mode
@@ -279,7 +286,8 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
                                   per_fragment=mode == "PHONG")
             if corners.triangle_count == 0:
                 continue
-            _add_lit_object(_source_label(batch, script_name), batch.setup, mode, batch.front_face, corners, context)
+            _add_lit_object(_source_label(batch, script_name), batch.setup, mode, batch.front_face, corners, context,
+                            fog=batch.fog)
         per_fragment_lines = set()
         if shading == "PHONG":
             # Lit lines are lit per fragment too (points have one vertex: nothing to interpolate).

@@ -157,6 +157,21 @@ ERROR_NAMES = {GL_INVALID_ENUM: "GL_INVALID_ENUM", GL_INVALID_VALUE: "GL_INVALID
                GL_STACK_UNDERFLOW: "GL_STACK_UNDERFLOW"}
 
 
+GL_LINEAR_FOG, GL_EXP_FOG, GL_EXP2_FOG = 0x2601, 0x0800, 0x0801   # GL_FOG_MODE's values
+FOG_MODE_NAMES = {GL_LINEAR_FOG: "GL_LINEAR", GL_EXP_FOG: "GL_EXP", GL_EXP2_FOG: "GL_EXP2"}
+
+
+@dataclass(frozen=True)
+class Fog:
+    """GL's fog parameters (glFog), as Mesa keeps them: float32, the colour clamped to [0, 1].
+    A primitive drawn with GL_FOG on carries them (``Primitive.fog``)."""
+    mode: int = GL_EXP_FOG
+    density: float = 1.0
+    start: float = 0.0
+    end: float = 1.0
+    color: Vec4 = (0.0, 0.0, 0.0, 0.0)
+
+
 @dataclass
 class Primitive:
     """One glBegin/glEnd: object-space vertices with the state each was given.
@@ -179,6 +194,7 @@ class Primitive:
     depth_test: bool = False     # GL_DEPTH_TEST enabled at glEnd
     # (P, 4) the eye-space user clip planes enabled at glEnd, in plane order; None: none enabled
     clip_planes: np.ndarray | None = None
+    fog: Fog | None = None       # the fog in force with GL_FOG on (gl_fog); None: off
 
 
 _LIGHT_VECTOR_PARAMS = {GL_AMBIENT: "ambient", GL_DIFFUSE: "diffuse", GL_SPECULAR: "specular"}

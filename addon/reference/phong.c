@@ -11,6 +11,12 @@
  *   lighting a back-facing fragment takes the back material and the negated
  *   normal; primary and secondary colours are clamped as GL clamps them and
  *   added; the shade model is ignored.  Lighting off: the interpolated colour;
+ * - fog (GL_FOG) as Mesa's fixed function applies it: the vertex stage passes
+ *   |z_eye| (the eye position's z, not divided by w), the fragment stage takes
+ *   the factor from it interpolated (linear (end - z) / (end - start), exp
+ *   2^(-z density log2 e), exp2 2^(-(z density / sqrt(ln 2))^2), clamped to
+ *   [0, 1]) and mixes the clamped colour's red, green and blue towards
+ *   gl_Fog.color; alpha stays;
  * - user clip planes (glClipPlane) clip as fixed function does: the vertex stage
  *   writes gl_ClipVertex, the eye-space position GL's planes are compared with
  *   (GLSL leaves user clipping undefined without it; measured, Mesa then drops
@@ -32,6 +38,11 @@
 #undef glLightModeliv
 #undef glLightModelfv
 #undef glColorMaterial
+#undef glFogi
+#undef glFogf
+#undef glFogiv
+#undef glFogfv
+#undef glPopAttrib
 
 #include <GL/glut.h>
 #include <GL/glext.h>
@@ -45,8 +56,10 @@ static const char *VERTEX_SHADER =
     "varying vec3 v_eye;\n"
     "varying vec3 v_normal;\n"
     "varying vec4 v_color;\n"
+    "varying float v_fog;\n"
     "void main() {\n"
     "    vec4 eye = gl_ModelViewMatrix * gl_Vertex;\n"
+    "    v_fog = abs(eye.z);\n"
     "    vec3 n = gl_NormalMatrix * gl_Normal;\n"
     "    if (u_normalize) {\n"
     "        float len = length(n);\n"
@@ -75,12 +88,27 @@ static const char *FRAGMENT_SHADER =
     "uniform bool u_color_material_front;\n"
     "uniform bool u_color_material_back;\n"
     "uniform int u_color_material_mode;\n"  /* 0 ambient, 1 diffuse, 2 specular, 3 emission, 4 both */
+    "uniform bool u_fog;\n"
+    "uniform int u_fog_mode;\n"  /* 0 linear, 1 exp, 2 exp2 */
     "varying vec3 v_eye;\n"
     "varying vec3 v_normal;\n"
     "varying vec4 v_color;\n"
+    "varying float v_fog;\n"
     "vec3 unit(vec3 v) { float len = length(v); return len > 0.0 ? v / len : v; }\n"
-    "void main() {\n"
-    "    if (!u_lighting) { gl_FragColor = v_color; return; }\n"
+    "vec4 fogged(vec4 color) {\n"
+    "    if (!u_fog) return color;\n"
+    "    float f;\n"
+    "    if (u_fog_mode == 0) f = (gl_Fog.end - v_fog) * gl_Fog.scale;\n"
+    "    else if (u_fog_mode == 1) f = exp2(-v_fog * gl_Fog.density * 1.4426950409);\n"
+    "    else { float t = v_fog * gl_Fog.density * 1.2011224088; f = exp2(-t * t); }\n"
+    "    f = clamp(f, 0.0, 1.0);\n"
+    "    color = clamp(color, 0.0, 1.0);\n"
+    "    return vec4(mix(gl_Fog.color.rgb, color.rgb, f), color.a);\n"
+    "}\n"
+    "vec4 lit_color();\n"
+    "void main() { gl_FragColor = fogged(lit_color()); }\n"
+    "vec4 lit_color() {\n"
+    "    if (!u_lighting) return v_color;\n"
     "    bool back = u_two_side && !gl_FrontFacing;\n"
     "    vec3 n = u_normalize ? unit(v_normal) : v_normal;\n"
     "    if (back) n = -n;\n"
@@ -130,7 +158,7 @@ static const char *FRAGMENT_SHADER =
     "    }\n"
     "    vec3 color = u_separate_specular ? clamp(primary, 0.0, 1.0) + clamp(secondary, 0.0, 1.0)\n"
     "                                     : primary + secondary;\n"
-    "    gl_FragColor = vec4(clamp(color, 0.0, 1.0), clamp(diffuse.a, 0.0, 1.0));\n"
+    "    return vec4(clamp(color, 0.0, 1.0), clamp(diffuse.a, 0.0, 1.0));\n"
     "}\n";
 
 /* The fixed-function state the built-ins do not show, with GL's defaults. */
@@ -139,7 +167,9 @@ static struct {
     int local_viewer, two_side, separate_specular;
     int color_material;
     GLenum color_material_face, color_material_mode;
-} state = {0, {0}, 0, 0, 0, 0, 0, 0, GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE};
+    int fog;
+    GLenum fog_mode;
+} state = {0, {0}, 0, 0, 0, 0, 0, 0, GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, 0, GL_EXP};
 
 static GLuint program;
 
@@ -175,6 +205,8 @@ static void update_uniforms(void)
     default: mode = 4; break;
     }
     glUniform1i(location("u_color_material_mode"), mode);
+    glUniform1i(location("u_fog"), state.fog);
+    glUniform1i(location("u_fog_mode"), state.fog_mode == GL_LINEAR ? 0 : state.fog_mode == GL_EXP ? 1 : 2);
 }
 
 static GLuint compile(GLenum kind, const char *source)
@@ -232,6 +264,8 @@ static int track_capability(GLenum cap, int on)
         state.rescale_normal = on;
     else if (cap == GL_COLOR_MATERIAL)
         state.color_material = on;
+    else if (cap == GL_FOG)
+        state.fog = on;
     else
         return 0;
     return 1;
@@ -304,4 +338,49 @@ void phong_glColorMaterial(GLenum face, GLenum mode)
         state.color_material_mode = mode;
         update_uniforms();
     }
+}
+
+/* Fog: the mode (the other parameters reach GLSL through gl_Fog). */
+static void track_fog_mode(GLenum pname, double value)
+{
+    GLenum mode = (GLenum) value;
+    if (pname == GL_FOG_MODE && (mode == GL_LINEAR || mode == GL_EXP || mode == GL_EXP2)) {
+        state.fog_mode = mode;
+        update_uniforms();
+    }
+}
+
+void phong_glFogi(GLenum pname, GLint param)
+{
+    glFogi(pname, param);
+    track_fog_mode(pname, param);
+}
+
+void phong_glFogf(GLenum pname, GLfloat param)
+{
+    glFogf(pname, param);
+    track_fog_mode(pname, param);
+}
+
+void phong_glFogiv(GLenum pname, const GLint *params)
+{
+    glFogiv(pname, params);
+    track_fog_mode(pname, params[0]);
+}
+
+void phong_glFogfv(GLenum pname, const GLfloat *params)
+{
+    glFogfv(pname, params);
+    track_fog_mode(pname, params[0]);
+}
+
+/* glPopAttrib may restore GL_FOG and its mode: read them back. */
+void phong_glPopAttrib(void)
+{
+    glPopAttrib();
+    GLint mode;
+    glGetIntegerv(GL_FOG_MODE, &mode);
+    state.fog = glIsEnabled(GL_FOG);
+    state.fog_mode = (GLenum) mode;
+    update_uniforms();
 }

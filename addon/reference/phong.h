@@ -7,7 +7,8 @@
  * below route glutCreateWindow (to install the program in the new context)
  * and the calls that set state GLSL's built-ins do not expose (which lights
  * are on, GL_LIGHTING, GL_NORMALIZE, GL_RESCALE_NORMAL, colour material, the
- * light model's local viewer, two-side and colour control) to wrappers in
+ * light model's local viewer, two-side and colour control, GL_FOG and the fog
+ * mode, glPopAttrib, which may restore them) to wrappers in
  * phong.c, which call GL and keep the program's uniforms up to date.
  *
  * Known limits: those calls compiled into a display list, and
@@ -28,6 +29,11 @@ void phong_glLightModelf(GLenum pname, GLfloat param);
 void phong_glLightModeliv(GLenum pname, const GLint *params);
 void phong_glLightModelfv(GLenum pname, const GLfloat *params);
 void phong_glColorMaterial(GLenum face, GLenum mode);
+void phong_glFogi(GLenum pname, GLint param);
+void phong_glFogf(GLenum pname, GLfloat param);
+void phong_glFogiv(GLenum pname, const GLint *params);
+void phong_glFogfv(GLenum pname, const GLfloat *params);
+void phong_glPopAttrib(void);
 
 #define glutCreateWindow phong_glutCreateWindow
 #define glEnable phong_glEnable
@@ -37,5 +43,10 @@ void phong_glColorMaterial(GLenum face, GLenum mode);
 #define glLightModeliv phong_glLightModeliv
 #define glLightModelfv phong_glLightModelfv
 #define glColorMaterial phong_glColorMaterial
+#define glFogi phong_glFogi
+#define glFogf phong_glFogf
+#define glFogiv phong_glFogiv
+#define glFogfv phong_glFogfv
+#define glPopAttrib phong_glPopAttrib
 
 #endif

@@ -27,6 +27,7 @@ import numpy as np
 
 from ..gl.enums import GL_BACK, GL_CW, GL_FRONT, GL_FRONT_AND_BACK
 from ..lighting.equation import light_vertices
+from ..lighting.fog import fog_coordinates
 from .camera_plan import renderable_projection
 from .clipping import mix
 from .corner_materials import corner_materials, materials_vary
@@ -59,6 +60,9 @@ class CornerData:
     # mixes, and (3T, 3) the weights; None when no corner was made by clipping.
     clip_sources: np.ndarray | None = None
     clip_weights: np.ndarray | None = None
+    # (3T,) the fog coordinate of each corner's own vertex (|z_eye|, even under flat shading:
+    # GL interpolates it per fragment), where the batch was drawn with fog; None otherwise.
+    fog_coordinates: np.ndarray | None = None
 
 
 def front_facing(batch: Batch, description: SceneDescription) -> np.ndarray:
@@ -230,4 +234,5 @@ def corner_data(batch: Batch, description: SceneDescription, flat: bool,
                       lit_back=None if back is None else back[source], triangle_count=triangle_count,
                       inverse_w=inverse_w, materials=materials,
                       clip_sources=None if mixing is None else mixing[1],
-                      clip_weights=None if mixing is None else mixing[2])
+                      clip_weights=None if mixing is None else mixing[2],
+                      fog_coordinates=None if batch.fog is None else fog_coordinates(batch.eye_positions)[corners])

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..gl.state import LightingSetup, Primitive
+from ..gl.state import Fog, LightingSetup, Primitive
 from ..lighting.equation import eye_normals, eye_positions
 from .clipping import clip_triangles, mix
 from .triangulate import rasterised_triangles
@@ -61,6 +61,7 @@ class Batch:
     clip_sources: np.ndarray | None = None
     clip_weights: np.ndarray | None = None
     clip_weight_slack: np.ndarray | None = None  # (V, 3) float32 rounding's bound on the weights (clipping.py)
+    fog: Fog | None = None                # the fog it was drawn with (GL_FOG on); None: none
 
     @property
     def clipped_vertices(self) -> np.ndarray:
@@ -104,7 +105,7 @@ def _is_rigid(matrix: np.ndarray) -> bool:
 
 def _batch_key(primitive: Primitive, setup: LightingSetup) -> tuple:
     return (id(setup), primitive.shade_model, primitive.front_face, primitive.cull_face,
-            primitive.depth_test, primitive.projection.tobytes())
+            primitive.depth_test, primitive.projection.tobytes(), primitive.fog)
 
 
 def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
@@ -190,7 +191,7 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             colors=np.concatenate(parts["colors"]).astype(np.float64), vertex_setups=parts["setups"],
             block_setups=parts["block_setups"],
             triangles=np.concatenate(parts["triangles"]), provoking=np.concatenate(parts["provoking"]),
-            sources=parts["sources"], depth_test=primitive.depth_test,
+            sources=parts["sources"], depth_test=primitive.depth_test, fog=primitive.fog,
             draw_order=np.concatenate(parts["order"]),
             clip_sources=np.concatenate(parts["clip_sources"]) if parts["clipped"] else None,
             clip_weights=np.concatenate(parts["clip_weights"]) if parts["clipped"] else None,

@@ -35,6 +35,7 @@ from ...gl.enums import (GL_BACK, GL_CULL_FACE, GL_DEPTH_TEST, GL_FRONT, GL_FRON
                          GL_INVALID_VALUE, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS)
 from .declarations import header_constant
 from .gl_classification import capability_name, classify
+from .gl_fog import FOG_COORD_SETTING, fog_functions, fog_in_force
 from ..runtime.interface import NotModelledError, SourcePosition
 
 
@@ -49,7 +50,6 @@ GL_COPY = _gl("GL_COPY")
 GL_POINT, GL_LINE, GL_FILL = _gl("GL_POINT"), _gl("GL_LINE"), _gl("GL_FILL")
 GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = _gl("GL_COLOR_BUFFER_BIT"), _gl("GL_DEPTH_BUFFER_BIT")
 GL_RENDER, GL_SELECT, GL_FEEDBACK = _gl("GL_RENDER"), _gl("GL_SELECT"), _gl("GL_FEEDBACK")
-GL_FOG_COLOR = _gl("GL_FOG_COLOR")
 BLEND, FOG, ALPHA_TEST = _gl("GL_BLEND"), _gl("GL_FOG"), _gl("GL_ALPHA_TEST")
 SCISSOR_TEST, COLOR_LOGIC_OP, STENCIL_TEST = _gl("GL_SCISSOR_TEST"), _gl("GL_COLOR_LOGIC_OP"), _gl("GL_STENCIL_TEST")
 POINT_SMOOTH, LINE_SMOOTH = _gl("GL_POINT_SMOOTH"), _gl("GL_LINE_SMOOTH")
@@ -82,7 +82,6 @@ _BUFFERS = {_gl(f"GL_{n}"): f"GL_{n}" for n in (
 # double-buffered window, the front-left one of a single-buffered one).
 _HOLDS_FRAME = {True: {_gl(n) for n in ("GL_BACK", "GL_BACK_LEFT", "GL_LEFT", "GL_FRONT_AND_BACK")},
                 False: {_gl(n) for n in ("GL_FRONT", "GL_FRONT_LEFT", "GL_LEFT", "GL_FRONT_AND_BACK")}}
-_FOG_PARAMETERS = {_gl(f"GL_FOG_{n}") for n in ("MODE", "DENSITY", "START", "END", "INDEX", "COLOR")}
 _MODE_NAMES = {value: f"GL_{name}" for value, name in (
     (0, "POINTS"), (1, "LINES"), (2, "LINE_LOOP"), (3, "LINE_STRIP"), (4, "TRIANGLES"), (5, "TRIANGLE_STRIP"),
     (6, "TRIANGLE_FAN"), (7, "QUADS"), (8, "QUAD_STRIP"), (9, "POLYGON"))}
@@ -106,7 +105,7 @@ SETTING_GROUPS = {
     "clear_depth": "DEPTH_BUFFER", "depth_range": "VIEWPORT", "point_size": "POINT", "line_width": "LINE",
     "line_stipple": "LINE", "polygon_mode_front": "POLYGON", "polygon_mode_back": "POLYGON",
     "polygon_offset": "POLYGON", "polygon_stipple": "POLYGON_STIPPLE", "scissor": "SCISSOR",
-    "stencil_func": "STENCIL_BUFFER",
+    "stencil_func": "STENCIL_BUFFER", "fog": "FOG", FOG_COORD_SETTING: "FOG",
 }
 CAPABILITY_GROUPS = {
     "COLOR_BUFFER": ("GL_ALPHA_TEST", "GL_BLEND", "GL_DITHER", "GL_INDEX_LOGIC_OP", "GL_COLOR_LOGIC_OP"),
@@ -210,6 +209,8 @@ class UnmodelledState:
         mode = primitive.mode
         kind = "points" if mode == GL_POINTS else "lines" if mode in (GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP) \
             else "polygons"
+        if FOG in self.enabled:  # fog is modelled on filled primitives (gl_fog): they carry it
+            primitive.fog = fog_in_force(self)
         found = self._rule(kind)
         if found is not None:
             setting, what, enabled = found
@@ -233,7 +234,10 @@ class UnmodelledState:
         """(the setting, what is not modelled, the capability whose enabling it needs) or None."""
         enabled, settings, state = self.enabled, self.settings, self.state
         if FOG in enabled:
-            return self._enable_setting(FOG), "fog", None
+            if kind != "polygons":
+                return self._enable_setting(FOG), f"fog on {kind}", None
+            if FOG_COORD_SETTING in settings:
+                return settings[FOG_COORD_SETTING], "fog from glFogCoord's coordinates", FOG
         if BLEND in enabled:
             factors = self._value("blend_func", (GL_ONE, GL_ZERO))
             equation = self._value("blend_equation", GL_FUNC_ADD)
@@ -320,16 +324,6 @@ class UnmodelledState:
                 emit(run, *args)
             return call
 
-        def fog(name: str, vector: bool) -> Callable:
-            def call(pname, value):
-                if vector:
-                    library.load(name, value, 4 if pname == GL_FOG_COLOR else 1)
-                if pname not in _FOG_PARAMETERS:
-                    state._error(GL_INVALID_ENUM, name, f"invalid fog parameter {pname:#x}")
-                    return
-                self.warn_setting(name, f"{name}(...)", True)
-            return call
-
         def polygon_stipple(pointer):
             mask = tuple(int(v) & 0xFF for v in library.load("glPolygonStipple", pointer, 128, integers=True))
             self.warn_setting("glPolygonStipple", "glPolygonStipple", mask != SOLID_STIPPLE)
@@ -389,8 +383,7 @@ class UnmodelledState:
             "glDrawBuffer": setter("glDrawBuffer", self._draw_buffer,
                                    lambda b: f"glDrawBuffer({_name(_BUFFERS, b)})",
                                    lambda b: b not in _HOLDS_FRAME[self.double_buffered]),
-            "glFogf": fog("glFogf", False), "glFogi": fog("glFogi", False),
-            "glFogfv": fog("glFogfv", True), "glFogiv": fog("glFogiv", True),
+            **fog_functions(self),
             "glClear": self._clear_call,
             "glBitmap": self._bitmap, "glDrawPixels": self._draw_pixels, "glCopyPixels": self._copy_pixels,
             "glRenderMode": self._render_mode,
