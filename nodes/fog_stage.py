@@ -1,4 +1,4 @@
-"""GL's fog in a material: the lit colour, clamped, mixed towards the fog colour by the fog
+"""GL's fog in a material: the lit colour mixed towards the fog colour by the fog
 factor of the fragment (``addon/lighting/fog.py`` says what llvmpipe computes, and is the
 numpy twin of these nodes).
 
@@ -90,16 +90,11 @@ def fogged_colour(material, tree, colour_socket, rational: bool):
     fog = material_fog(material)
     if fog is None:
         return colour_socket
-    # The fragment colour is clamped to [0, 1] before fog (Mesa saturates the colour it fogs).
-    low = _node(tree, "ShaderNodeVectorMath", "clamp low", (-100, -250), operation="MAXIMUM")
-    tree.links.new(colour_socket, low.inputs[0])
-    low.inputs[1].default_value = (0.0, 0.0, 0.0)
-    high = _node(tree, "ShaderNodeVectorMath", "clamp high", (50, -250), operation="MINIMUM")
-    tree.links.new(low.outputs[0], high.inputs[0])
-    high.inputs[1].default_value = (1.0, 1.0, 1.0)
     mix = _node(tree, "ShaderNodeMix", "mix", (300, -300), data_type="RGBA", blend_type="MIX",
                 clamp_factor=False, clamp_result=False)
     tree.links.new(_factor(tree, fog, _coordinate(tree, rational)), mix.inputs["Factor"])
     mix.inputs[6].default_value = (*fog.color[:3], 1.0)   # A: the fog colour, weight 1 − f
-    tree.links.new(high.outputs[0], mix.inputs[7])        # B: the fragment's colour, weight f
+    # B: the fragment's colour, weight f: the colour sum unclamped (with the separate specular
+    # colour up to 2; Mesa clamps only when it writes the frame, after fog).
+    tree.links.new(colour_socket, mix.inputs[7])
     return mix.outputs[2]

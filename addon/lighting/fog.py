@@ -12,8 +12,10 @@ Where Mesa computes it:
   (STATE_FOG_PARAMS_OPTIMIZED, float32): linear f = z·(−1/(end − start)) + end/(end − start)
   (one multiply-add; where end = start the scale is 1 and the bias −end), exp
   f = 2^(−z·density·log2 e), exp2 f = 2^(−(z·density/√ln 2)²); f clamped to [0, 1];
-* then the fragment colour, already clamped to [0, 1] (primary plus secondary), becomes
-  f·C + (1 − f)·C_fog in red, green and blue; alpha is left as it is.
+* then the fragment colour C, the colour sum as it is (the clamped primary plus, with
+  GL_SEPARATE_SPECULAR_COLOR, the clamped secondary: up to 2), becomes f·C + (1 − f)·C_fog in
+  red, green and blue, and only the frame clamps it (measured: a highlight fogged by f = 0.8
+  stays 255 where a clamped sum would give 225); alpha is left as it is.
 """
 from __future__ import annotations
 
@@ -56,8 +58,8 @@ def fog_factors(fog: Fog, coordinates: np.ndarray) -> np.ndarray:
 
 
 def fogged(colors: np.ndarray, fog: Fog, coordinates: np.ndarray) -> np.ndarray:
-    """(N, 4) fragment colours (clamped to [0, 1] first) with fog applied at (N,) coordinates."""
-    colors = np.clip(np.asarray(colors, dtype=np.float32), 0.0, 1.0)
+    """(N, 4) fragment colours (the colour sum, unclamped) with fog applied at (N,) coordinates."""
+    colors = np.asarray(colors, dtype=np.float32)
     factor = fog_factors(fog, coordinates)[:, None]
     out = colors.copy()
     out[:, :3] = colors[:, :3] * factor + np.asarray(fog.color[:3], dtype=np.float32) * (1.0 - factor)

@@ -15,8 +15,10 @@
  *   |z_eye| (the eye position's z, not divided by w), the fragment stage takes
  *   the factor from it interpolated (linear (end - z) / (end - start), exp
  *   2^(-z density log2 e), exp2 2^(-(z density / sqrt(ln 2))^2), clamped to
- *   [0, 1]) and mixes the clamped colour's red, green and blue towards
- *   gl_Fog.color; alpha stays;
+ *   [0, 1]) and mixes the colour's red, green and blue towards gl_Fog.color
+ *   (the colour sum as it is: with the separate specular colour up to 2,
+ *   which the frame clamps after fog, as measured with fixed function);
+ *   alpha stays;
  * - user clip planes (glClipPlane) clip as fixed function does: the vertex stage
  *   writes gl_ClipVertex, the eye-space position GL's planes are compared with
  *   (GLSL leaves user clipping undefined without it; measured, Mesa then drops
@@ -102,13 +104,12 @@ static const char *FRAGMENT_SHADER =
     "    else if (u_fog_mode == 1) f = exp2(-v_fog * gl_Fog.density * 1.4426950409);\n"
     "    else { float t = v_fog * gl_Fog.density * 1.2011224088; f = exp2(-t * t); }\n"
     "    f = clamp(f, 0.0, 1.0);\n"
-    "    color = clamp(color, 0.0, 1.0);\n"
     "    return vec4(mix(gl_Fog.color.rgb, color.rgb, f), color.a);\n"
     "}\n"
     "vec4 lit_color();\n"
     "void main() { gl_FragColor = fogged(lit_color()); }\n"
     "vec4 lit_color() {\n"
-    "    if (!u_lighting) return v_color;\n"
+    "    if (!u_lighting) return clamp(v_color, 0.0, 1.0);\n"
     "    bool back = u_two_side && !gl_FrontFacing;\n"
     "    vec3 n = u_normalize ? unit(v_normal) : v_normal;\n"
     "    if (back) n = -n;\n"
@@ -156,9 +157,10 @@ static const char *FRAGMENT_SHADER =
     "                               + max(n_dot_l, 0.0) * gl_LightSource[i].diffuse.rgb * diffuse.rgb);\n"
     "        secondary += strength * specular_factor * gl_LightSource[i].specular.rgb * specular.rgb;\n"
     "    }\n"
+    /* the colour sum fog sees: up to 2 with the separate specular colour (the frame clamps) */
     "    vec3 color = u_separate_specular ? clamp(primary, 0.0, 1.0) + clamp(secondary, 0.0, 1.0)\n"
-    "                                     : primary + secondary;\n"
-    "    return vec4(clamp(color, 0.0, 1.0), clamp(diffuse.a, 0.0, 1.0));\n"
+    "                                     : clamp(primary + secondary, 0.0, 1.0);\n"
+    "    return vec4(color, clamp(diffuse.a, 0.0, 1.0));\n"
     "}\n";
 
 /* The fixed-function state the built-ins do not show, with GL's defaults. */
