@@ -88,7 +88,8 @@ def test_the_library_answers_each_entry_point_as_its_class_says():
         row = gl_classification.classify(name)
         origin = library.functions[name].__qualname__
         if name in argument_dependent:
-            assert row.kind != MODELLED or name == "glGetPolygonStipple", name
+            # modelled state kept beside the argument-dependent state: the stipple pattern, fog
+            assert row.kind != MODELLED or name == "glGetPolygonStipple" or row.family == "fog", name
         elif row.kind == MODELLED:
             assert not origin.startswith("unmodelled_entry_point"), f"{name} is modelled but not implemented"
         elif row.kind == HARMLESS:
@@ -199,11 +200,11 @@ def test_state_set_in_a_display_list_is_named_where_the_list_sets_it():
     _at(session, 2, "glNewList", 1, GL["GL_COMPILE"])
     _at(session, 3, "glEnable", GL["GL_FOG"])
     _at(session, 4, "glEndList")
-    _triangle(session, 5)  # compiled, not executed: no fog yet
+    _triangle(session, 5, GL_LINES)  # compiled, not executed: no fog yet
     _at(session, 6, "glCallList", 1)
-    with pytest.raises(NotModelledError, match=r"^scene\.c:3:5: glEnable\(GL_FOG\) changes the GL_TRIANGLES drawn "
-                                               r"at scene\.c:7:5: fog is not modelled$"):
-        _triangle(session, 7)
+    with pytest.raises(NotModelledError, match=r"^scene\.c:3:5: glEnable\(GL_FOG\) changes the GL_LINES drawn "
+                                               r"at scene\.c:7:5: fog on lines is not modelled$"):
+        _triangle(session, 7, GL_LINES)
 
 
 def test_stipple_changes_only_what_it_stipples():
@@ -253,12 +254,12 @@ def test_approximating_warns_once_per_setting_and_keeps_the_draws():
     session.functions = {**session.functions, **gl.functions}
     _at(session, 2, "glEnable", GL["GL_FOG"])
     for line in (3, 4, 4):
-        _triangle(session, line)
+        _triangle(session, line, GL_LINES)
     assert len(gl.state.primitives) == 3
     approximated = [entry for entry in context.log if "(approximating)" in entry.text]
     assert [(str(entry.position), entry.text) for entry in approximated] == [
-        ("scene.c:2:5", "glEnable(GL_FOG) changes the GL_TRIANGLES drawn at scene.c:3:5: fog is not modelled; "
-                        "drawn without it (approximating)")]
+        ("scene.c:2:5", "glEnable(GL_FOG) changes the GL_LINES drawn at scene.c:3:5: fog on lines is not "
+                        "modelled; drawn without it (approximating)")]
 
 
 def test_glclear_after_a_draw_is_refused_and_the_frame_takes_its_clear_colour():

@@ -154,9 +154,13 @@ ROWS: tuple[Row, ...] = (
     Row("stencil buffer", HARMLESS, r"glStencilOp|glStencilMask|glClearStencil", (),
         "they change only the stencil buffer, which only a refused stencil function reads",
         reason="it changes only the stencil buffer, which nothing modelled reads"),
-    Row("fog", UNMODELLED, r"glFog[fi]v?", ("GL_FOG",),
-        "refused at the first draw with GL_FOG on; the fog parameters change nothing while it is off",
-        reason="fog is not modelled", refused="draw"),
+    Row("fog", MODELLED, r"glFog[fi]v?", ("GL_FOG",),
+        "GL_LINEAR, GL_EXP and GL_EXP2 with their density, start, end and colour, as llvmpipe evaluates "
+        "them: the fog coordinate |z_eye| per vertex (Mesa's default GL_EYE_PLANE_ABSOLUTE_NV), interpolated "
+        "per pixel, the factor from Mesa's float32 parameters, clamped to [0, 1], mixing the colour sum "
+        "towards the fog colour (the clear colour is not fogged); in display lists and glPushAttrib(GL_FOG_BIT). "
+        "Points and lines drawn with GL_FOG on, and GL_FOG_COORD_SRC = GL_FOG_COORD, are refused at that draw",
+        reason="fog on points and lines, and glFogCoord's coordinates, are not modelled"),
     Row("stipple", UNMODELLED, r"glLineStipple|glPolygonStipple", ("GL_LINE_STIPPLE", "GL_POLYGON_STIPPLE"),
         "refused at the first line (polygon) draw with stippling on and a pattern that is not all ones "
         "(GL's default, which draws every pixel)",

@@ -10,7 +10,9 @@ not know is a ScriptError that says so (the tests keep the table complete).
 
 Capabilities likewise (``capability_kind``): GLState's own (lights and
 ``STATE_CAPABILITIES``); ``"refused"`` (textures, the client arrays);
-``"tracked"`` (the rest: kept by ``gl_unmodelled``, harmless or checked at each draw).
+``"tracked"`` (the rest: kept by ``gl_unmodelled``, harmless or checked at each draw, and
+the modelled ones it keeps, ``TRACKED_MODELLED``: GL_FOG, which ``gl_fog`` hands to the
+primitives drawn with it).
 """
 from __future__ import annotations
 
@@ -26,6 +28,8 @@ __all__ = ["TEXTURES", "STATE_CAPABILITIES", "CLIP_PLANE_CAPABILITIES", "capabil
 
 # GL_CLIP_PLANE0..7: Mesa's llvmpipe has 8 (gl.h names the first 6, but glEnable takes all 8).
 CLIP_PLANE_CAPABILITIES = frozenset(range(GL_CLIP_PLANE0, GL_CLIP_PLANE0 + MAX_CLIP_PLANES))
+GL_FOG = 0x0B60
+TRACKED_MODELLED = frozenset({GL_FOG})  # modelled, but enabled in gl_unmodelled's table (and its attrib groups)
 STATE_CAPABILITIES = {GL_LIGHTING, GL_COLOR_MATERIAL, GL_NORMALIZE, GL_RESCALE_NORMAL,
                       GL_CULL_FACE, GL_DEPTH_TEST, *CLIP_PLANE_CAPABILITIES}
 
@@ -43,6 +47,8 @@ def capability_kind(cap: int) -> str:
     """"state" (GLState keeps it, or answers GL_INVALID_ENUM for it), "refused" or "tracked"."""
     if is_light(cap) or cap in STATE_CAPABILITIES:
         return "state"
+    if cap in TRACKED_MODELLED:
+        return "tracked"
     entry = classify_capability(cap)
     if entry is None or entry[1].kind == MODELLED:
         return "state"

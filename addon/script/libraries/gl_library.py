@@ -45,7 +45,7 @@ from .gl_arrays import VertexArrays
 from .gl_attrib_stack import AttribStack
 from .gl_drawing import DrawingCalls
 from .gl_classification import classify_capability
-from .gl_entry_points import capability_kind, unmodelled_entry_point
+from .gl_entry_points import TRACKED_MODELLED, capability_kind, unmodelled_entry_point
 from .gl_queries import GLQueries
 from .gl_script_state import RecordedMemory, ScriptGLState
 from .gl_values import finite
@@ -239,7 +239,7 @@ class GLLibrary:
             name, row = classify_capability(cap)
             self.refuse(f"{function}({name}): {row.reason}", approximable=row.approximable)
             return
-        if kind == "tracked" and on and cap not in self.unmodelled.enabled:
+        if kind == "tracked" and on and cap not in self.unmodelled.enabled and cap not in TRACKED_MODELLED:
             name, row = classify_capability(cap)
             what = "" if row.refused != "draw" else "; a draw it would change is refused"
             self.warn_once(f"{function}({name}) ignored: {row.reason}{what}")
