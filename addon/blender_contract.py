@@ -44,6 +44,9 @@ CLEAR_COLOR_PROPERTY = "gl_clear_color"
 # On a material drawn with fog: GL's fog parameters, {"mode": GL_LINEAR/GL_EXP/GL_EXP2 (int),
 # "density", "start", "end" (float), "color" (RGBA)}; absent without fog.
 FOG_PROPERTY = "gl_fog"
+# On a material drawn blended (addon/script/libraries/gl_blend.py): "ALPHA" (GL_SRC_ALPHA,
+# GL_ONE_MINUS_SRC_ALPHA) or "ADD" (GL_ONE, GL_ONE); absent for opaque geometry.
+BLEND_PROPERTY = "gl_blend"
 
 # -- enums: (identifier, name, description), in the order Blender stores their indices --------------
 COLOR_MATERIAL_FACE_ITEMS = (("NONE", "Off", "GL_COLOR_MATERIAL disabled"), ("FRONT", "Front", ""),

@@ -26,6 +26,7 @@ from ..addon.blender_contract import (CLIP_WEIGHTS_ATTRIBUTE, COLOR_ATTRIBUTE, I
 from ..addon.lighting.key import LightingKey, all_on_key
 from . import drivers
 from .blender_setup import material_key
+from .blend_stage import attribute_alpha, blended_surface
 from .fog_stage import fogged_colour
 from .equation_group import group_key_text, shader_group, vertex_group
 from .graph import node_count  # noqa: F401 - callers count a group's nodes through this module
@@ -96,14 +97,16 @@ def _facing(tree, material: bpy.types.Material):
     return invert.outputs[0]
 
 
-def _emit(tree, color_socket, material, rational: bool) -> None:
+def _emit(tree, color_socket, material, rational: bool, alpha) -> None:
+    """The material's output: the colour, fogged (gl_fog), emitted, blended (gl_blend);
+    ``alpha``: a callable giving the lit alpha socket, read only where blending needs it."""
     color_socket = fogged_colour(material, tree, color_socket, rational)  # unchanged without fog
     emission = _node(tree, "ShaderNodeEmission", "emission", (200, 0))
     emission.inputs["Strength"].default_value = 1.0
     tree.links.new(color_socket, emission.inputs["Color"])
-    output = _node(tree, "ShaderNodeOutputMaterial", "output", (400, 0))
+    output = _node(tree, "ShaderNodeOutputMaterial", "output", (600, 0))
     output.is_active_output = True
-    tree.links.new(emission.outputs[0], output.inputs["Surface"])
+    tree.links.new(blended_surface(material, tree, emission.outputs[0], alpha), output.inputs["Surface"])
 
 
 def _group_inputs(group: bpy.types.NodeTree):
@@ -172,7 +175,7 @@ def _install_phong(material, key: LightingKey, lights) -> None:
             tree.links.new(_facing(tree, material), socket)
     _drive(tree, lambda i: f'nodes["{node.name}"].inputs[{i}].default_value',
            [(s.name, s.type) for s in node.inputs], material, lights, _camera())
-    _emit(tree, node.outputs["Color"], material, rational)
+    _emit(tree, node.outputs["Color"], material, rational, lambda: node.outputs["Alpha"])
 
 
 def _install_vertex_display(material, key: LightingKey) -> None:
@@ -186,7 +189,10 @@ def _install_vertex_display(material, key: LightingKey) -> None:
         tree.links.new(front, mix.inputs[6])
         tree.links.new(back, mix.inputs[7])
         color = mix.outputs[2]
-    _emit(tree, color, material, rational)
+    two_sided = key.back is not None
+    _emit(tree, color, material, rational,
+          lambda: attribute_alpha(tree, rational, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE if two_sided else None,
+                                  factor=_facing(tree, material) if two_sided else None))
 
 
 def _modifier_name(material) -> str:

@@ -11,6 +11,7 @@ from ..addon.blender_contract import (COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES
                                       LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX, SHADING_MODES)
 from ..addon.gl.enums import GL_CW
 from ..addon.gl.state import LightingSetup, Material
+from ..nodes.blend_stage import attribute_alpha, blended_surface, set_material_blend
 from ..nodes.fog_stage import fogged_colour, set_material_fog
 
 _FACE_NAMES = {face: name for name, face in COLOR_MATERIAL_FACES.items()}
@@ -85,9 +86,11 @@ def install_baked_shading(material, two_sided: bool, front_face: int, rational: 
     emission = _new_node(tree, "ShaderNodeEmission", "emission")
     emission.inputs["Strength"].default_value = 1.0
     front = _colour_attribute(tree, LIT_ATTRIBUTE, rational)
-    tree.links.new(emission.outputs["Emission"], output.inputs["Surface"])
     if not two_sided:
         tree.links.new(fogged_colour(material, tree, front, rational), emission.inputs["Color"])
+        surface = blended_surface(material, tree, emission.outputs["Emission"],
+                                  lambda: attribute_alpha(tree, rational, LIT_ATTRIBUTE))
+        tree.links.new(surface, output.inputs["Surface"])
         return
     back = _colour_attribute(tree, LIT_BACK_ATTRIBUTE, rational)
     geometry = _new_node(tree, "ShaderNodeNewGeometry", "geometry")
@@ -100,13 +103,19 @@ def install_baked_shading(material, two_sided: bool, front_face: int, rational: 
     tree.links.new(first, mix.inputs["A"])
     tree.links.new(second, mix.inputs["B"])
     tree.links.new(fogged_colour(material, tree, mix.outputs["Result"], rational), emission.inputs["Color"])
+    alpha = lambda: attribute_alpha(tree, rational, *((LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE) if front_face != GL_CW  # noqa: E731
+                                                      else (LIT_BACK_ATTRIBUTE, LIT_ATTRIBUTE)),
+                                    factor=geometry.outputs["Backfacing"])
+    tree.links.new(blended_surface(material, tree, emission.outputs["Emission"], alpha), output.inputs["Surface"])
 
 
 def build_material(name: str, setup: LightingSetup, mode: str, front_face: int,
-                   light_objects: dict[int, object], two_sided: bool, rational: bool = False, fog=None):
+                   light_objects: dict[int, object], two_sided: bool, rational: bool = False, fog=None,
+                   blend=None):
     """A material with its GL properties and the baked shading (``mode``: FLAT, GOURAUD or
     PHONG; ``two_sided``: the mesh has back colours, some vertex lit two-sided; ``fog``: the
-    ``Fog`` its geometry was drawn with, or None). Replace the
+    ``Fog`` its geometry was drawn with, or None; ``blend``: "ALPHA" or "ADD" where it was drawn
+    blended). Replace the
     shading with ``scene_builder.install_node_shading`` once the material's objects are in the scene."""
     import bpy
 
@@ -118,6 +127,7 @@ def build_material(name: str, setup: LightingSetup, mode: str, front_face: int,
     fill_properties(material, setup, mode == "FLAT", light_objects)
     material.legacy_gl.front_face = "CW" if front_face == GL_CW else "CCW"
     set_material_fog(material, fog)
+    set_material_blend(material, blend)
     install_baked_shading(material, two_sided, front_face, rational)
     return material
 

@@ -146,7 +146,7 @@ class _BuildContext:
 
 
 def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: CornerData,
-                    context: _BuildContext, fog=None) -> None:
+                    context: _BuildContext, fog=None, blend=None) -> None:
     """A mesh object of ``corners`` with the material of ``setup`` (shared where equal)."""
     import bpy
     lights_by_index = {}
@@ -161,11 +161,11 @@ def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: Corn
         lights_by_index[index] = context.light_objects[key]
     rational = corners.inverse_w is not None
     per_corner = corners.materials is not None
-    material_key = (setup, mode, front_face, corners.lit_back is not None, rational, per_corner, fog)
+    material_key = (setup, mode, front_face, corners.lit_back is not None, rational, per_corner, fog, blend)
     if material_key not in context.materials:
         material = gl_materials.build_material(
             f"{label} GL material", setup, mode, front_face, lights_by_index,
-            two_sided=corners.lit_back is not None, rational=rational, fog=fog)
+            two_sided=corners.lit_back is not None, rational=rational, fog=fog, blend=blend)
         material.legacy_gl.material_per_corner = per_corner
         context.materials[material_key] = material
         context.modes[material.name] = mode
@@ -287,7 +287,7 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
             if corners.triangle_count == 0:
                 continue
             _add_lit_object(_source_label(batch, script_name), batch.setup, mode, batch.front_face, corners, context,
-                            fog=batch.fog)
+                            fog=batch.fog, blend=batch.blend)
         per_fragment_lines = set()
         if shading == "PHONG":
             # Lit lines are lit per fragment too (points have one vertex: nothing to interpolate).

@@ -195,6 +195,8 @@ class Primitive:
     # (P, 4) the eye-space user clip planes enabled at glEnd, in plane order; None: none enabled
     clip_planes: np.ndarray | None = None
     fog: Fog | None = None       # the fog in force with GL_FOG on (gl_fog); None: off
+    blend: str | None = None     # "ALPHA" (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) or "ADD" (GL_ONE, GL_ONE),
+    #                              drawn blended (gl_blend); None: written opaque
 
 
 _LIGHT_VECTOR_PARAMS = {GL_AMBIENT: "ambient", GL_DIFFUSE: "diffuse", GL_SPECULAR: "specular"}

@@ -62,6 +62,7 @@ class Batch:
     clip_weights: np.ndarray | None = None
     clip_weight_slack: np.ndarray | None = None  # (V, 3) float32 rounding's bound on the weights (clipping.py)
     fog: Fog | None = None                # the fog it was drawn with (GL_FOG on); None: none
+    blend: str | None = None              # "ALPHA" or "ADD": drawn blended (gl_blend); None: opaque
 
     @property
     def clipped_vertices(self) -> np.ndarray:
@@ -105,7 +106,8 @@ def _is_rigid(matrix: np.ndarray) -> bool:
 
 def _batch_key(primitive: Primitive, setup: LightingSetup) -> tuple:
     return (id(setup), primitive.shade_model, primitive.front_face, primitive.cull_face,
-            primitive.depth_test, primitive.projection.tobytes(), primitive.fog)
+            primitive.depth_test, primitive.projection.tobytes(), primitive.fog,
+            primitive.blend)
 
 
 def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
@@ -192,6 +194,7 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             block_setups=parts["block_setups"],
             triangles=np.concatenate(parts["triangles"]), provoking=np.concatenate(parts["provoking"]),
             sources=parts["sources"], depth_test=primitive.depth_test, fog=primitive.fog,
+            blend=primitive.blend,
             draw_order=np.concatenate(parts["order"]),
             clip_sources=np.concatenate(parts["clip_sources"]) if parts["clipped"] else None,
             clip_weights=np.concatenate(parts["clip_weights"]) if parts["clipped"] else None,

@@ -35,6 +35,7 @@ from ...gl.enums import (GL_BACK, GL_CULL_FACE, GL_DEPTH_TEST, GL_FRONT, GL_FRON
                          GL_INVALID_VALUE, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS)
 from .declarations import header_constant
 from .gl_classification import capability_name, classify
+from .gl_blend import MODELLED_FACTORS, BlendedFrame
 from .gl_fog import FOG_COORD_SETTING, fog_functions, fog_in_force
 from ..runtime.interface import NotModelledError, SourcePosition
 
@@ -166,6 +167,7 @@ class UnmodelledState:
         self.double_buffered = False                      # GLUT_DOUBLE
         self.polygon_stipple = SOLID_STIPPLE
         self._approximated: set = set()
+        self.blending = BlendedFrame()                    # the frame's blended pixels (gl_blend)
 
     # -- recording ---------------------------------------------------------------------
     def _set(self, key: str, call: str, value, harmless: bool) -> None:
@@ -204,9 +206,15 @@ class UnmodelledState:
     def check_draw(self, primitive) -> None:
         """Refuses (or, approximating, warns about) the first unmodelled state that changes
         ``primitive`` (a GLState Primitive just ended)."""
+        mode = primitive.mode
+        drawn = f"the {_name(_MODE_NAMES, mode)} drawn at {_where(primitive.position)}"
+        blend = self._modelled_blend()
+        earlier = self.blending.blended_before(self.state.primitives)
+        if blend is None and earlier is not None:
+            self._refuse(self.blending.first_setting, f"drawing without blending after blended geometry (the "
+                                  f"{_name(_MODE_NAMES, earlier.mode)} drawn at {_where(earlier.position)})", None, drawn)
         if not self.settings and self.enabled.keys().isdisjoint(DRAW_CAPABILITIES):
             return
-        mode = primitive.mode
         kind = "points" if mode == GL_POINTS else "lines" if mode in (GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP) \
             else "polygons"
         if FOG in self.enabled:  # fog is modelled on filled primitives (gl_fog): they carry it
@@ -214,8 +222,20 @@ class UnmodelledState:
         found = self._rule(kind)
         if found is not None:
             setting, what, enabled = found
-            drawn = f"the {_name(_MODE_NAMES, mode)} drawn at {_where(primitive.position)}"
             self._refuse(setting, what, enabled, drawn)
+        if blend is not None:  # blending modelled where no pixel gets two blended fragments (gl_blend)
+            primitive.blend = blend
+            twice = self.blending.add(self.state.primitives, primitive, self.library.viewport,
+                                      self.settings["blend_func"])
+            if twice is not None:
+                self._refuse(self.settings["blend_func"], f"blending over blended fragments (window pixel "
+                             f"{twice[0]}, {twice[1]} is covered twice)", BLEND, drawn)
+
+    def _modelled_blend(self) -> str | None:
+        """The modelled factor pair in force with GL_BLEND on (gl_blend.ALPHA or ADD), or None."""
+        if BLEND not in self.enabled or self._value("blend_equation", GL_FUNC_ADD) != GL_FUNC_ADD:
+            return None
+        return MODELLED_FACTORS.get(self._value("blend_func", (GL_ONE, GL_ZERO)))
 
     def _enabled_note(self, cap: int) -> str:
         if cap in self.enabled:
@@ -242,8 +262,13 @@ class UnmodelledState:
             factors = self._value("blend_func", (GL_ONE, GL_ZERO))
             equation = self._value("blend_equation", GL_FUNC_ADD)
             if factors != (GL_ONE, GL_ZERO):
-                return settings["blend_func"], "blending", BLEND
-            if equation not in (GL_FUNC_ADD, GL_FUNC_SUBTRACT):
+                if factors not in MODELLED_FACTORS:
+                    return settings["blend_func"], "blending with these factors", BLEND
+                if equation != GL_FUNC_ADD:
+                    return settings["blend_equation"], "blending with this equation", BLEND
+                if kind != "polygons":
+                    return settings["blend_func"], f"blending {kind}", BLEND
+            elif equation not in (GL_FUNC_ADD, GL_FUNC_SUBTRACT):
                 return settings["blend_equation"], "blending", BLEND
         if ALPHA_TEST in enabled and "alpha_func" in settings and settings["alpha_func"].value[0] != GL_ALWAYS:
             return settings["alpha_func"], "the alpha test", ALPHA_TEST
