@@ -88,8 +88,8 @@ def test_the_library_answers_each_entry_point_as_its_class_says():
         row = gl_classification.classify(name)
         origin = library.functions[name].__qualname__
         if name in argument_dependent:
-            # modelled state kept beside the argument-dependent state: the stipple pattern, fog
-            assert row.kind != MODELLED or name == "glGetPolygonStipple" or row.family == "fog", name
+            # modelled state kept beside the argument-dependent state: the stipple pattern, fog, blending
+            assert row.kind != MODELLED or name == "glGetPolygonStipple" or row.family in ("fog", "blending"), name
         elif row.kind == MODELLED:
             assert not origin.startswith("unmodelled_entry_point"), f"{name} is modelled but not implemented"
         elif row.kind == HARMLESS:
@@ -156,19 +156,71 @@ def _triangle(session: Session, line: int, mode: int = GL_TRIANGLES) -> None:
 
 def test_blend_func_passes_until_blending_is_on_at_a_draw():
     session = Session()
-    _at(session, 3, "glBlendFunc", GL["GL_SRC_ALPHA"], GL["GL_ONE_MINUS_SRC_ALPHA"])
+    _at(session, 3, "glBlendFunc", GL["GL_SRC_ALPHA"], GL["GL_ONE"])
     _triangle(session, 4)
     warned = [entry for entry in session.context.log if entry.text.startswith("glBlendFunc(GL_SRC_ALPHA")]
     assert [entry.position.line for entry in warned] == [3]
     _at(session, 5, "glEnable", GL["GL_BLEND"])
     with pytest.raises(NotModelledError) as caught:
         _triangle(session, 6)
-    assert str(caught.value) == ("scene.c:3:5: glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) changes the "
+    assert str(caught.value) == ("scene.c:3:5: glBlendFunc(GL_SRC_ALPHA, GL_ONE) changes the "
                                  "GL_TRIANGLES drawn at scene.c:6:5 (GL_BLEND enabled at scene.c:5:5): "
-                                 "blending is not modelled")
+                                 "blending with these factors is not modelled")
     # GL's own factors blend nothing away
     _at(session, 7, "glBlendFunc", GL["GL_ONE"], GL["GL_ZERO"])
     _triangle(session, 8)
+
+
+def _square(session: Session, line: int, x: float, y: float, size: float = 0.2) -> None:
+    _at(session, line, "glRectf", x, y, x + size, y + size)
+
+
+def test_the_modelled_blend_factors_mark_single_layers_and_refuse_overlap_and_opaque_after():
+    session = Session()
+    session.gl.viewport = (0, 0, 100, 100)
+    _at(session, 2, "glEnable", GL["GL_BLEND"])
+    _at(session, 3, "glBlendFunc", GL["GL_SRC_ALPHA"], GL["GL_ONE_MINUS_SRC_ALPHA"])
+    assert not [entry for entry in session.context.log if entry.text.startswith("glBlendFunc")]  # modelled
+    _square(session, 4, -0.9, -0.9)
+    _at(session, 5, "glBlendFunc", GL["GL_ONE"], GL["GL_ONE"])
+    _square(session, 6, 0.5, 0.5)                     # beside the first: one layer everywhere
+    assert [p.blend for p in session.gl.state.primitives] == ["ALPHA", "ADD"]
+    with pytest.raises(NotModelledError, match=r"^scene\.c:5:5: glBlendFunc\(GL_ONE, GL_ONE\) changes the "
+                                               r"GL_QUADS drawn at scene\.c:7:5 \(GL_BLEND enabled at scene\.c:2:5\): "
+                                               r"blending over blended fragments \(window pixel \d+, \d+ is covered "
+                                               r"twice\) is not modelled$"):
+        _square(session, 7, 0.6, 0.6)
+    session = Session()
+    _at(session, 2, "glEnable", GL["GL_BLEND"])
+    _at(session, 3, "glBlendFunc", GL["GL_ONE"], GL["GL_ONE"])
+    _square(session, 4, -0.9, -0.9)
+    _at(session, 5, "glDisable", GL["GL_BLEND"])
+    with pytest.raises(NotModelledError, match=r"^scene\.c:3:5: glBlendFunc\(GL_ONE, GL_ONE\) changes the "
+                                               r"GL_QUADS drawn at scene\.c:6:5: drawing without blending after "
+                                               r"blended geometry \(the GL_QUADS drawn at scene\.c:4:5\) is not "
+                                               r"modelled$"):
+        _square(session, 6, 0.5, 0.5)
+    with pytest.raises(NotModelledError, match="changes the GL_LINES drawn at scene.c:8:5 .*: blending lines"):
+        _at(session, 7, "glEnable", GL["GL_BLEND"])
+        _triangle(session, 8, GL_LINES)
+
+
+def test_a_culled_blended_sphere_is_one_layer_and_an_unculled_one_two():
+    from legacy_gl.addon.script.libraries.shapes import glut_solids
+    for cull, refused in ((True, False), (False, True)):
+        session = Session()
+        session.gl.viewport = (0, 0, 80, 80)
+        _at(session, 2, "glEnable", GL["GL_BLEND"])
+        _at(session, 3, "glBlendFunc", GL["GL_SRC_ALPHA"], GL["GL_ONE_MINUS_SRC_ALPHA"])
+        if cull:
+            _at(session, 4, "glEnable", GL["GL_CULL_FACE"])
+        session.context.position = SourcePosition("scene.c", 5, 5)
+        if refused:
+            with pytest.raises(NotModelledError, match="covered twice"):
+                glut_solids.solid_sphere(session.gl.state, 0.5, 16, 12)
+        else:
+            glut_solids.solid_sphere(session.gl.state, 0.5, 16, 12)
+            assert {p.blend for p in session.gl.state.primitives} == {"ALPHA"}
 
 
 def test_depth_func_greater_passes_with_the_depth_test_off_and_stops_the_first_depth_tested_draw():

@@ -82,11 +82,18 @@ CASES = (
     Case("fog from glFogCoord", "glEnable(GL_FOG); glFogi(0x8450, 0x8451);", None,
          "glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD)", "GL_TRIANGLES"),
     Case("blending", "glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);", "differs",
-         "glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)", "GL_TRIANGLES"),
+         "glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)", "GL_LINES"),  # lines (the triangle: modelled)
+    Case("blending with other factors", "glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE);", "differs",
+         "glBlendFunc(GL_SRC_ALPHA, GL_ONE)", "GL_TRIANGLES"),
+    Case("blended fragments over blended fragments", "glEnable(GL_BLEND); glBlendFunc(GL_ONE, GL_ONE); "
+         "glRectf(-0.5f, -0.5f, 0.5f, 0.5f);", "differs", "glBlendFunc(GL_ONE, GL_ONE)", "GL_TRIANGLES"),
+    Case("opaque drawing after blending", "glEnable(GL_BLEND); glBlendFunc(GL_ONE, GL_ONE); "
+         "glRectf(-1.0f, -1.0f, -0.8f, -0.8f); glDisable(GL_BLEND);", "differs", "glBlendFunc(GL_ONE, GL_ONE)",
+         "GL_TRIANGLES"),
     Case("blend equation", "glEnable(GL_BLEND); glBlendEquation(GL_FUNC_REVERSE_SUBTRACT);", "differs",
          "glBlendEquation(GL_FUNC_REVERSE_SUBTRACT)", "GL_TRIANGLES"),
     Case("blending from a display list", "glNewList(1, GL_COMPILE); glBlendFunc(GL_ONE, GL_ONE); glEndList(); "
-         "glEnable(GL_BLEND); glCallList(1);", "differs", "glBlendFunc(GL_ONE, GL_ONE)", "GL_TRIANGLES"),
+         "glEnable(GL_BLEND); glCallList(1);", "differs", "glBlendFunc(GL_ONE, GL_ONE)", "GL_LINES"),
     Case("line stipple", "glEnable(GL_LINE_STIPPLE); glLineStipple(1, 0x0F0F);", "differs",
          "glLineStipple(1, 0x0f0f)", "GL_LINES"),
     Case("polygon stipple", "glEnable(GL_POLYGON_STIPPLE); glPolygonStipple(holes);", "differs",

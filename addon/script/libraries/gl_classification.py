@@ -138,10 +138,20 @@ ROWS: tuple[Row, ...] = (
         "the offsets only act on polygons drawn as outlines or points (refused); llvmpipe does not "
         "antialias polygons (measured: the frame is unchanged)",
         reason="it does not change a filled polygon as llvmpipe draws it"),
-    Row("blending", UNMODELLED, r"glBlendFunc|glBlendEquation|glBlendColor", ("GL_BLEND",),
-        "refused at the first draw with GL_BLEND on, unless the factors are GL_ONE, GL_ZERO (GL's default) "
-        "with GL_FUNC_ADD or GL_FUNC_SUBTRACT; the blend colour only matters to the GL_CONSTANT_* factors",
-        reason="blending is not modelled", refused="draw"),
+    Row("blending", MODELLED, r"glBlendFunc", ("GL_BLEND",),
+        "glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) and (GL_ONE, GL_ONE) with GL_FUNC_ADD, on filled "
+        "polygons, with the lit alpha (the diffuse alpha; the colour's with lighting off), where no window "
+        "pixel gets two blended fragments in the frame and nothing is drawn without blending after them "
+        "(see \"Blending\" below); GL_ONE, GL_ZERO (GL's default) draws opaque. Other factors, blended "
+        "points and lines, overlapping blended fragments and opaque drawing after blending are refused at "
+        "that draw",
+        reason="blending is modelled only for single layers of GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA or "
+               "GL_ONE/GL_ONE over what was drawn before"),
+    Row("blending", UNMODELLED, r"glBlendEquation|glBlendColor", (),
+        "refused at the first draw with GL_BLEND on and an equation other than GL_FUNC_ADD (GL_FUNC_SUBTRACT "
+        "passes with GL's default factors); the blend colour only matters to the GL_CONSTANT_* factors, "
+        "which are refused",
+        reason="blend equations other than GL_FUNC_ADD are not modelled", refused="draw"),
     Row("fragment tests and logic ops", UNMODELLED, r"glAlphaFunc|glScissor|glLogicOp",
         ("GL_ALPHA_TEST", "GL_SCISSOR_TEST", "GL_COLOR_LOGIC_OP"),
         "refused at the first draw with the test or operation on, unless it passes everything: "

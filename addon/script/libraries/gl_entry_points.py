@@ -11,8 +11,8 @@ not know is a ScriptError that says so (the tests keep the table complete).
 Capabilities likewise (``capability_kind``): GLState's own (lights and
 ``STATE_CAPABILITIES``); ``"refused"`` (textures, the client arrays);
 ``"tracked"`` (the rest: kept by ``gl_unmodelled``, harmless or checked at each draw, and
-the modelled ones it keeps, ``TRACKED_MODELLED``: GL_FOG, which ``gl_fog`` hands to the
-primitives drawn with it).
+the modelled ones it keeps, ``TRACKED_MODELLED``: GL_FOG and GL_BLEND, which ``gl_fog`` and
+``gl_blend`` hand to the primitives drawn with them).
 """
 from __future__ import annotations
 
@@ -28,8 +28,8 @@ __all__ = ["TEXTURES", "STATE_CAPABILITIES", "CLIP_PLANE_CAPABILITIES", "capabil
 
 # GL_CLIP_PLANE0..7: Mesa's llvmpipe has 8 (gl.h names the first 6, but glEnable takes all 8).
 CLIP_PLANE_CAPABILITIES = frozenset(range(GL_CLIP_PLANE0, GL_CLIP_PLANE0 + MAX_CLIP_PLANES))
-GL_FOG = 0x0B60
-TRACKED_MODELLED = frozenset({GL_FOG})  # modelled, but enabled in gl_unmodelled's table (and its attrib groups)
+GL_FOG, GL_BLEND = 0x0B60, 0x0BE2
+TRACKED_MODELLED = frozenset({GL_FOG, GL_BLEND})  # modelled, but enabled in gl_unmodelled's table (and its attrib groups)
 STATE_CAPABILITIES = {GL_LIGHTING, GL_COLOR_MATERIAL, GL_NORMALIZE, GL_RESCALE_NORMAL,
                       GL_CULL_FACE, GL_DEPTH_TEST, *CLIP_PLANE_CAPABILITIES}
 

@@ -362,7 +362,7 @@ class UnmodelledState:
         return {
             "glBlendFunc": setter("glBlendFunc", self._blend_func,
                                   lambda s, d: f"glBlendFunc({_name(_BLEND_FACTORS, s)}, {_name(_BLEND_FACTORS, d)})",
-                                  lambda s, d: (s, d) != (GL_ONE, GL_ZERO)),
+                                  lambda s, d: (s, d) != (GL_ONE, GL_ZERO) and (s, d) not in MODELLED_FACTORS),
             "glBlendEquation": setter("glBlendEquation", self._blend_equation,
                                       lambda e: f"glBlendEquation({_name(_BLEND_EQUATIONS, e)})",
                                       lambda e: e != GL_FUNC_ADD),
