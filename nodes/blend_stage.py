@@ -4,7 +4,9 @@ glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), radiance C with transmittance
 (GL_ONE, GL_ONE); a is the lit alpha (the ``gl_lit`` corner colour's alpha per vertex, the
 group's Alpha per pixel). Cycles composites what its ray passes through; EEVEE needs the
 "Blended" render method (its default, dithered transparency, is stochastic). A material
-without the ``gl_blend`` property stays an opaque emission.
+without the ``gl_blend`` property stays an opaque emission; with ``OPAQUE_LEVELS`` (opaque, in a
+frame that blends) it emits its colour rounded to the 8-bit level GL writes, which the blended
+surfaces then composite over as GL blends into its 8-bit frame.
 """
 from __future__ import annotations
 
@@ -12,6 +14,9 @@ from ..addon.blender_contract import BLEND_PROPERTY, INVERSE_W_ATTRIBUTE, OVER_W
 
 _PREFIX = "GL blend "
 ALPHA, ADD = "ALPHA", "ADD"
+# Opaque geometry of a frame that also blends: it shows its 8-bit level exactly, so that what a
+# blended surface composites over is the frame GL blends into (GL rounds the frame to 8 bits first).
+OPAQUE_LEVELS = "OPAQUE_LEVELS"
 
 
 def set_material_blend(material, blend: str | None) -> None:
@@ -19,7 +24,7 @@ def set_material_blend(material, blend: str | None) -> None:
         if BLEND_PROPERTY in material:
             del material[BLEND_PROPERTY]
         return
-    if blend not in (ALPHA, ADD):
+    if blend not in (ALPHA, ADD, OPAQUE_LEVELS):
         raise ValueError(f"unknown blend mode {blend!r}")
     material[BLEND_PROPERTY] = blend
 
@@ -66,11 +71,52 @@ def attribute_alpha(tree, rational: bool, first: str, second: str | None = None,
     return mix.outputs["Result"]
 
 
+def _quantised_vector(tree, socket, name: str):
+    """round(clamp(x) · 255) / 255 per component: llvmpipe blends in 8-bit fixed point, so the
+    fragment's colour reaches the blend as the level it would be written as."""
+    low = _node(tree, "ShaderNodeVectorMath", name + " clamp low", (-250, -600), operation="MAXIMUM")
+    tree.links.new(socket, low.inputs[0])
+    low.inputs[1].default_value = (0.0, 0.0, 0.0)
+    high = _node(tree, "ShaderNodeVectorMath", name + " clamp high", (-100, -600), operation="MINIMUM")
+    tree.links.new(low.outputs[0], high.inputs[0])
+    high.inputs[1].default_value = (1.0, 1.0, 1.0)
+    scaled = _node(tree, "ShaderNodeVectorMath", name + " levels", (50, -600), operation="MULTIPLY_ADD")
+    tree.links.new(high.outputs[0], scaled.inputs[0])
+    scaled.inputs[1].default_value = (255.0, 255.0, 255.0)
+    scaled.inputs[2].default_value = (0.5, 0.5, 0.5)
+    floor = _node(tree, "ShaderNodeVectorMath", name + " floor", (200, -600), operation="FLOOR")
+    tree.links.new(scaled.outputs[0], floor.inputs[0])
+    back = _node(tree, "ShaderNodeVectorMath", name + " unit", (350, -600), operation="DIVIDE")
+    tree.links.new(floor.outputs[0], back.inputs[0])
+    back.inputs[1].default_value = (255.0, 255.0, 255.0)
+    return back.outputs[0]
+
+
+def _quantised_scalar(tree, socket, name: str):
+    levels = _node(tree, "ShaderNodeMath", name + " levels", (50, -750), operation="MULTIPLY", use_clamp=False)
+    tree.links.new(socket, levels.inputs[0])
+    levels.inputs[1].default_value = 255.0
+    rounded = _node(tree, "ShaderNodeMath", name + " round", (200, -750), operation="ROUND")
+    tree.links.new(levels.outputs[0], rounded.inputs[0])
+    unit = _node(tree, "ShaderNodeMath", name + " unit", (350, -750), operation="DIVIDE", use_clamp=True)
+    tree.links.new(rounded.outputs[0], unit.inputs[0])
+    unit.inputs[1].default_value = 255.0
+    return unit.outputs[0]
+
+
+def blended_colour(material, tree, colour_socket):
+    """The colour the emission shows: as it is for opaque geometry, at 8-bit levels in a frame
+    that blends (the blended fragment's colour, and the opaque frame under it)."""
+    if material_blend(material) is None:
+        return colour_socket
+    return _quantised_vector(tree, colour_socket, "source")
+
+
 def blended_surface(material, tree, emission_shader, alpha):
     """The surface shader: ``emission_shader`` as it is without blending; otherwise composited
     as GL blends. ``alpha``: a callable giving the lit alpha socket (read only for GL_SRC_ALPHA)."""
     blend = material_blend(material)
-    if blend is None:
+    if blend in (None, OPAQUE_LEVELS):
         return emission_shader
     if hasattr(material, "surface_render_method"):  # EEVEE: exact compositing, not dithering
         material.surface_render_method = "BLENDED"
@@ -82,7 +128,7 @@ def blended_surface(material, tree, emission_shader, alpha):
         tree.links.new(transparent.outputs[0], add.inputs[1])
         return add.outputs[0]
     mix = _node(tree, "ShaderNodeMixShader", "alpha", (350, -100))
-    tree.links.new(alpha(), mix.inputs["Fac"])
+    tree.links.new(_quantised_scalar(tree, alpha(), "alpha"), mix.inputs["Fac"])
     tree.links.new(transparent.outputs[0], mix.inputs[1])   # weight 1 − a: what lies behind
     tree.links.new(emission_shader, mix.inputs[2])          # weight a: the fragment's colour
     return mix.outputs[0]

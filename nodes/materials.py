@@ -26,7 +26,7 @@ from ..addon.blender_contract import (CLIP_WEIGHTS_ATTRIBUTE, COLOR_ATTRIBUTE, I
 from ..addon.lighting.key import LightingKey, all_on_key
 from . import drivers
 from .blender_setup import material_key
-from .blend_stage import attribute_alpha, blended_surface
+from .blend_stage import attribute_alpha, blended_colour, blended_surface
 from .fog_stage import fogged_colour
 from .equation_group import group_key_text, shader_group, vertex_group
 from .graph import node_count  # noqa: F401 - callers count a group's nodes through this module
@@ -101,6 +101,7 @@ def _emit(tree, color_socket, material, rational: bool, alpha) -> None:
     """The material's output: the colour, fogged (gl_fog), emitted, blended (gl_blend);
     ``alpha``: a callable giving the lit alpha socket, read only where blending needs it."""
     color_socket = fogged_colour(material, tree, color_socket, rational)  # unchanged without fog
+    color_socket = blended_colour(material, tree, color_socket)           # unchanged when opaque
     emission = _node(tree, "ShaderNodeEmission", "emission", (200, 0))
     emission.inputs["Strength"].default_value = 1.0
     tree.links.new(color_socket, emission.inputs["Color"])

@@ -11,7 +11,7 @@ from ..addon.blender_contract import (COLOR_MATERIAL_FACES, COLOR_MATERIAL_MODES
                                       LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, OVER_W_SUFFIX, SHADING_MODES)
 from ..addon.gl.enums import GL_CW
 from ..addon.gl.state import LightingSetup, Material
-from ..nodes.blend_stage import attribute_alpha, blended_surface, set_material_blend
+from ..nodes.blend_stage import attribute_alpha, blended_colour, blended_surface, set_material_blend
 from ..nodes.fog_stage import fogged_colour, set_material_fog
 
 _FACE_NAMES = {face: name for name, face in COLOR_MATERIAL_FACES.items()}
@@ -87,7 +87,8 @@ def install_baked_shading(material, two_sided: bool, front_face: int, rational: 
     emission.inputs["Strength"].default_value = 1.0
     front = _colour_attribute(tree, LIT_ATTRIBUTE, rational)
     if not two_sided:
-        tree.links.new(fogged_colour(material, tree, front, rational), emission.inputs["Color"])
+        tree.links.new(blended_colour(material, tree, fogged_colour(material, tree, front, rational)),
+                       emission.inputs["Color"])
         surface = blended_surface(material, tree, emission.outputs["Emission"],
                                   lambda: attribute_alpha(tree, rational, LIT_ATTRIBUTE))
         tree.links.new(surface, output.inputs["Surface"])
@@ -102,7 +103,8 @@ def install_baked_shading(material, two_sided: bool, front_face: int, rational: 
     first, second = (back, front) if front_face == GL_CW else (front, back)
     tree.links.new(first, mix.inputs["A"])
     tree.links.new(second, mix.inputs["B"])
-    tree.links.new(fogged_colour(material, tree, mix.outputs["Result"], rational), emission.inputs["Color"])
+    tree.links.new(blended_colour(material, tree, fogged_colour(material, tree, mix.outputs["Result"], rational)),
+                   emission.inputs["Color"])
     alpha = lambda: attribute_alpha(tree, rational, *((LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE) if front_face != GL_CW  # noqa: E731
                                                       else (LIT_BACK_ATTRIBUTE, LIT_ATTRIBUTE)),
                                     factor=geometry.outputs["Backfacing"])

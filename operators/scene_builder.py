@@ -279,6 +279,7 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
         built = BuiltScene(collection=collection, camera=camera, world=world,
                            pixel_aspect=settings.pixel_aspect, window_size=window_size)
         context = _BuildContext(script_name, collection, eye_to_world, built, modes)
+        blends = any(batch.blend is not None for batch in description.batches)
         for batch in description.batches:
             mode = batch_mode(batch, shading)
             corners = corner_data(batch, description, flat=mode == "FLAT",
@@ -287,7 +288,7 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
             if corners.triangle_count == 0:
                 continue
             _add_lit_object(_source_label(batch, script_name), batch.setup, mode, batch.front_face, corners, context,
-                            fog=batch.fog, blend=batch.blend)
+                            fog=batch.fog, blend=batch.blend or ("OPAQUE_LEVELS" if blends else None))
         per_fragment_lines = set()
         if shading == "PHONG":
             # Lit lines are lit per fragment too (points have one vertex: nothing to interpolate).
