@@ -44,6 +44,7 @@ MODULE_MARKERS = {
     "test_triangulate": ("mesa",),
     "test_vertex_arrays": ("mesa",),
     "test_lighting_random": ("mesa",),
+    "test_fog_blend": (),
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),
