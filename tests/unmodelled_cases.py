@@ -29,7 +29,7 @@ CASES = (
     Case("both faces culled", "glEnable(GL_CULL_FACE); glCullFace(GL_FRONT_AND_BACK);"),
     # -- harmless: Mesa draws the baseline's frame, the import passes ---------------------
     Case("blending on with GL's factors", "glEnable(GL_BLEND);", "same"),
-    Case("glBlendFunc with blending off", "glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);", "same"),
+    Case("glBlendFunc with blending off", "glBlendFunc(GL_SRC_ALPHA, GL_ONE);", "same"),  # unmodelled factors: a warning
     Case("glBlendFunc, blending on and off again",
          "glBlendFunc(GL_ONE, GL_ONE); glEnable(GL_BLEND); glDisable(GL_BLEND);", "same"),
     Case("glDepthFunc(GL_GREATER) with the depth test off", "glDepthFunc(GL_GREATER);", "same"),

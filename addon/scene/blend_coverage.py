@@ -21,16 +21,6 @@ from .triangulate import rasterised_triangles
 SUBPIXEL_STEPS = 256
 
 
-def _edge(a: np.ndarray, b: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
-    return (b[0] - a[0]) * (py - a[1]) - (b[1] - a[1]) * (px - a[0])
-
-
-def _owns_edge(a: np.ndarray, b: np.ndarray) -> bool:
-    """For a counter-clockwise triangle (y up): pixel centres exactly on edge a→b belong to it
-    where the edge is a left edge (going down) or a bottom one (horizontal, going right)."""
-    return bool(b[1] < a[1] or (b[1] == a[1] and b[0] > a[0]))
-
-
 def coverage(primitive, viewport: tuple[int, int, int, int], window_size: tuple[int, int]) -> np.ndarray:
     """(height, width) int32: how many of the primitive's triangles cover each pixel centre."""
     width, height = window_size
@@ -50,27 +40,52 @@ def coverage(primitive, viewport: tuple[int, int, int, int], window_size: tuple[
     window = np.round(window * SUBPIXEL_STEPS) / SUBPIXEL_STEPS
     x0, y0 = max(vx, 0), max(vy, 0)          # fragments outside the viewport are clipped
     x1, y1 = min(vx + vw, width), min(vy + vh, height)
-    for triangle in triangles:
-        a, b, c = window[triangle]
-        area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])
-        if area == 0.0:
-            continue
-        front = (area > 0) != (primitive.front_face == GL_CW)
-        if primitive.cull_face == GL_FRONT_AND_BACK or (primitive.cull_face == GL_BACK and not front) \
-                or (primitive.cull_face == GL_FRONT and front):
-            continue
-        if area < 0:
-            b, c = c, b
-        left = max(int(np.floor(min(a[0], b[0], c[0]))), x0)
-        right = min(int(np.ceil(max(a[0], b[0], c[0]))), x1)
-        bottom = max(int(np.floor(min(a[1], b[1], c[1]))), y0)
-        top = min(int(np.ceil(max(a[1], b[1], c[1]))), y1)
-        if left >= right or bottom >= top:
-            continue
-        px, py = np.meshgrid(np.arange(left, right) + 0.5, np.arange(bottom, top) + 0.5)
-        inside = np.ones(px.shape, dtype=bool)
-        for p, q in ((a, b), (b, c), (c, a)):
-            e = _edge(p, q, px, py)
-            inside &= (e > 0) | ((e == 0) & _owns_edge(p, q))
-        counts[bottom:top, left:right] += inside
+    corners = window[triangles]                                   # (T, 3, 2)
+    a, b, c = corners[:, 0], corners[:, 1], corners[:, 2]
+    area = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
+    front = (area > 0) != (primitive.front_face == GL_CW)
+    culled = {None: np.zeros(len(area), dtype=bool), GL_FRONT_AND_BACK: np.ones(len(area), dtype=bool),
+              GL_BACK: ~front, GL_FRONT: front}[primitive.cull_face]
+    keep = (area != 0.0) & ~culled
+    corners = corners[keep]
+    flip = area[keep] < 0                                         # make every triangle counter-clockwise
+    corners[flip] = corners[flip][:, [0, 2, 1]]
+    low = np.floor(corners.min(axis=1)).astype(np.int64)
+    high = np.ceil(corners.max(axis=1)).astype(np.int64)
+    low = np.maximum(low, (x0, y0))
+    high = np.minimum(high, (x1, y1))
+    size = high - low
+    visible = (size > 0).all(axis=1)
+    corners, low, size = corners[visible], low[visible], size[visible]
+    small = (size <= _BATCHED_SIZE).all(axis=1)
+    _add_batched(counts, corners[small], low[small])
+    for triangle, origin, extent in zip(corners[~small], low[~small], size[~small]):
+        _add_batched(counts, triangle[None], origin[None], extent)
     return counts
+
+
+# For a counter-clockwise triangle (y up), pixel centres exactly on an edge belong to it where the
+# edge is a left edge (going down) or a bottom one (horizontal, going right): half-open edges.
+_BATCHED_SIZE = 24  # triangles whose box fits in this many pixels square are rasterised together
+
+
+def _add_batched(counts: np.ndarray, corners: np.ndarray, low: np.ndarray, extent=None) -> None:
+    """Adds the pixel centres inside (N, 3, 2) counter-clockwise triangles, each tested over a
+    box of ``extent`` (default _BATCHED_SIZE) pixels from its ``low`` corner."""
+    if len(corners) == 0:
+        return
+    w, h = (extent if extent is not None else (_BATCHED_SIZE, _BATCHED_SIZE))
+    px = low[:, 0, None, None] + np.arange(w)[None, None, :] + 0.5   # (N, 1, w)
+    py = low[:, 1, None, None] + np.arange(h)[None, :, None] + 0.5   # (N, h, 1)
+    inside = np.ones((len(corners), h, w), dtype=bool)
+    for first, second in ((0, 1), (1, 2), (2, 0)):
+        p, q = corners[:, first], corners[:, second]
+        e = ((q[:, 0] - p[:, 0])[:, None, None] * (py - p[:, 1, None, None])
+             - (q[:, 1] - p[:, 1])[:, None, None] * (px - p[:, 0, None, None]))
+        owns = (q[:, 1] < p[:, 1]) | ((q[:, 1] == p[:, 1]) & (q[:, 0] > p[:, 0]))
+        inside &= (e > 0) | ((e == 0) & owns[:, None, None])
+    height, width = counts.shape
+    index, row, column = np.nonzero(inside)
+    x, y = low[index, 0] + column, low[index, 1] + row
+    kept = (x < width) & (y < height)
+    np.add.at(counts, (y[kept], x[kept]), 1)

@@ -14,8 +14,12 @@ from pathlib import Path
 import numpy as np
 
 from ...addon.gl.enums import GL_FLAT
+from ...addon.gl.state import FOG_MODE_NAMES
 from .event_arguments import add_event_arguments
 from .reporting import print_script_error, print_warnings
+
+
+_BLEND_NAMES = {"ALPHA": "GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA", "ADD": "GL_ONE/GL_ONE"}
 
 
 def add_arguments(parser) -> None:
@@ -49,7 +53,10 @@ def summarise(frame) -> str:
         sources = sorted({f"line {s[1]}" for s in batch.sources if s})
         lines.append(f"  batch: {len(batch.triangles)} triangles, "
                      f"{'lit' if batch.setup.lighting else 'unlit'}, "
-                     f"{'flat' if batch.shade_model == GL_FLAT else 'smooth'}, drawn at {', '.join(sources[:4])}"
+                     f"{'flat' if batch.shade_model == GL_FLAT else 'smooth'}, "
+                     f"{f'fog {FOG_MODE_NAMES[batch.fog.mode]}, ' if batch.fog is not None else ''}"
+                     f"{f'blended {_BLEND_NAMES[batch.blend]}, ' if batch.blend is not None else ''}"
+                     f"drawn at {', '.join(sources[:4])}"
                      f"{' ...' if len(sources) > 4 else ''}")
         if batch.setup.lighting and id(batch.setup) not in seen:
             seen.add(id(batch.setup))
