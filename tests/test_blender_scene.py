@@ -313,7 +313,7 @@ def test_the_operator_refuses_unmodelled_state_and_approximates_it_with_warnings
 
     from unmodelled_cases import write_program
     program = write_program(tmp_path, "blended")
-    case = program.case("blending")
+    case = program.case("blending with other factors")
     where = program.position_of(case, case.refused)
     before = _datablocks()
     with pytest.raises(RuntimeError, match=re.escape(f"{where}: {case.refused} changes the GL_TRIANGLES drawn at")):

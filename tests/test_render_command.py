@@ -86,14 +86,14 @@ def test_unmodelled_state_exits_2_at_its_draw_and_approximate_renders_without_it
     --approximate renders the frame without it, with the warning, as Mesa draws it unblended."""
     from unmodelled_cases import write_program
     program = write_program(tmp_path, "blended")
-    case, base = program.case("blending"), program.case("base")
+    case, base = program.case("blending with other factors"), program.case("base")
     output = tmp_path / "blended.png"
     refused = render_command(program.path, "-o", output, "--keys", program.keys(case))
     assert refused.returncode == 2, refused.stderr
     message, hint = refused.stderr.splitlines()[:2]
     assert message.startswith(f"legacygl render: {program.position_of(case, case.refused)}: {case.refused} changes "
                               f"the GL_TRIANGLES drawn at {program.path}:{program.draw_lines['GL_TRIANGLES']}:5")
-    assert message.endswith("blending is not modelled") and "--approximate" in hint
+    assert message.endswith("blending with these factors is not modelled") and "--approximate" in hint
     assert not output.exists()
     approximated = render_command(program.path, "-o", output, "--keys", program.keys(case), "--approximate")
     assert approximated.returncode == 0, approximated.stderr
