@@ -31,7 +31,7 @@ from legacy_gl.addon.script.libraries.glut_library import GLUTLibrary, KeyEvent,
 from legacy_gl.addon.script.runtime.interface import ScriptContext, ScriptError, ScriptExit, SourcePosition
 
 GL_MODELVIEW_MATRIX, GL_VIEWPORT, GL_CURRENT_COLOR = 0x0BA6, 0x0BA2, 0x0B00
-GL_TEXTURE_2D, GL_BLEND = 0x0DE1, 0x0BE2
+GL_TEXTURE_2D, GL_LINE_STIPPLE = 0x0DE1, 0x0B24
 GL_LIGHT1 = GL_LIGHT0 + 1
 
 
@@ -636,16 +636,16 @@ def test_ignored_calls_warn_once_per_position():
     session = Session()
     for _ in range(3):
         session.call("glClear", 0x4100)
-    session.call("glEnable", GL_BLEND)
+    session.call("glEnable", GL_LINE_STIPPLE)  # GL_BLEND is modelled: no warning
     session.call("glTexCoord2f", 0.5, 0.5)
     session.call("glPolygonMode", GL_FRONT_AND_BACK, 0x1B01)
     texts = [entry.text for entry in session.context.log]
     assert texts[0].startswith("glClear ignored") and texts.count(texts[0]) == 1
-    assert any("GL_BLEND" in text for text in texts) and any("glTexCoord2f" in text for text in texts)
+    assert any("GL_LINE_STIPPLE" in text for text in texts) and any("glTexCoord2f" in text for text in texts)
     assert any("wireframe" in text for text in texts)
     assert all(entry.position == SourcePosition("scene.c", 1, len(entry.text.split()[0].split("(")[0]))
                for entry in session.context.log if not entry.text.startswith("glPolygonMode"))
-    assert session.call("glIsEnabled", GL_BLEND) == 1
+    assert session.call("glIsEnabled", GL_LINE_STIPPLE) == 1
 
 
 def test_gl_errors_are_recorded_with_positions_and_logged():
