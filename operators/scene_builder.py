@@ -23,8 +23,10 @@ from ..addon.gl.enums import GL_FLAT
 from ..addon.scene.corner_data import CornerData, corner_data
 from ..addon.scene.description import Batch, SceneDescription, describe
 from ..addon.scene.draw_order import DepthPlan, plan_depths
-from ..addon.scene.line_geometry import line_and_point_corners, per_fragment_line_corners
+from ..addon.scene.line_geometry import (line_and_point_corners, line_and_point_fog_coordinates,
+                                         per_fragment_line_corners)
 from . import camera as camera_module
+from ..nodes.fog_stage import set_material_fog
 from . import gl_lights, gl_materials, render_settings
 
 SHADING_OPTIONS = tuple(identifier for identifier, _, _ in SHADING_ITEMS)  # AUTO follows glShadeModel
@@ -179,34 +181,43 @@ def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: Corn
 
 
 def _lines_and_points(description: SceneDescription, script_name: str, depths: DepthPlan, skip=frozenset(),
-                      smooth: bool = False):
-    """One object holding every point and line of the frame (thin quads, baked colours);
-    ``skip``: ids of primitives built otherwise (lines lit per fragment); ``smooth``: ignore
-    flat shading (Phong mode interpolates every line's colours)."""
+                      smooth: bool = False) -> list:
+    """The objects holding every point and line of the frame (thin quads, baked colours), one per
+    fog they were drawn with (the fog stage needs one set of parameters per material); ``skip``:
+    ids of primitives built otherwise (lines lit per fragment); ``smooth``: ignore flat shading
+    (Phong mode interpolates every line's colours)."""
     import bpy
-    positions, colours = [], []
+    groups: dict = {}  # fog (or None) -> ([positions], [colours], [fog coordinates])
     for primitive in description.unlit_primitives:
         if id(primitive) in skip:
             continue
-        corners = line_and_point_corners(primitive, description, depths.unlit_depths.get(id(primitive)),
-                                         smooth=smooth)
-        if corners is not None:
-            positions.append(corners[0])
-            colours.append(corners[1])
-    if not positions:
-        return None
-    positions, colours = np.concatenate(positions), np.concatenate(colours)
-    zero = np.zeros_like(positions)
-    corners = CornerData(positions=positions, lit_positions=positions, normals=zero, colors=colours,
-                         lit=colours, lit_back=None, triangle_count=len(positions) // 3)
-    mesh = bpy.data.meshes.new(f"{script_name} points and lines")
-    _write_mesh(mesh, corners)
-    material = bpy.data.materials.new(f"{script_name} points and lines")
-    if material.node_tree is None:
-        material.use_nodes = True
-    gl_materials.install_baked_shading(material, two_sided=False, front_face=0)
-    mesh.materials.append(material)
-    return bpy.data.objects.new(f"{script_name} points and lines", mesh)
+        depth = depths.unlit_depths.get(id(primitive))
+        corners = line_and_point_corners(primitive, description, depth, smooth=smooth)
+        if corners is None:
+            continue
+        positions, colours, coordinates = groups.setdefault(primitive.fog, ([], [], []))
+        positions.append(corners[0])
+        colours.append(corners[1])
+        if primitive.fog is not None:
+            coordinates.append(line_and_point_fog_coordinates(primitive, description, depth))
+    objects = []
+    for index, (fog, (positions, colours, coordinates)) in enumerate(groups.items()):
+        positions, colours = np.concatenate(positions), np.concatenate(colours)
+        zero = np.zeros_like(positions)
+        corners = CornerData(positions=positions, lit_positions=positions, normals=zero, colors=colours,
+                             lit=colours, lit_back=None, triangle_count=len(positions) // 3,
+                             fog_coordinates=np.concatenate(coordinates) if fog is not None else None)
+        name = f"{script_name} points and lines" + ("" if fog is None else f" (fog {index})")
+        mesh = bpy.data.meshes.new(name)
+        _write_mesh(mesh, corners)
+        material = bpy.data.materials.new(name)
+        if material.node_tree is None:
+            material.use_nodes = True
+        set_material_fog(material, fog)
+        gl_materials.install_baked_shading(material, two_sided=False, front_face=0)
+        mesh.materials.append(material)
+        objects.append(bpy.data.objects.new(name, mesh))
+    return objects
 
 
 def install_node_shading(material, mode: str) -> None:
@@ -299,10 +310,9 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
                 per_fragment_lines.add(id(primitive))
                 label = f"{script_name}:{primitive.position[1]}" if primitive.position else script_name
                 _add_lit_object(label, primitive.setups[primitive.setup_index[0]], "PHONG", primitive.front_face,
-                                corners, context)
-        lines = _lines_and_points(description, script_name, depths, skip=per_fragment_lines,
-                                  smooth=shading == "PHONG")
-        if lines is not None:
+                                corners, context, fog=primitive.fog)
+        for lines in _lines_and_points(description, script_name, depths, skip=per_fragment_lines,
+                                       smooth=shading == "PHONG"):
             collection.objects.link(lines)
             built.objects.append(lines)
         scene.collection.children.link(collection)

@@ -31,7 +31,7 @@ from unmodelled_cases import write_programs
 
 GL = {name: header_constant("gl.h", name) for name in (
     "GL_BLEND", "GL_SRC_ALPHA", "GL_ONE", "GL_ZERO", "GL_ONE_MINUS_SRC_ALPHA", "GL_DEPTH_TEST", "GL_GREATER",
-    "GL_LESS", "GL_FOG", "GL_LINE_STIPPLE", "GL_DITHER", "GL_COLOR_BUFFER_BIT", "GL_DEPTH_BUFFER_BIT",
+    "GL_LESS", "GL_FOG", "GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_DITHER", "GL_COLOR_BUFFER_BIT", "GL_DEPTH_BUFFER_BIT",
     "GL_ENABLE_BIT", "GL_RENDER", "GL_SELECT", "GL_POLYGON_STIPPLE", "GL_CULL_FACE", "GL_FRONT_AND_BACK",
     "GL_LINE", "GL_INVALID_ENUM", "GL_COMPILE")}
 
@@ -250,12 +250,12 @@ def test_state_restored_by_glpopattrib_no_longer_counts():
 def test_state_set_in_a_display_list_is_named_where_the_list_sets_it():
     session = Session()
     _at(session, 2, "glNewList", 1, GL["GL_COMPILE"])
-    _at(session, 3, "glEnable", GL["GL_FOG"])
+    _at(session, 3, "glEnable", GL["GL_LINE_SMOOTH"])
     _at(session, 4, "glEndList")
-    _triangle(session, 5, GL_LINES)  # compiled, not executed: no fog yet
+    _triangle(session, 5, GL_LINES)  # compiled, not executed: no antialiasing yet
     _at(session, 6, "glCallList", 1)
-    with pytest.raises(NotModelledError, match=r"^scene\.c:3:5: glEnable\(GL_FOG\) changes the GL_LINES drawn "
-                                               r"at scene\.c:7:5: fog on lines is not modelled$"):
+    with pytest.raises(NotModelledError, match=r"^scene\.c:3:5: glEnable\(GL_LINE_SMOOTH\) changes the GL_LINES "
+                                               r"drawn at scene\.c:7:5: line antialiasing is not modelled$"):
         _triangle(session, 7, GL_LINES)
 
 
@@ -304,14 +304,14 @@ def test_approximating_warns_once_per_setting_and_keeps_the_draws():
     session = Session()
     session.context, session.gl = context, gl
     session.functions = {**session.functions, **gl.functions}
-    _at(session, 2, "glEnable", GL["GL_FOG"])
+    _at(session, 2, "glEnable", GL["GL_LINE_SMOOTH"])
     for line in (3, 4, 4):
         _triangle(session, line, GL_LINES)
     assert len(gl.state.primitives) == 3
     approximated = [entry for entry in context.log if "(approximating)" in entry.text]
     assert [(str(entry.position), entry.text) for entry in approximated] == [
-        ("scene.c:2:5", "glEnable(GL_FOG) changes the GL_LINES drawn at scene.c:3:5: fog on lines is not "
-                        "modelled; drawn without it (approximating)")]
+        ("scene.c:2:5", "glEnable(GL_LINE_SMOOTH) changes the GL_LINES drawn at scene.c:3:5: line antialiasing is "
+                        "not modelled; drawn without it (approximating)")]
 
 
 def test_glclear_after_a_draw_is_refused_and_the_frame_takes_its_clear_colour():
@@ -448,7 +448,7 @@ def test_glenable_accepts_what_mesa_s_accepts(tmp_path):
 
 # ---- the import command ----------------------------------------------------------------------
 
-@pytest.mark.parametrize("name", ["blending", "fog", "line stipple", "polygon stipple", "bitmap",
+@pytest.mark.parametrize("name", ["blending", "fog from glFogCoord", "line stipple", "polygon stipple", "bitmap",
                                   "glDepthFunc(GL_GREATER) with the depth test", "stencil test with a stencil buffer"])
 def test_the_import_command_exits_2_at_a_refused_feature_with_its_position(programs, name):
     program = next(p for p in programs if any(c.name == name for c in p.cases))

@@ -78,7 +78,6 @@ CASES = (
          "glEnable(GL_CULL_FACE); glCullFace(GL_FRONT_AND_BACK); glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);", "same",
          baseline="both faces culled"),
     # -- not modelled: refused (the import stops), and Mesa's frame changes -----------------
-    Case("fog", "glEnable(GL_FOG);", "differs", "glEnable(GL_FOG)", "GL_LINES"),  # on lines (triangles: modelled)
     Case("fog from glFogCoord", "glEnable(GL_FOG); glFogi(0x8450, 0x8451);", None,
          "glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD)", "GL_TRIANGLES"),
     Case("blending", "glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);", "differs",

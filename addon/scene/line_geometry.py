@@ -6,7 +6,8 @@ pixel centres GL's diamond-exit rule picks; a size-1 point becomes a one-pixel
 square around it. The quads are built in window coordinates and taken back to
 world space at each end's depth, so the depth test against the surfaces holds.
 Colours are lit (or not) as GL does for points and lines; flat shading gives a
-segment its second vertex's colour (GL's provoking vertex for lines). User clip planes
+segment its second vertex's colour (GL's provoking vertex for lines); a fogged one carries its
+ends' fog coordinates, interpolated per fragment whatever the shade model. User clip planes
 cut segments to their inside part (a new end's colour interpolated, as GL does) and drop
 points outside (clipping.py).
 """
@@ -17,6 +18,7 @@ import numpy as np
 from ..gl.enums import GL_FLAT, GL_POINTS
 from ..gl.state import Primitive
 from ..lighting.equation import eye_normals, eye_positions, shade_primitive
+from ..lighting.fog import fog_coordinates
 from .camera_plan import renderable_projection
 from .clipping import clip_segments, lerp, points_kept
 from .corner_data import CornerData, unproject, with_secondary
@@ -44,6 +46,18 @@ def line_and_point_corners(primitive: Primitive, description: SceneDescription, 
     return world, lerp(colours, origin, t)
 
 
+def line_and_point_fog_coordinates(primitive: Primitive, description: SceneDescription,
+                                   depth: float | None = None) -> np.ndarray | None:
+    """(C,) the fog coordinate at each corner of the primitive's quads (same corners as
+    ``line_and_point_corners``): |z_eye| of the ends, interpolated along the segment as GL
+    interpolates it per fragment (also under flat shading), a point's own; None when it draws nothing."""
+    quads = _quads(primitive, description, depth, smooth=True)
+    if quads is None:
+        return None
+    _, origin, t = quads
+    return lerp(fog_coordinates(eye_positions(primitive.modelview, primitive.positions)), origin, t)
+
+
 def per_fragment_line_corners(primitive: Primitive, description: SceneDescription, depth: float | None = None
                               ) -> CornerData | None:
     """A lit line primitive as corner data for Phong mode: every corner carries its end's
@@ -67,7 +81,9 @@ def per_fragment_line_corners(primitive: Primitive, description: SceneDescriptio
     return CornerData(positions=world, lit_positions=lerp(lit_positions, origin, t),
                       normals=lerp(normals @ to_world[:3, :3].T, origin, t),
                       colors=lerp(np.asarray(primitive.colors, dtype=np.float64), origin, t),
-                      lit=lerp(colours, origin, t), lit_back=None, triangle_count=len(world) // 3)
+                      lit=lerp(colours, origin, t), lit_back=None, triangle_count=len(world) // 3,
+                      fog_coordinates=None if primitive.fog is None
+                      else line_and_point_fog_coordinates(primitive, description, depth))
 
 
 def _quads(primitive: Primitive, description: SceneDescription, depth: float | None, smooth: bool = False

@@ -168,9 +168,9 @@ ROWS: tuple[Row, ...] = (
         "GL_LINEAR, GL_EXP and GL_EXP2 with their density, start, end and colour, as llvmpipe evaluates "
         "them: the fog coordinate |z_eye| per vertex (Mesa's default GL_EYE_PLANE_ABSOLUTE_NV), interpolated "
         "per pixel, the factor from Mesa's float32 parameters, clamped to [0, 1], mixing the colour sum "
-        "towards the fog colour (the clear colour is not fogged); in display lists and glPushAttrib(GL_FOG_BIT). "
-        "Points and lines drawn with GL_FOG on, and GL_FOG_COORD_SRC = GL_FOG_COORD, are refused at that draw",
-        reason="fog on points and lines, and glFogCoord's coordinates, are not modelled"),
+        "towards the fog colour (the clear colour is not fogged), on polygons, lines and points; in display "
+        "lists and glPushAttrib(GL_FOG_BIT). GL_FOG_COORD_SRC = GL_FOG_COORD is refused at the first fogged draw",
+        reason="fog from glFogCoord's coordinates is not modelled"),
     Row("stipple", UNMODELLED, r"glLineStipple|glPolygonStipple", ("GL_LINE_STIPPLE", "GL_POLYGON_STIPPLE"),
         "refused at the first line (polygon) draw with stippling on and a pattern that is not all ones "
         "(GL's default, which draws every pixel)",

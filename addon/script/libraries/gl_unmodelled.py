@@ -217,7 +217,7 @@ class UnmodelledState:
             return
         kind = "points" if mode == GL_POINTS else "lines" if mode in (GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP) \
             else "polygons"
-        if FOG in self.enabled:  # fog is modelled on filled primitives (gl_fog): they carry it
+        if FOG in self.enabled:  # fog is modelled (gl_fog): the primitive carries it
             primitive.fog = fog_in_force(self)
         found = self._rule(kind)
         if found is not None:
@@ -254,8 +254,6 @@ class UnmodelledState:
         """(the setting, what is not modelled, the capability whose enabling it needs) or None."""
         enabled, settings, state = self.enabled, self.settings, self.state
         if FOG in enabled:
-            if kind != "polygons":
-                return self._enable_setting(FOG), f"fog on {kind}", None
             if FOG_COORD_SETTING in settings:
                 return settings[FOG_COORD_SETTING], "fog from glFogCoord's coordinates", FOG
         if BLEND in enabled:
