@@ -16,7 +16,7 @@ from legacy_gl.addon.gl.state import GL_EXP2_FOG, GL_EXP_FOG, GL_LINEAR_FOG, Fog
 from legacy_gl.addon.lighting.fog import fog_factors, fogged, optimized_parameters
 from legacy_gl.addon.scene.blend_coverage import coverage
 from legacy_gl.addon.script.libraries.declarations import header_constant
-from test_script_gl import Arr, Session
+from test_script_gl import Arr, ArrayPointer, Session
 
 GL = {name: header_constant("gl.h", name) for name in (
     "GL_FOG", "GL_FOG_MODE", "GL_FOG_DENSITY", "GL_FOG_START", "GL_FOG_END", "GL_FOG_COLOR", "GL_LINEAR",
@@ -55,6 +55,12 @@ def test_fog_parameters_are_kept_as_mesa_keeps_them_and_reach_only_fogged_draws(
     assert fog.mode == GL_LINEAR_FOG and fog.density == 1.0
     assert fog.color == (1.0, 0.0, float(np.float32(1073741823 / 2147483647)), 1.0)
     assert not [entry for entry in session.context.log if entry.text.startswith(("glFog", "glEnable(GL_FOG)"))]
+    colour, end, mode = ArrayPointer([0.0] * 4), ArrayPointer([0.0]), ArrayPointer([0])
+    session.call("glGetFloatv", GL["GL_FOG_COLOR"], colour)
+    session.call("glGetFloatv", GL["GL_FOG_END"], end)
+    session.call("glGetIntegerv", GL["GL_FOG_MODE"], mode)
+    assert colour.values == list(fog.color) and end.values == [7.0] and mode.values == [GL["GL_LINEAR"]]
+    assert len(session.gl.state.errors) == 2   # the queries are answered
 
 
 def test_fog_follows_display_lists_and_the_attribute_stack():

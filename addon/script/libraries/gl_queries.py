@@ -17,6 +17,7 @@ from ...gl.enums import (GL_AMBIENT, GL_BACK, GL_CONSTANT_ATTENUATION, GL_DIFFUS
                          MODELVIEW_STACK_DEPTH, PROJECTION_STACK_DEPTH)
 from .display_lists import MAX_LIST_NESTING
 from .gl_entry_points import STATE_CAPABILITIES, capability_kind, is_light
+from .gl_fog import fog_in_force
 from .gl_values import c_string, round_to_float32
 
 GL_STRINGS = {0x1F00: "Legacy GL Lighting", 0x1F01: "Legacy GL Lighting script importer",  # vendor, renderer
@@ -124,6 +125,13 @@ class GLQueries:
         def matrix(m):
             return [(v, "float") for v in np.asarray(m).T.reshape(16)]
 
+        def fog():
+            return fog_in_force(library.unmodelled)
+
+        def blend_factors():
+            setting = library.unmodelled.settings.get("blend_func")
+            return (1, 0) if setting is None else setting.value  # GL_ONE, GL_ZERO
+
         if is_light(pname) or pname in STATE_CAPABILITIES or capability_kind(pname) == "tracked":
             return [(self.is_enabled(pname), "bool")]
         table = {
@@ -155,6 +163,13 @@ class GLQueries:
             0x0B33: lambda: [(lists.recording_name, "int")],           # GL_LIST_INDEX
             0x0B30: lambda: [(lists.recording_mode, "int")],           # GL_LIST_MODE
             0x0B31: lambda: [(MAX_LIST_NESTING, "int")],                    # GL_MAX_LIST_NESTING
+            0x0B65: lambda: [(fog().mode, "int")],                          # GL_FOG_MODE
+            0x0B62: lambda: [(fog().density, "float")],                     # GL_FOG_DENSITY
+            0x0B63: lambda: [(fog().start, "float")],                       # GL_FOG_START
+            0x0B64: lambda: [(fog().end, "float")],                         # GL_FOG_END
+            0x0B66: lambda: [(v, "color") for v in fog().color],            # GL_FOG_COLOR
+            0x0BE1: lambda: [(blend_factors()[0], "int")],                  # GL_BLEND_SRC
+            0x0BE0: lambda: [(blend_factors()[1], "int")],                  # GL_BLEND_DST
         }
         produce = table.get(pname)
         if produce is None:
