@@ -1,12 +1,14 @@
-/* fog_lines.c: linear fog on lines and points: a receding grid of unlit lines,
- * a lit wire cube, a row of points and a lit solid sphere, in perspective.
+/* fog_lines.c: linear fog on lines and points: three receding unlit lines,
+ * a lit ring of lines, a row of points and a lit solid sphere, in perspective.
  * Key 'l' draws the lines flat (the colour from each segment's second vertex,
  * while the fog still varies along it) and switches the fog to GL_EXP.
  *
  * Covers: fog on GL_LINES, GL_LINE_STRIP and GL_POINTS with lighting on and
- * off, the fog coordinate interpolated along a line, flat-shaded lines,
+ * off (a lit GL_LINE_LOOP), the fog coordinate interpolated along a line,
+ * flat-shaded lines,
  * glFogf(GL_FOG_MODE, ...) given as a float. */
 #include <GL/glut.h>
+#include <math.h>
 
 static int flat = 0;
 
@@ -24,10 +26,10 @@ void display(void)
 
     glDisable(GL_LIGHTING);
     glBegin(GL_LINES);
-    for (int k = 0; k <= 8; k++) {
-        float x = -2.0f + 0.5f * k;
-        glColor3f(0.2f + 0.08f * k, 0.9f, 0.4f); glVertex3f(x, -0.8f, 1.5f);
-        glColor3f(0.9f, 0.3f, 0.08f * k); glVertex3f(x * 1.2f, -0.8f, -9.0f);
+    for (int k = 0; k <= 2; k++) {
+        float x = -1.8f + 1.8f * k;
+        glColor3f(0.2f + 0.3f * k, 0.9f, 0.4f); glVertex3f(x, -0.8f, 1.5f);
+        glColor3f(0.9f, 0.3f, 0.3f * k); glVertex3f(x * 1.2f, -0.8f, -9.0f);
     }
     glEnd();
     glBegin(GL_LINE_STRIP);
@@ -47,8 +49,14 @@ void display(void)
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, orange);
     glPushMatrix();
     glTranslatef(-0.6f, 0.1f, -1.5f);
-    glRotatef(30.0f, 0.3f, 1.0f, 0.2f);
-    glutWireCube(0.8);
+    glRotatef(60.0f, 1.0f, 0.2f, 0.0f);
+    glBegin(GL_LINE_LOOP);  /* a lit ring (a wire cube's edges coincide: not a fog test) */
+    for (int k = 0; k < 24; k++) {
+        float a = 6.2831853f * k / 24.0f;
+        glNormal3f(cosf(a), sinf(a), 0.3f);
+        glVertex3f(0.7f * cosf(a), 0.7f * sinf(a), 0.0f);
+    }
+    glEnd();
     glPopMatrix();
     glPushMatrix();
     glTranslatef(0.9f, 0.0f, -4.0f);
