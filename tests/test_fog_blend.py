@@ -117,3 +117,24 @@ def test_blend_coverage_counts_a_tessellated_surface_once_per_pixel():
     quad, fan = (coverage(p, (0, 0, 10, 10), (10, 10)) for p in state.primitives)
     assert quad.max() == 1 and quad.sum() == 100
     assert fan.max() == 1 and fan[4, 4] == 1
+
+
+def test_a_fogged_line_carries_its_ends_fog_coordinates_on_its_quad():
+    from legacy_gl.addon.gl.enums import GL_LINES
+    from legacy_gl.addon.scene.description import Frame, describe
+    from legacy_gl.addon.scene.line_geometry import line_and_point_corners, line_and_point_fog_coordinates
+    state = GLState()
+    state.glMatrixMode(GL["GL_PROJECTION"])
+    state.gluPerspective(50.0, 1.0, 1.0, 20.0)
+    state.glMatrixMode(GL["GL_MODELVIEW"])
+    state.glBegin(GL_LINES)
+    state.glVertex3f(-0.5, 0.0, -2.0)
+    state.glVertex3f(0.5, 0.2, -6.0)
+    state.glEnd()
+    state.primitives[-1].fog = Fog(mode=GL_LINEAR_FOG)
+    description = describe(Frame(state.primitives, (64, 64), (0, 0, 64, 64), (0.0, 0.0, 0.0, 0.0)))
+    line = description.unlit_primitives[0]
+    positions, _ = line_and_point_corners(line, description)
+    coordinates = line_and_point_fog_coordinates(line, description)
+    assert coordinates.shape == (len(positions),)
+    assert set(np.round(coordinates, 6)) == {2.0, 6.0}      # each corner its own end's |z_eye|
