@@ -77,6 +77,13 @@ CASES = [
     (SCENES / "arrays_strips.c", "f", 0),
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
+# Scenes whose geometry reaches beyond the view volume on purpose (floors receding into fog,
+# blended layers over a floor): Mesa's feedback clips it there, the import keeps the whole
+# triangles, so this check cannot pair them (it says "geometry outside the view volume"). Fog
+# and blending change neither lit colours nor positions; these scenes are checked against
+# Mesa's frames in test_blender_parity instead.
+OUTSIDE_THE_VIEW_VOLUME = {"fog_linear.c", "fog_exp.c", "fog_exp2.c", "fog_lines.c", "blend_alpha.c",
+                           "blend_add.c"}
 
 
 def _case_id(case) -> str:
@@ -98,7 +105,8 @@ def mesa_feedback(script: Path, keys: str, clicks: int):
 def test_every_scene_of_ours_is_checked():
     scenes = {path.name for path in SCENES.glob("*.c")}
     checked = {script.name for script, _, _ in CASES if script.parent == SCENES}
-    assert scenes == checked and len(scenes) >= 12
+    assert scenes == checked | OUTSIDE_THE_VIEW_VOLUME and not checked & OUTSIDE_THE_VIEW_VOLUME
+    assert len(checked) >= 12
 
 
 @pytest.mark.parametrize("case", CASES, ids=_case_id)
