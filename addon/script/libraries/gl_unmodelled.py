@@ -12,7 +12,7 @@ asks the rules whether the state in force changes it. The first that does is a
 ``NotModelledError``:
 
     scene.c:12:5: glBlendFunc(GL_SRC_ALPHA, GL_ONE) changes the GL_TRIANGLES drawn at
-    scene.c:20:5 (GL_BLEND enabled at scene.c:11:5): blending is not modelled
+    scene.c:20:5 (GL_BLEND enabled at scene.c:11:5): blending with these factors is not modelled
 
 The leading position is the call that set the state, the one to change; the draw it
 changes follows. With ``GLLibrary.approximate`` the same text is a warning (once per
@@ -21,8 +21,13 @@ after a draw in the frame, or one the masks or the scissor box limit), and the p
 drawing calls whose arguments decide whether they draw (glBitmap, glDrawPixels,
 glCopyPixels) and glRenderMode live here.
 
+Fog and two blend factor pairs are modelled, but their state lives here too (their
+attribute groups and draw-time checks are these): a draw with GL_FOG on carries the fog
+(``gl_fog``), one blended with GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA or GL_ONE/GL_ONE its factors,
+where ``gl_blend``'s conditions hold (one blended layer per pixel, nothing opaque after it).
+
 The capabilities GLState does not keep (``gl_classification``'s harmless and draw-time
-ones) are ``enabled``: capability → where it was enabled; GL_DITHER and GL_MULTISAMPLE are
+ones, and GL_FOG and GL_BLEND) are ``enabled``: capability → where it was enabled; GL_DITHER and GL_MULTISAMPLE are
 on from the start. glPushAttrib/glPopAttrib save and restore ``settings`` and ``enabled``
 by attribute group (``SETTING_GROUPS``, ``CAPABILITY_GROUPS``).
 """
