@@ -142,7 +142,7 @@ ROWS: tuple[Row, ...] = (
         "glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) and (GL_ONE, GL_ONE) with GL_FUNC_ADD, on filled "
         "polygons, with the lit alpha (the diffuse alpha; the colour's with lighting off), where no window "
         "pixel gets two blended fragments in the frame and nothing is drawn without blending after them "
-        "(see \"Blending\" below); GL_ONE, GL_ZERO (GL's default) draws opaque. Other factors, blended "
+        "(\"Fog and blending\", below the table); GL_ONE, GL_ZERO (GL's default) draws opaque. Other factors, blended "
         "points and lines, overlapping blended fragments and opaque drawing after blending are refused at "
         "that draw",
         reason="blending is modelled only for single layers of GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA or "
