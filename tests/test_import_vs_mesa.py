@@ -75,6 +75,12 @@ CASES = [
     (SCENES / "arrays_mesh.c", "fs", 0),
     (SCENES / "arrays_strips.c", "", 0),
     (SCENES / "arrays_strips.c", "f", 0),
+    (SCENES / "fog_lines.c", "", 0),
+    (SCENES / "fog_lines.c", "l", 0),
+    (SCENES / "blend_alpha.c", "", 0),
+    (SCENES / "blend_alpha.c", "fl", 0),
+    (SCENES / "blend_add.c", "", 0),
+    (SCENES / "blend_add.c", "x", 0),
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 # Scenes whose geometry reaches beyond the view volume on purpose (floors receding into fog,
@@ -82,8 +88,7 @@ CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 # triangles, so this check cannot pair them (it says "geometry outside the view volume"). Fog
 # and blending change neither lit colours nor positions; these scenes are checked against
 # Mesa's frames in test_blender_parity instead.
-OUTSIDE_THE_VIEW_VOLUME = {"fog_linear.c", "fog_exp.c", "fog_exp2.c", "fog_lines.c", "blend_alpha.c",
-                           "blend_add.c"}
+OUTSIDE_THE_VIEW_VOLUME = {"fog_linear.c", "fog_exp.c", "fog_exp2.c"}
 
 
 def _case_id(case) -> str:

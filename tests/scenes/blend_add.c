@@ -47,8 +47,8 @@ void display(void)
     glPopMatrix();
     glDisable(GL_LIGHTING);
     glBegin(GL_TRIANGLES);
-    glColor3f(0.2f, 0.25f, 0.2f); glVertex3f(-2.5f, -0.9f, 1.0f);
-    glColor3f(0.3f, 0.25f, 0.2f); glVertex3f(2.5f, -0.9f, 1.0f);
+    glColor3f(0.2f, 0.25f, 0.2f); glVertex3f(-1.4f, -0.9f, 1.0f);
+    glColor3f(0.3f, 0.25f, 0.2f); glVertex3f(1.4f, -0.9f, 1.0f);
     glColor3f(0.2f, 0.3f, 0.35f); glVertex3f(0.0f, -0.9f, -3.0f);
     glEnd();
 

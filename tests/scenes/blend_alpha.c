@@ -44,8 +44,8 @@ void display(void)
     glPopMatrix();
     glDisable(GL_LIGHTING);
     glBegin(GL_TRIANGLES);
-    glColor3f(0.3f, 0.3f, 0.2f); glVertex3f(-3.0f, -1.0f, 1.5f);
-    glColor3f(0.4f, 0.3f, 0.2f); glVertex3f(3.0f, -1.0f, 1.5f);
+    glColor3f(0.3f, 0.3f, 0.2f); glVertex3f(-1.2f, -1.0f, 0.5f);
+    glColor3f(0.4f, 0.3f, 0.2f); glVertex3f(1.2f, -1.0f, 0.5f);
     glColor3f(0.5f, 0.5f, 0.3f); glVertex3f(0.0f, -1.0f, -4.0f);
     glEnd();
 
@@ -65,10 +65,10 @@ void display(void)
     glShadeModel(GL_SMOOTH);
     glDisable(GL_LIGHTING);
     glBegin(GL_TRIANGLE_FAN);
-    glColor4f(0.2f, 0.9f, 0.3f, 0.2f); glVertex3f(-1.9f, -0.6f, 0.5f);
-    glColor4f(0.2f, 0.9f, 0.9f, 0.8f); glVertex3f(-0.9f, -0.6f, 0.5f);
-    glColor4f(0.9f, 0.9f, 0.2f, 0.5f); glVertex3f(-0.9f, 0.6f, 0.5f);
-    glColor4f(0.9f, 0.2f, 0.9f, 0.6f); glVertex3f(-1.9f, 0.6f, 0.5f);
+    glColor4f(0.2f, 0.9f, 0.3f, 0.2f); glVertex3f(-1.45f, -0.6f, 0.5f);
+    glColor4f(0.2f, 0.9f, 0.9f, 0.8f); glVertex3f(-0.85f, -0.6f, 0.5f);
+    glColor4f(0.9f, 0.9f, 0.2f, 0.5f); glVertex3f(-0.85f, 0.6f, 0.5f);
+    glColor4f(0.9f, 0.2f, 0.9f, 0.6f); glVertex3f(-1.45f, 0.6f, 0.5f);
     glEnd();
     glDisable(GL_CULL_FACE);
     glDisable(GL_FOG);

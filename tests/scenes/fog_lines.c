@@ -27,19 +27,19 @@ void display(void)
     glDisable(GL_LIGHTING);
     glBegin(GL_LINES);
     for (int k = 0; k <= 2; k++) {
-        float x = -1.8f + 1.8f * k;
-        glColor3f(0.2f + 0.3f * k, 0.9f, 0.4f); glVertex3f(x, -0.8f, 1.5f);
+        float x = -0.9f + 0.9f * k;
+        glColor3f(0.2f + 0.3f * k, 0.9f, 0.4f); glVertex3f(x, -0.8f, -0.5f);
         glColor3f(0.9f, 0.3f, 0.3f * k); glVertex3f(x * 1.2f, -0.8f, -9.0f);
     }
     glEnd();
     glBegin(GL_LINE_STRIP);
     for (int k = 0; k <= 10; k++) {
         glColor3f(0.1f * k, 0.5f, 1.0f - 0.1f * k);
-        glVertex3f(-2.2f + 0.45f * k, -0.3f + 0.1f * (k % 2), 1.0f - 1.0f * k);
+        glVertex3f(-2.2f + 0.45f * k, -0.3f + 0.1f * (k % 2), -1.0f - 1.0f * k);
     }
     glEnd();
     glBegin(GL_POINTS);
-    for (int k = 0; k < 12; k++) {
+    for (int k = 1; k < 12; k++) {
         glColor3f(1.0f, 1.0f, 0.6f);
         glVertex3f(1.6f, 0.9f, 1.0f - 0.9f * k);
     }
