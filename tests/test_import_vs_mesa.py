@@ -75,6 +75,13 @@ CASES = [
     (SCENES / "arrays_mesh.c", "fs", 0),
     (SCENES / "arrays_strips.c", "", 0),
     (SCENES / "arrays_strips.c", "f", 0),
+    # fog and blending change neither the lit colours nor the positions feedback reports
+    (SCENES / "fog_linear.c", "", 0),
+    (SCENES / "fog_linear.c", "sf", 0),
+    (SCENES / "fog_exp.c", "", 0),
+    (SCENES / "fog_exp.c", "d", 0),
+    (SCENES / "fog_exp2.c", "", 0),
+    (SCENES / "fog_exp2.c", "c", 0),
     (SCENES / "fog_lines.c", "", 0),
     (SCENES / "fog_lines.c", "l", 0),
     (SCENES / "blend_alpha.c", "", 0),
@@ -83,12 +90,6 @@ CASES = [
     (SCENES / "blend_add.c", "x", 0),
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
-# Scenes whose geometry reaches beyond the view volume on purpose (floors receding into fog,
-# blended layers over a floor): Mesa's feedback clips it there, the import keeps the whole
-# triangles, so this check cannot pair them (it says "geometry outside the view volume"). Fog
-# and blending change neither lit colours nor positions; these scenes are checked against
-# Mesa's frames in test_blender_parity instead.
-OUTSIDE_THE_VIEW_VOLUME = {"fog_linear.c", "fog_exp.c", "fog_exp2.c"}
 
 
 def _case_id(case) -> str:
@@ -110,8 +111,7 @@ def mesa_feedback(script: Path, keys: str, clicks: int):
 def test_every_scene_of_ours_is_checked():
     scenes = {path.name for path in SCENES.glob("*.c")}
     checked = {script.name for script, _, _ in CASES if script.parent == SCENES}
-    assert scenes == checked | OUTSIDE_THE_VIEW_VOLUME and not checked & OUTSIDE_THE_VIEW_VOLUME
-    assert len(checked) >= 12
+    assert scenes == checked and len(scenes) >= 12
 
 
 @pytest.mark.parametrize("case", CASES, ids=_case_id)

@@ -29,8 +29,9 @@ void display(void)
     glBegin(GL_TRIANGLE_STRIP);
     for (int k = 0; k <= 8; k++) {
         glColor3f(0.1f * k, 0.9f - 0.1f * k, 0.5f);
-        glVertex3f(-2.5f, -1.2f, -1.5f - 1.2f * k);
-        glVertex3f(2.5f, -1.0f, -1.5f - 1.2f * k);
+        float d = 1.5f + 1.2f * k;  /* a strip widening with depth, inside the frustum */
+        glVertex3f(-0.5f * d, -0.4f * d, -d);
+        glVertex3f(0.5f * d, -0.35f * d, -d);
     }
     glEnd();
 
@@ -44,7 +45,7 @@ void display(void)
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, blue);
     for (int k = 0; k < 3; k++) {
         glPushMatrix();
-        glTranslatef(1.0f, -0.3f + 0.4f * k, -3.0f - 2.5f * k);
+        glTranslatef(0.6f, -0.3f + 0.4f * k, -3.5f - 2.5f * k);
         glRotatef(30.0f + 20.0f * k, 0.3f, 1.0f, 0.1f);
         glutSolidCube(0.8);
         glPopMatrix();

@@ -26,12 +26,12 @@ void display(void)
 
     glDisable(GL_LIGHTING);
     glBegin(GL_TRIANGLES);
-    glColor3f(1.0f, 0.3f, 0.2f); glVertex3f(-2.0f, -1.0f, 3.0f);
-    glColor3f(0.2f, 0.3f, 1.0f); glVertex3f(-0.2f, -1.2f, -3.5f);
-    glColor3f(0.9f, 0.9f, 0.2f); glVertex3f(-1.8f, 0.8f, -2.0f);
-    glColor3f(0.8f, 0.8f, 0.8f); glVertex3f(0.3f, -1.5f, 3.5f);
-    glColor3f(0.1f, 0.9f, 0.9f); glVertex3f(2.2f, -1.4f, -3.0f);
-    glColor3f(0.9f, 0.2f, 0.9f); glVertex3f(1.9f, 0.0f, 1.0f);
+    glColor3f(1.0f, 0.3f, 0.2f); glVertex3f(-2.0f, -0.3f, 2.0f);
+    glColor3f(0.2f, 0.3f, 1.0f); glVertex3f(-0.2f, -1.2f, -2.5f);
+    glColor3f(0.9f, 0.9f, 0.2f); glVertex3f(-1.8f, 0.8f, -1.5f);
+    glColor3f(0.8f, 0.8f, 0.8f); glVertex3f(0.3f, -0.6f, 2.5f);
+    glColor3f(0.1f, 0.9f, 0.9f); glVertex3f(2.2f, -1.0f, -2.0f);
+    glColor3f(0.9f, 0.2f, 0.9f); glVertex3f(1.9f, 0.3f, 1.0f);
     glEnd();
 
     glEnable(GL_LIGHTING);

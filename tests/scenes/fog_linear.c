@@ -33,10 +33,10 @@ void display(void)
 
     glDisable(GL_LIGHTING);
     glBegin(GL_TRIANGLES);  /* not a quad: see the note at the top */
-    glColor3f(0.2f, 0.6f, 0.3f); glVertex3f(-3.0f, -0.6f, 2.0f);
-    glColor3f(0.3f, 0.7f, 0.4f); glVertex3f(3.0f, -0.6f, 2.0f);
+    glColor3f(0.2f, 0.6f, 0.3f); glVertex3f(-1.0f, -0.6f, 0.0f);
+    glColor3f(0.3f, 0.7f, 0.4f); glVertex3f(1.0f, -0.6f, 0.0f);
     glColor3f(0.9f, 0.9f, 0.5f); glVertex3f(3.0f, -0.6f, -12.0f);
-    glColor3f(0.2f, 0.6f, 0.3f); glVertex3f(-3.0f, -0.6f, 2.0f);
+    glColor3f(0.2f, 0.6f, 0.3f); glVertex3f(-1.0f, -0.6f, 0.0f);
     glColor3f(0.9f, 0.9f, 0.5f); glVertex3f(3.0f, -0.6f, -12.0f);
     glColor3f(0.6f, 0.8f, 0.9f); glVertex3f(-3.0f, -0.6f, -12.0f);
     glEnd();
@@ -47,7 +47,7 @@ void display(void)
     glMaterialf(GL_FRONT, GL_SHININESS, 30.0f);
     for (int k = 0; k < 5; k++) {
         glPushMatrix();
-        glTranslatef(-1.2f + 0.7f * k, 0.0f, 0.5f - 2.2f * k);
+        glTranslatef(-0.8f + 0.6f * k, 0.0f, -0.5f - 2.2f * k);
         glutSolidSphere(0.5, 24, 16);
         glPopMatrix();
     }
