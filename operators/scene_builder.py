@@ -16,14 +16,17 @@ from pathlib import Path
 import numpy as np
 
 from ..addon.blender_contract import (CLEAR_COLOR_PROPERTY, CLIP_SOURCE_ATTRIBUTES, CLIP_WEIGHTS_ATTRIBUTE,
-                                      COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
+                                      COLOR_ATTRIBUTE, FOG_COORDINATE_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE,
+                                      LIT_BACK_ATTRIBUTE,
                                       NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE, SHADING_ITEMS)
 from ..addon.gl.enums import GL_FLAT
 from ..addon.scene.corner_data import CornerData, corner_data
 from ..addon.scene.description import Batch, SceneDescription, describe
 from ..addon.scene.draw_order import DepthPlan, plan_depths
-from ..addon.scene.line_geometry import line_and_point_corners, per_fragment_line_corners
+from ..addon.scene.line_geometry import (line_and_point_corners, line_and_point_fog_coordinates,
+                                         per_fragment_line_corners)
 from . import camera as camera_module
+from ..nodes.fog_stage import set_material_fog
 from . import gl_lights, gl_materials, light_model, render_settings
 
 SHADING_OPTIONS = tuple(identifier for identifier, _, _ in SHADING_ITEMS)  # AUTO follows glShadeModel
@@ -137,6 +140,12 @@ def _write_mesh(mesh, corners: CornerData) -> None:
     for name, values in colours.items():
         mesh.color_attributes.new(name, "FLOAT_COLOR", "CORNER").data.foreach_set(
             "color", values.astype(np.float32).ravel())
+    if corners.fog_coordinates is not None:  # a varying: over 1/w like the others where w != 1
+        fog = {FOG_COORDINATE_ATTRIBUTE: corners.fog_coordinates}
+        if corners.inverse_w is not None:
+            fog[FOG_COORDINATE_ATTRIBUTE + OVER_W_SUFFIX] = corners.fog_coordinates * corners.inverse_w
+        for name, values in fog.items():
+            mesh.attributes.new(name, "FLOAT", "CORNER").data.foreach_set("value", values.astype(np.float32))
     for name, values in (corners.materials or {}).items():
         vector = values.ndim == 2
         mesh.attributes.new(name, "FLOAT_VECTOR" if vector else "FLOAT", "CORNER").data.foreach_set(
@@ -168,7 +177,7 @@ class _BuildContext:
 
 
 def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: CornerData,
-                    context: _BuildContext) -> None:
+                    context: _BuildContext, fog=None, blend=None) -> None:
     """A mesh object of ``corners`` with the material of ``setup`` (shared where equal)."""
     import bpy
     lights_by_index = {}
@@ -183,11 +192,11 @@ def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: Corn
         lights_by_index[index] = context.light_objects[key]
     rational = corners.inverse_w is not None
     per_corner = corners.materials is not None
-    material_key = (setup, mode, front_face, corners.lit_back is not None, rational, per_corner)
+    material_key = (setup, mode, front_face, corners.lit_back is not None, rational, per_corner, fog, blend)
     if material_key not in context.materials:
         material = gl_materials.build_material(
             f"{label} GL material", setup, mode, front_face, lights_by_index,
-            two_sided=corners.lit_back is not None, rational=rational)
+            two_sided=corners.lit_back is not None, rational=rational, fog=fog, blend=blend)
         material.legacy_gl.material_per_corner = per_corner
         context.materials[material_key] = material
         context.modes[material.name] = mode
@@ -201,34 +210,43 @@ def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: Corn
 
 
 def _lines_and_points(description: SceneDescription, script_name: str, depths: DepthPlan, skip=frozenset(),
-                      smooth: bool = False):
-    """One object holding every point and line of the frame (thin quads, baked colours);
-    ``skip``: ids of primitives built otherwise (lines lit per fragment); ``smooth``: ignore
-    flat shading (Phong mode interpolates every line's colours)."""
+                      smooth: bool = False) -> list:
+    """The objects holding every point and line of the frame (thin quads, baked colours), one per
+    fog they were drawn with (the fog stage needs one set of parameters per material); ``skip``:
+    ids of primitives built otherwise (lines lit per fragment); ``smooth``: ignore flat shading
+    (Phong mode interpolates every line's colours)."""
     import bpy
-    positions, colours = [], []
+    groups: dict = {}  # fog (or None) -> ([positions], [colours], [fog coordinates])
     for primitive in description.unlit_primitives:
         if id(primitive) in skip:
             continue
-        corners = line_and_point_corners(primitive, description, depths.unlit_depths.get(id(primitive)),
-                                         smooth=smooth)
-        if corners is not None:
-            positions.append(corners[0])
-            colours.append(corners[1])
-    if not positions:
-        return None
-    positions, colours = np.concatenate(positions), np.concatenate(colours)
-    zero = np.zeros_like(positions)
-    corners = CornerData(positions=positions, lit_positions=positions, normals=zero, colors=colours,
-                         lit=colours, lit_back=None, triangle_count=len(positions) // 3)
-    mesh = bpy.data.meshes.new(f"{script_name} points and lines")
-    _write_mesh(mesh, corners)
-    material = bpy.data.materials.new(f"{script_name} points and lines")
-    if material.node_tree is None:
-        material.use_nodes = True
-    gl_materials.install_baked_shading(material, two_sided=False, front_face=0)
-    mesh.materials.append(material)
-    return bpy.data.objects.new(f"{script_name} points and lines", mesh)
+        depth = depths.unlit_depths.get(id(primitive))
+        corners = line_and_point_corners(primitive, description, depth, smooth=smooth)
+        if corners is None:
+            continue
+        positions, colours, coordinates = groups.setdefault(primitive.fog, ([], [], []))
+        positions.append(corners[0])
+        colours.append(corners[1])
+        if primitive.fog is not None:
+            coordinates.append(line_and_point_fog_coordinates(primitive, description, depth))
+    objects = []
+    for index, (fog, (positions, colours, coordinates)) in enumerate(groups.items()):
+        positions, colours = np.concatenate(positions), np.concatenate(colours)
+        zero = np.zeros_like(positions)
+        corners = CornerData(positions=positions, lit_positions=positions, normals=zero, colors=colours,
+                             lit=colours, lit_back=None, triangle_count=len(positions) // 3,
+                             fog_coordinates=np.concatenate(coordinates) if fog is not None else None)
+        name = f"{script_name} points and lines" + ("" if fog is None else f" (fog {index})")
+        mesh = bpy.data.meshes.new(name)
+        _write_mesh(mesh, corners)
+        material = bpy.data.materials.new(name)
+        if material.node_tree is None:
+            material.use_nodes = True
+        set_material_fog(material, fog)
+        gl_materials.install_baked_shading(material, two_sided=False, front_face=0)
+        mesh.materials.append(material)
+        objects.append(bpy.data.objects.new(name, mesh))
+    return objects
 
 
 def install_node_shading(material, mode: str) -> None:
@@ -301,6 +319,7 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
         built = BuiltScene(collection=collection, camera=camera, world=world,
                            pixel_aspect=settings.pixel_aspect, window_size=window_size)
         context = _BuildContext(script_name, collection, eye_to_world, built, modes)
+        blends = any(batch.blend is not None for batch in description.batches)
         for batch in description.batches:
             mode = batch_mode(batch, shading)
             corners = corner_data(batch, description, flat=mode == "FLAT",
@@ -308,7 +327,8 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
                                   per_fragment=mode == "PHONG")
             if corners.triangle_count == 0:
                 continue
-            _add_lit_object(_source_label(batch, script_name), batch.setup, mode, batch.front_face, corners, context)
+            _add_lit_object(_source_label(batch, script_name), batch.setup, mode, batch.front_face, corners, context,
+                            fog=batch.fog, blend=batch.blend or ("OPAQUE_LEVELS" if blends else None))
         per_fragment_lines = set()
         if shading == "PHONG":
             # Lit lines are lit per fragment too (points have one vertex: nothing to interpolate).
@@ -319,10 +339,9 @@ def build_scene(scene, description: SceneDescription, script: str | Path, shadin
                 per_fragment_lines.add(id(primitive))
                 label = f"{script_name}:{primitive.position[1]}" if primitive.position else script_name
                 _add_lit_object(label, primitive.setups[primitive.setup_index[0]], "PHONG", primitive.front_face,
-                                corners, context)
-        lines = _lines_and_points(description, script_name, depths, skip=per_fragment_lines,
-                                  smooth=shading == "PHONG")
-        if lines is not None:
+                                corners, context, fog=primitive.fog)
+        for lines in _lines_and_points(description, script_name, depths, skip=per_fragment_lines,
+                                       smooth=shading == "PHONG"):
             collection.objects.link(lines)
             built.objects.append(lines)
         scene.collection.children.link(collection)

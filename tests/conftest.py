@@ -60,6 +60,7 @@ MODULE_MARKERS = {
     "test_usd_blender": ("blender", "mesa", "slow"),
     "test_usd_assets": ("slow",),
     "test_bench": ("blender", "mesa", "slow"),
+    "test_fog_blend": (),
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),

@@ -79,6 +79,19 @@ CASES = [
     (SCENES / "eval_bezmesh.c", "fm", 0),
     (SCENES / "eval_curves.c", "", 0),
     (SCENES / "eval_curves.c", "wl", 0),
+    # fog and blending change neither the lit colours nor the positions feedback reports
+    (SCENES / "fog_linear.c", "", 0),
+    (SCENES / "fog_linear.c", "sf", 0),
+    (SCENES / "fog_exp.c", "", 0),
+    (SCENES / "fog_exp.c", "d", 0),
+    (SCENES / "fog_exp2.c", "", 0),
+    (SCENES / "fog_exp2.c", "c", 0),
+    (SCENES / "fog_lines.c", "", 0),
+    (SCENES / "fog_lines.c", "l", 0),
+    (SCENES / "blend_alpha.c", "", 0),
+    (SCENES / "blend_alpha.c", "fl", 0),
+    (SCENES / "blend_add.c", "", 0),
+    (SCENES / "blend_add.c", "x", 0),
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 # Scenes drawn by the GLU tessellator, whose triangles need not be GLU 9's (the diagonals may

@@ -135,10 +135,20 @@ ROWS: tuple[Row, ...] = (
         "the offsets only act on polygons drawn as outlines or points (refused); llvmpipe does not "
         "antialias polygons (measured: the frame is unchanged)",
         reason="it does not change a filled polygon as llvmpipe draws it"),
-    Row("blending", UNMODELLED, r"glBlendFunc|glBlendEquation|glBlendColor", ("GL_BLEND",),
-        "refused at the first draw with GL_BLEND on, unless the factors are GL_ONE, GL_ZERO (GL's default) "
-        "with GL_FUNC_ADD or GL_FUNC_SUBTRACT; the blend colour only matters to the GL_CONSTANT_* factors",
-        reason="blending is not modelled", refused="draw"),
+    Row("blending", MODELLED, r"glBlendFunc", ("GL_BLEND",),
+        "glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) and (GL_ONE, GL_ONE) with GL_FUNC_ADD, on filled "
+        "polygons, with the lit alpha (the diffuse alpha; the colour's with lighting off), where no window "
+        "pixel gets two blended fragments in the frame and nothing is drawn without blending after them "
+        "(\"Fog and blending\", below the table); GL_ONE, GL_ZERO (GL's default) draws opaque. Other factors, blended "
+        "points and lines, overlapping blended fragments and opaque drawing after blending are refused at "
+        "that draw",
+        reason="blending is modelled only for single layers of GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA or "
+               "GL_ONE/GL_ONE over what was drawn before"),
+    Row("blending", UNMODELLED, r"glBlendEquation|glBlendColor", (),
+        "refused at the first draw with GL_BLEND on and an equation other than GL_FUNC_ADD (GL_FUNC_SUBTRACT "
+        "passes with GL's default factors); the blend colour only matters to the GL_CONSTANT_* factors, "
+        "which are refused",
+        reason="blend equations other than GL_FUNC_ADD are not modelled", refused="draw"),
     Row("fragment tests and logic ops", UNMODELLED, r"glAlphaFunc|glScissor|glLogicOp",
         ("GL_ALPHA_TEST", "GL_SCISSOR_TEST", "GL_COLOR_LOGIC_OP"),
         "refused at the first draw with the test or operation on, unless it passes everything: "
@@ -151,9 +161,14 @@ ROWS: tuple[Row, ...] = (
     Row("stencil buffer", HARMLESS, r"glStencilOp|glStencilMask|glClearStencil", (),
         "they change only the stencil buffer, which only a refused stencil function reads",
         reason="it changes only the stencil buffer, which nothing modelled reads"),
-    Row("fog", UNMODELLED, r"glFog[fi]v?", ("GL_FOG",),
-        "refused at the first draw with GL_FOG on; the fog parameters change nothing while it is off",
-        reason="fog is not modelled", refused="draw"),
+    Row("fog", MODELLED, r"glFog[fi]v?", ("GL_FOG",),
+        "GL_LINEAR, GL_EXP and GL_EXP2 with their density, start, end and colour, as llvmpipe evaluates "
+        "them: the fog coordinate |z_eye| per vertex (Mesa's default GL_EYE_PLANE_ABSOLUTE_NV), interpolated "
+        "per pixel, the factor from Mesa's float32 parameters, clamped to [0, 1], mixing the colour sum "
+        "towards the fog colour (the clear colour is not fogged), on polygons, lines and points; in display "
+        "lists and glPushAttrib(GL_FOG_BIT). GL_FOG_COORD_SRC = GL_FOG_COORD, and fog on geometry drawn without "
+        "the depth test whose perspective depth varies, are refused at the draw",
+        reason="fog from glFogCoord's coordinates is not modelled"),
     Row("stipple", UNMODELLED, r"glLineStipple|glPolygonStipple", ("GL_LINE_STIPPLE", "GL_POLYGON_STIPPLE"),
         "refused at the first line (polygon) draw with stippling on and a pattern that is not all ones "
         "(GL's default, which draws every pixel)",

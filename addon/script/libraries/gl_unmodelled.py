@@ -12,7 +12,7 @@ asks the rules whether the state in force changes it. The first that does is a
 ``NotModelledError``:
 
     scene.c:12:5: glBlendFunc(GL_SRC_ALPHA, GL_ONE) changes the GL_TRIANGLES drawn at
-    scene.c:20:5 (GL_BLEND enabled at scene.c:11:5): blending is not modelled
+    scene.c:20:5 (GL_BLEND enabled at scene.c:11:5): blending with these factors is not modelled
 
 The leading position is the call that set the state, the one to change; the draw it
 changes follows. With ``GLLibrary.approximate`` the same text is a warning (once per
@@ -21,8 +21,13 @@ after a draw in the frame, or one the masks or the scissor box limit), and the p
 drawing calls whose arguments decide whether they draw (glBitmap, glDrawPixels,
 glCopyPixels) and glRenderMode live here.
 
+Fog and two blend factor pairs are modelled, but their state lives here too (their
+attribute groups and draw-time checks are these): a draw with GL_FOG on carries the fog
+(``gl_fog``), one blended with GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA or GL_ONE/GL_ONE its factors,
+where ``gl_blend``'s conditions hold (one blended layer per pixel, nothing opaque after it).
+
 The capabilities GLState does not keep (``gl_classification``'s harmless and draw-time
-ones) are ``enabled``: capability → where it was enabled; GL_DITHER and GL_MULTISAMPLE are
+ones, and GL_FOG and GL_BLEND) are ``enabled``: capability → where it was enabled; GL_DITHER and GL_MULTISAMPLE are
 on from the start. glPushAttrib/glPopAttrib save and restore ``settings`` and ``enabled``
 by attribute group (``SETTING_GROUPS``, ``CAPABILITY_GROUPS``).
 """
@@ -35,6 +40,8 @@ from ...gl.enums import (GL_BACK, GL_CULL_FACE, GL_DEPTH_TEST, GL_FRONT, GL_FRON
                          GL_INVALID_VALUE, GL_LINE_LOOP, GL_LINE_STRIP, GL_LINES, GL_POINTS)
 from .declarations import header_constant
 from .gl_classification import capability_name, classify
+from .gl_blend import MODELLED_FACTORS, BlendedFrame
+from .gl_fog import FOG_COORD_SETTING, depth_varies_untested, fog_functions, fog_in_force
 from ..runtime.interface import NotModelledError, SourcePosition
 
 
@@ -49,7 +56,6 @@ GL_COPY = _gl("GL_COPY")
 GL_POINT, GL_LINE, GL_FILL = _gl("GL_POINT"), _gl("GL_LINE"), _gl("GL_FILL")
 GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT = _gl("GL_COLOR_BUFFER_BIT"), _gl("GL_DEPTH_BUFFER_BIT")
 GL_RENDER, GL_SELECT, GL_FEEDBACK = _gl("GL_RENDER"), _gl("GL_SELECT"), _gl("GL_FEEDBACK")
-GL_FOG_COLOR = _gl("GL_FOG_COLOR")
 BLEND, FOG, ALPHA_TEST = _gl("GL_BLEND"), _gl("GL_FOG"), _gl("GL_ALPHA_TEST")
 SCISSOR_TEST, COLOR_LOGIC_OP, STENCIL_TEST = _gl("GL_SCISSOR_TEST"), _gl("GL_COLOR_LOGIC_OP"), _gl("GL_STENCIL_TEST")
 POINT_SMOOTH, LINE_SMOOTH = _gl("GL_POINT_SMOOTH"), _gl("GL_LINE_SMOOTH")
@@ -82,7 +88,6 @@ _BUFFERS = {_gl(f"GL_{n}"): f"GL_{n}" for n in (
 # double-buffered window, the front-left one of a single-buffered one).
 _HOLDS_FRAME = {True: {_gl(n) for n in ("GL_BACK", "GL_BACK_LEFT", "GL_LEFT", "GL_FRONT_AND_BACK")},
                 False: {_gl(n) for n in ("GL_FRONT", "GL_FRONT_LEFT", "GL_LEFT", "GL_FRONT_AND_BACK")}}
-_FOG_PARAMETERS = {_gl(f"GL_FOG_{n}") for n in ("MODE", "DENSITY", "START", "END", "INDEX", "COLOR")}
 _MODE_NAMES = {value: f"GL_{name}" for value, name in (
     (0, "POINTS"), (1, "LINES"), (2, "LINE_LOOP"), (3, "LINE_STRIP"), (4, "TRIANGLES"), (5, "TRIANGLE_STRIP"),
     (6, "TRIANGLE_FAN"), (7, "QUADS"), (8, "QUAD_STRIP"), (9, "POLYGON"))}
@@ -106,7 +111,7 @@ SETTING_GROUPS = {
     "clear_depth": "DEPTH_BUFFER", "depth_range": "VIEWPORT", "point_size": "POINT", "line_width": "LINE",
     "line_stipple": "LINE", "polygon_mode_front": "POLYGON", "polygon_mode_back": "POLYGON",
     "polygon_offset": "POLYGON", "polygon_stipple": "POLYGON_STIPPLE", "scissor": "SCISSOR",
-    "stencil_func": "STENCIL_BUFFER",
+    "stencil_func": "STENCIL_BUFFER", "fog": "FOG", FOG_COORD_SETTING: "FOG",
 }
 CAPABILITY_GROUPS = {
     "COLOR_BUFFER": ("GL_ALPHA_TEST", "GL_BLEND", "GL_DITHER", "GL_INDEX_LOGIC_OP", "GL_COLOR_LOGIC_OP"),
@@ -167,6 +172,7 @@ class UnmodelledState:
         self.double_buffered = False                      # GLUT_DOUBLE
         self.polygon_stipple = SOLID_STIPPLE
         self._approximated: set = set()
+        self.blending = BlendedFrame()                    # the frame's blended pixels (gl_blend)
 
     # -- recording ---------------------------------------------------------------------
     def _set(self, key: str, call: str, value, harmless: bool) -> None:
@@ -205,16 +211,39 @@ class UnmodelledState:
     def check_draw(self, primitive) -> None:
         """Refuses (or, approximating, warns about) the first unmodelled state that changes
         ``primitive`` (a GLState Primitive just ended)."""
+        mode = primitive.mode
+        drawn = f"the {_name(_MODE_NAMES, mode)} drawn at {_where(primitive.position)}"
+        blend = self._modelled_blend()
+        earlier = self.blending.blended_before(self.state.primitives)
+        if blend is None and earlier is not None:
+            self._refuse(self.blending.first_setting, f"drawing without blending after blended geometry (the "
+                                  f"{_name(_MODE_NAMES, earlier.mode)} drawn at {_where(earlier.position)})", None, drawn)
         if not self.settings and self.enabled.keys().isdisjoint(DRAW_CAPABILITIES):
             return
-        mode = primitive.mode
         kind = "points" if mode == GL_POINTS else "lines" if mode in (GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP) \
             else "polygons"
+        if FOG in self.enabled:  # fog is modelled (gl_fog): the primitive carries it
+            primitive.fog = fog_in_force(self)
         found = self._rule(kind)
+        if found is None and FOG in self.enabled and depth_varies_untested(primitive):
+            found = (self._enable_setting(FOG), "fog on geometry drawn without the depth test at varying "
+                     "perspective depths", None)
         if found is not None:
             setting, what, enabled = found
-            drawn = f"the {_name(_MODE_NAMES, mode)} drawn at {_where(primitive.position)}"
             self._refuse(setting, what, enabled, drawn)
+        if blend is not None:  # blending modelled where no pixel gets two blended fragments (gl_blend)
+            primitive.blend = blend
+            twice = self.blending.add(self.state.primitives, primitive, self.library.viewport,
+                                      self.settings["blend_func"])
+            if twice is not None:
+                self._refuse(self.settings["blend_func"], f"blending over blended fragments (window pixel "
+                             f"{twice[0]}, {twice[1]} is covered twice)", BLEND, drawn)
+
+    def _modelled_blend(self) -> str | None:
+        """The modelled factor pair in force with GL_BLEND on (gl_blend.ALPHA or ADD), or None."""
+        if BLEND not in self.enabled or self._value("blend_equation", GL_FUNC_ADD) != GL_FUNC_ADD:
+            return None
+        return MODELLED_FACTORS.get(self._value("blend_func", (GL_ONE, GL_ZERO)))
 
     def _enabled_note(self, cap: int) -> str:
         if cap in self.enabled:
@@ -233,13 +262,19 @@ class UnmodelledState:
         """(the setting, what is not modelled, the capability whose enabling it needs) or None."""
         enabled, settings, state = self.enabled, self.settings, self.state
         if FOG in enabled:
-            return self._enable_setting(FOG), "fog", None
+            if FOG_COORD_SETTING in settings:
+                return settings[FOG_COORD_SETTING], "fog from glFogCoord's coordinates", FOG
         if BLEND in enabled:
             factors = self._value("blend_func", (GL_ONE, GL_ZERO))
             equation = self._value("blend_equation", GL_FUNC_ADD)
             if factors != (GL_ONE, GL_ZERO):
-                return settings["blend_func"], "blending", BLEND
-            if equation not in (GL_FUNC_ADD, GL_FUNC_SUBTRACT):
+                if factors not in MODELLED_FACTORS:
+                    return settings["blend_func"], "blending with these factors", BLEND
+                if equation != GL_FUNC_ADD:
+                    return settings["blend_equation"], "blending with this equation", BLEND
+                if kind != "polygons":
+                    return settings["blend_func"], f"blending {kind}", BLEND
+            elif equation not in (GL_FUNC_ADD, GL_FUNC_SUBTRACT):
                 return settings["blend_equation"], "blending", BLEND
         if ALPHA_TEST in enabled and "alpha_func" in settings and settings["alpha_func"].value[0] != GL_ALWAYS:
             return settings["alpha_func"], "the alpha test", ALPHA_TEST
@@ -320,16 +355,6 @@ class UnmodelledState:
                 emit(run, *args)
             return call
 
-        def fog(name: str, vector: bool) -> Callable:
-            def call(pname, value):
-                if vector:
-                    library.load(name, value, 4 if pname == GL_FOG_COLOR else 1)
-                if pname not in _FOG_PARAMETERS:
-                    state._error(GL_INVALID_ENUM, name, f"invalid fog parameter {pname:#x}")
-                    return
-                self.warn_setting(name, f"{name}(...)", True)
-            return call
-
         def polygon_stipple(pointer):
             mask = tuple(int(v) & 0xFF for v in library.load("glPolygonStipple", pointer, 128, integers=True))
             self.warn_setting("glPolygonStipple", "glPolygonStipple", mask != SOLID_STIPPLE)
@@ -343,7 +368,7 @@ class UnmodelledState:
         return {
             "glBlendFunc": setter("glBlendFunc", self._blend_func,
                                   lambda s, d: f"glBlendFunc({_name(_BLEND_FACTORS, s)}, {_name(_BLEND_FACTORS, d)})",
-                                  lambda s, d: (s, d) != (GL_ONE, GL_ZERO)),
+                                  lambda s, d: (s, d) != (GL_ONE, GL_ZERO) and (s, d) not in MODELLED_FACTORS),
             "glBlendEquation": setter("glBlendEquation", self._blend_equation,
                                       lambda e: f"glBlendEquation({_name(_BLEND_EQUATIONS, e)})",
                                       lambda e: e != GL_FUNC_ADD),
@@ -389,8 +414,7 @@ class UnmodelledState:
             "glDrawBuffer": setter("glDrawBuffer", self._draw_buffer,
                                    lambda b: f"glDrawBuffer({_name(_BUFFERS, b)})",
                                    lambda b: b not in _HOLDS_FRAME[self.double_buffered]),
-            "glFogf": fog("glFogf", False), "glFogi": fog("glFogi", False),
-            "glFogfv": fog("glFogfv", True), "glFogiv": fog("glFogiv", True),
+            **fog_functions(self),
             "glClear": self._clear_call,
             "glBitmap": self._bitmap, "glDrawPixels": self._draw_pixels, "glCopyPixels": self._copy_pixels,
             "glRenderMode": self._render_mode,
