@@ -64,6 +64,9 @@ def test_each_command_asks_only_for_the_system_packages_it_needs():
     assert needs == {"test": ["mesa", "bpy"], "demo": ["mesa", "bpy"], "reference": ["mesa"], "check": ["mesa"],
                      "render": ["bpy"], "import": [], "compare": [], "package": []}
     assert sourced("first_command --verbose compare a b") == "compare\n"
+    # convert runs Mesa only to measure each asset's error against it
+    assert sourced("needs_for_command convert convert a.c -o a.usda").split() == []
+    assert sourced("needs_for_command convert convert a.c b.c -o out --check").split() == ["mesa"]
 
 
 def test_a_machine_without_the_mesa_toolchain_still_runs_the_other_commands(tmp_path):

@@ -9,15 +9,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from legacy_gl.addon.materials import c_header, csv_table, json_table, normalised_json
+from legacy_gl.addon.materials import c_header, csv_table, json_table, mtl, normalised_json
 from legacy_gl.addon.gl.state import Material
 from legacy_gl.addon.materials.table import TableError
 from legacy_gl.cli.main import main
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples" / "materials"
-EXAMPLE_FILES = ("hill_materials.csv", "materials.json", "materials.h")
-READERS = {".csv": csv_table.read_table, ".json": json_table.read_table, ".h": c_header.read_table}
+EXAMPLE_FILES = ("hill_materials.csv", "materials.json", "materials.h", "materials.mtl", "classic_24.json")
+READERS = {".csv": csv_table.read_table, ".json": json_table.read_table, ".h": c_header.read_table,
+           ".mtl": mtl.read_mtl}
 CSV_HEADER = ("name,ambient_r,ambient_g,ambient_b,ambient_a,diffuse_r,diffuse_g,diffuse_b,diffuse_a,"
               "specular_r,specular_g,specular_b,specular_a,emission_r,emission_g,emission_b,emission_a,shininess")
 
