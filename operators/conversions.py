@@ -434,17 +434,3 @@ def _material_menu(self, context):
 
 CLASSES = (OBJECT_OT_legacy_gl_apply, MATERIAL_OT_legacy_gl_to_principled, MATERIAL_OT_legacy_gl_restore)
 MENUS = (("VIEW3D_MT_object", _object_menu), ("MATERIAL_MT_context_menu", _material_menu))
-
-
-def register() -> None:
-    for cls in CLASSES:
-        bpy.utils.register_class(cls)
-    for menu, draw in MENUS:
-        getattr(bpy.types, menu).append(draw)
-
-
-def unregister() -> None:
-    for menu, draw in reversed(MENUS):
-        getattr(bpy.types, menu).remove(draw)
-    for cls in reversed(CLASSES):
-        bpy.utils.unregister_class(cls)

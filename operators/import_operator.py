@@ -125,13 +125,4 @@ def _menu_entry(self, context):
 CLASSES = (IMPORT_SCENE_OT_legacy_gl, IO_FH_legacy_gl)
 
 
-def register() -> None:
-    for cls in CLASSES:
-        bpy.utils.register_class(cls)
-    bpy.types.TOPBAR_MT_file_import.append(_menu_entry)
-
-
-def unregister() -> None:
-    bpy.types.TOPBAR_MT_file_import.remove(_menu_entry)
-    for cls in reversed(CLASSES):
-        bpy.utils.unregister_class(cls)
+MENUS = (("TOPBAR_MT_file_import", _menu_entry),)

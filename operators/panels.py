@@ -142,13 +142,3 @@ class SCENE_PT_legacy_gl_light_model(_PropertiesEditorPanel, bpy.types.Panel):
 
 CLASSES = (MATERIAL_PT_legacy_gl, MATERIAL_PT_legacy_gl_apply, OBJECT_PT_legacy_gl_light, DATA_PT_legacy_gl_light,
            SCENE_PT_legacy_gl, SCENE_PT_legacy_gl_light_model)
-
-
-def register() -> None:
-    for cls in CLASSES:
-        bpy.utils.register_class(cls)
-
-
-def unregister() -> None:
-    for cls in reversed(CLASSES):
-        bpy.utils.unregister_class(cls)

@@ -154,8 +154,7 @@ CLASSES = (LegacyGLLight, LegacyGLMaterialFace, LegacyGLLightReference, LegacyGL
 
 
 def register() -> None:
-    for cls in CLASSES:
-        bpy.utils.register_class(cls)
+    """After ``registration`` has registered CLASSES: the pointers to them."""
     setattr(bpy.types.Object, LIGHT_GROUP, PointerProperty(type=LegacyGLLight))
     setattr(bpy.types.Material, MATERIAL_GROUP, PointerProperty(type=LegacyGLMaterial))
     bpy.types.Scene.legacy_gl = PointerProperty(type=LegacyGLScene)
@@ -167,5 +166,3 @@ def unregister() -> None:
     del bpy.types.Scene.legacy_gl
     delattr(bpy.types.Material, MATERIAL_GROUP)
     delattr(bpy.types.Object, LIGHT_GROUP)
-    for cls in reversed(CLASSES):
-        bpy.utils.unregister_class(cls)

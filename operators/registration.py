@@ -1,4 +1,9 @@
-"""Registers everything Blender-facing, in dependency order."""
+"""Registers everything Blender-facing, in dependency order.
+
+A module lists its classes in ``CLASSES`` and its menu entries in ``MENUS`` ((menu type name,
+draw function) pairs); a module with more to set up (properties, handlers, hooks) also has
+``register``/``unregister``, called after its classes are registered and before they are removed.
+"""
 from __future__ import annotations
 
 from .. import nodes
@@ -10,11 +15,31 @@ MODULES = (properties, import_operator, scene_operators, conversions, table_oper
            panels, nodes)
 
 
+def register_module(module) -> None:
+    import bpy
+    for cls in getattr(module, "CLASSES", ()):
+        bpy.utils.register_class(cls)
+    for menu, draw in getattr(module, "MENUS", ()):
+        getattr(bpy.types, menu).append(draw)
+    if hasattr(module, "register"):
+        module.register()
+
+
+def unregister_module(module) -> None:
+    import bpy
+    if hasattr(module, "unregister"):
+        module.unregister()
+    for menu, draw in reversed(getattr(module, "MENUS", ())):
+        getattr(bpy.types, menu).remove(draw)
+    for cls in reversed(getattr(module, "CLASSES", ())):
+        bpy.utils.unregister_class(cls)
+
+
 def register() -> None:
     for module in MODULES:
-        module.register()
+        register_module(module)
 
 
 def unregister() -> None:
     for module in reversed(MODULES):
-        module.unregister()
+        unregister_module(module)

@@ -28,13 +28,3 @@ class SCENE_OT_legacy_gl_colour_settings(bpy.types.Operator):
 
 
 CLASSES = (SCENE_OT_legacy_gl_colour_settings,)
-
-
-def register() -> None:
-    for cls in CLASSES:
-        bpy.utils.register_class(cls)
-
-
-def unregister() -> None:
-    for cls in reversed(CLASSES):
-        bpy.utils.unregister_class(cls)

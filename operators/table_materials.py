@@ -19,8 +19,8 @@ import numpy as np
 
 from ..addon.blender_contract import COLOR_ATTRIBUTE
 from ..addon.materials.lights_json import Camera, LightsSetup, framing_camera
-from ..addon.materials.mtl import read_mtl
-from ..addon.materials.table import MaterialTable, SourceLocation, TableEntry, TableError
+from ..addon.materials.mtl import obj_material_table
+from ..addon.materials.table import MaterialTable, SourceLocation, TableEntry
 from ..nodes import materials as node_materials
 from . import camera as camera_module
 from . import gl_lights, render_settings
@@ -118,38 +118,23 @@ def gl_state_lights(gl) -> list:
 
 
 # -- OBJ + MTL ----------------------------------------------------------------------------------
-def mtl_libraries(obj_path: Path) -> list[tuple[Path, SourceLocation]]:
-    """The MTL files an OBJ names (``mtllib``, relative to the OBJ), where it names them."""
-    found = []
+def _libraries_and_uses(obj_path: Path) -> tuple[list, list]:
+    """Each ``mtllib`` (path relative to the OBJ) and each ``usemtl`` name, where the OBJ says it."""
+    libraries, uses = [], []
     for number, line in enumerate(Path(obj_path).read_text(encoding="utf-8", errors="replace").splitlines(), 1):
         words = line.split("#", 1)[0].split()
         if words and words[0] == "mtllib":
-            for name in words[1:]:
-                found.append((Path(obj_path).parent / name, SourceLocation(str(obj_path), number,
-                                                                           line.index(name) + 1)))
-    return found
+            libraries += [(Path(obj_path).parent / name, SourceLocation(str(obj_path), number, line.index(name) + 1))
+                          for name in words[1:]]
+        elif len(words) >= 2 and words[0] == "usemtl":
+            name = line.split("#", 1)[0].split(maxsplit=1)[1].strip()
+            uses.append((name, SourceLocation(str(obj_path), number, line.index(name) + 1)))
+    return libraries, uses
 
 
 def read_obj_materials(obj_path: Path, ns_choice: str = "clamp") -> MaterialTable:
-    """Every material of the OBJ's MTL files in one table; ``TableError`` for a missing or
-    malformed file, a name two files define, or a ``usemtl`` none defines."""
-    table = MaterialTable([], provenance=f"the MTL files of {Path(obj_path).name}")
-    for path, where in mtl_libraries(obj_path):
-        if not path.is_file():
-            raise TableError(where, f"mtllib {path.name}: no such file")
-        library = read_mtl(path, ns_choice)
-        for entry in library.entries:
-            if entry.name in table.names():
-                raise TableError(entry.source, f"material {entry.name!r} is defined in two MTL files")
-        table.entries += library.entries
-        table.warnings += library.warnings
-    names = set(table.names())
-    for number, line in enumerate(Path(obj_path).read_text(encoding="utf-8", errors="replace").splitlines(), 1):
-        words = line.split("#", 1)[0].split(maxsplit=1)
-        if len(words) == 2 and words[0] == "usemtl" and words[1].strip() not in names:
-            raise TableError(SourceLocation(str(obj_path), number, line.index(words[1]) + 1),
-                             f"usemtl {words[1].strip()}: no MTL of the OBJ defines it")
-    return table
+    """Every material of the OBJ's MTL files in one table (``mtl.obj_material_table``)."""
+    return obj_material_table(Path(obj_path).name, *_libraries_and_uses(obj_path), ns_choice)
 
 
 def _mtl_name(material_name: str, names: set[str]) -> str | None:

@@ -197,17 +197,3 @@ def _object_menu(self, context):
 CLASSES = (IMPORT_SCENE_OT_legacy_gl_material_table, OBJECT_OT_legacy_gl_apply_table_material,
            IMPORT_SCENE_OT_legacy_gl_obj)
 MENUS = (("TOPBAR_MT_file_import", _import_menu), ("VIEW3D_MT_object", _object_menu))
-
-
-def register() -> None:
-    for cls in CLASSES:
-        bpy.utils.register_class(cls)
-    for menu, draw in MENUS:
-        getattr(bpy.types, menu).append(draw)
-
-
-def unregister() -> None:
-    for menu, draw in reversed(MENUS):
-        getattr(bpy.types, menu).remove(draw)
-    for cls in reversed(CLASSES):
-        bpy.utils.unregister_class(cls)

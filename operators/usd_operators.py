@@ -180,15 +180,4 @@ def _export_entry(self, context):
 CLASSES = (IMPORT_SCENE_OT_legacy_gl_usd, EXPORT_SCENE_OT_legacy_gl_usd)
 
 
-def register() -> None:
-    for cls in CLASSES:
-        bpy.utils.register_class(cls)
-    bpy.types.TOPBAR_MT_file_import.append(_import_entry)
-    bpy.types.TOPBAR_MT_file_export.append(_export_entry)
-
-
-def unregister() -> None:
-    bpy.types.TOPBAR_MT_file_export.remove(_export_entry)
-    bpy.types.TOPBAR_MT_file_import.remove(_import_entry)
-    for cls in reversed(CLASSES):
-        bpy.utils.unregister_class(cls)
+MENUS = (("TOPBAR_MT_file_import", _import_entry), ("TOPBAR_MT_file_export", _export_entry))

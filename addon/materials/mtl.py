@@ -243,3 +243,27 @@ def read_mtl(path: Path, ns_choice: str = "clamp") -> MaterialTable:
     statement that is malformed or would change the frame unmodelled. Warnings are ``table.warnings``."""
     path = Path(path)
     return _Reader(path, ns_choice).read(path.read_text(encoding="utf-8", errors="strict"))
+
+
+def obj_material_table(obj_name: str, libraries, uses, ns_choice: str = "clamp") -> MaterialTable:
+    """Every material of an OBJ's MTL files in one table.
+
+    ``libraries``: (path, where the OBJ names it) for each ``mtllib``; ``uses``: (name, where)
+    for each ``usemtl``. ``TableError`` for a missing or malformed file, a name two files define,
+    or a ``usemtl`` none defines — all found before anything is built from the table.
+    """
+    table = MaterialTable([], provenance=f"the MTL files of {obj_name}")
+    for path, where in libraries:
+        if not Path(path).is_file():
+            raise TableError(where, f"mtllib {Path(path).name}: no such file")
+        library = read_mtl(path, ns_choice)
+        for entry in library.entries:
+            if entry.name in table.names():
+                raise TableError(entry.source, f"material {entry.name!r} is defined in two MTL files")
+        table.entries += library.entries
+        table.warnings += library.warnings
+    names = set(table.names())
+    for material, where in uses:
+        if material not in names:
+            raise TableError(where, f"usemtl {material}: no MTL of the OBJ defines it")
+    return table

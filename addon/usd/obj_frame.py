@@ -23,7 +23,7 @@ from ..gl.enums import (GL_AMBIENT, GL_DEPTH_TEST, GL_DIFFUSE, GL_EMISSION, GL_F
                         GL_POLYGON, GL_SHININESS, GL_SPECULAR, GL_TRIANGLES)
 from ..gl.state import Material
 from ..materials.lights_json import LightsSetup, framing_camera, lights_from_json, read_lights
-from ..materials.mtl import read_mtl
+from ..materials.mtl import obj_material_table
 from ..materials.table import MaterialTable, SourceLocation, TableEntry, TableError
 from ..scene.description import Frame
 
@@ -108,21 +108,7 @@ class _Faces:
 
 
 def _materials(faces: _Faces, ns_choice: str) -> MaterialTable:
-    table = MaterialTable([], provenance=f"the MTL files of {faces.path.name}")
-    for path, where in faces.libraries:
-        if not path.is_file():
-            raise TableError(where, f"mtllib {path.name}: no such file")
-        library = read_mtl(path, ns_choice)
-        for entry in library.entries:
-            if entry.name in table.names():
-                raise TableError(entry.source, f"material {entry.name!r} is defined in two MTL files")
-        table.entries += library.entries
-        table.warnings += library.warnings
-    names = set(table.names())
-    for material, where in faces.uses:
-        if material not in names:
-            raise TableError(where, f"usemtl {material}: no MTL of the OBJ defines it")
-    return table
+    return obj_material_table(faces.path.name, faces.libraries, faces.uses, ns_choice)
 
 
 def _use(gl, entry: TableEntry) -> None:

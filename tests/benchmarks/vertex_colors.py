@@ -64,8 +64,8 @@ def measure(corners: int, method: str, repeats: int = 5) -> tuple[float, float]:
 
 
 def main(sizes: list[int]) -> None:
-    from legacy_gl.operators import properties
-    properties.register()
+    from legacy_gl.operators import properties, registration
+    registration.register_module(properties)
     handlers.register()
     for corners in sizes:
         for method in ("NUMPY", "GEOMETRY_NODES"):
