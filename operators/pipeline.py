@@ -26,13 +26,13 @@ def render_png(scene, engine: str, output: str | Path) -> float:
     output.parent.mkdir(parents=True, exist_ok=True)
     scene.render.filepath = str(output)
     started = time.perf_counter()
-    with _blender_stdout_silenced():
+    with blender_stdout_silenced():
         bpy.ops.render.render(write_still=True, scene=scene.name)
     return time.perf_counter() - started
 
 
 @contextlib.contextmanager
-def _blender_stdout_silenced():
+def blender_stdout_silenced():
     """Blender prints its render progress ("Saved: ...") to the process's standard output;
     the commands print their own summary. Its errors go to standard error, left alone."""
     sys.stdout.flush()

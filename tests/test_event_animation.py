@@ -99,7 +99,7 @@ def _render_in_animation(scene, frame: int, folder: Path) -> np.ndarray:
     scene.frame_start = scene.frame_end = frame
     scene.render.image_settings.file_format = "PNG"
     scene.render.filepath = str(folder / "sequence_####")
-    with pipeline._blender_stdout_silenced():
+    with pipeline.blender_stdout_silenced():
         bpy.ops.render.render(animation=True, scene=scene.name)
     return images.read_png(folder / f"sequence_{frame:04d}.png")
 

@@ -14,9 +14,7 @@ Each result carries the process's peak resident memory so far (``resource.getrus
 """
 from __future__ import annotations
 
-import contextlib
 import json
-import os
 import resource
 import sys
 import time
@@ -38,20 +36,6 @@ _descriptions: dict = {}
 
 def peak_memory_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-
-
-@contextlib.contextmanager
-def _stdout_silenced():
-    """Blender prints render progress on the process's standard output (fd 1)."""
-    sys.stdout.flush()
-    saved = os.dup(1)
-    try:
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
-        yield
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
 
 
 def describe_scene(job: dict) -> tuple[object, float, float]:
@@ -99,6 +83,7 @@ def render(scene, engine: str, size, output: Path, method: str) -> float:
     import bpy
 
     from ...operators import render_settings
+    from ...operators.pipeline import blender_stdout_silenced
     from . import principled
     render_settings.configure_colour_management(scene)
     render_settings.configure_engine(scene, engine)
@@ -109,7 +94,7 @@ def render(scene, engine: str, size, output: Path, method: str) -> float:
     output.parent.mkdir(parents=True, exist_ok=True)
     scene.render.filepath = str(output)
     started = time.perf_counter()
-    with _stdout_silenced():
+    with blender_stdout_silenced():
         bpy.ops.render.render(write_still=True, scene=scene.name)
     return time.perf_counter() - started
 
