@@ -5,7 +5,8 @@ pixel across its minor axis (x-major lines: ±0.5 pixel in y), which covers the
 pixel centres GL's diamond-exit rule picks; a size-1 point becomes a one-pixel
 square around it. The quads are built in window coordinates and taken back to
 world space at each end's depth, so the depth test against the surfaces holds.
-Colours are lit (or not) as GL does for points and lines; flat shading gives a
+Each quad winds as GL's front faces do (glFrontFace), since GL lights points and lines
+with the front material. Colours are lit (or not) as GL does for points and lines; flat shading gives a
 segment its second vertex's colour (GL's provoking vertex for lines); a fogged one carries its
 ends' fog coordinates, interpolated per fragment whatever the shade model. User clip planes
 cut segments to their inside part (a new end's colour interpolated, as GL does) and drop
@@ -15,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..gl.enums import GL_FLAT, GL_POINTS
+from ..gl.enums import GL_CW, GL_FLAT, GL_POINTS
 from ..gl.state import Primitive
 from ..lighting.equation import eye_normals, eye_positions, shade_primitive
 from ..lighting.fog import fog_coordinates
@@ -86,6 +87,24 @@ def per_fragment_line_corners(primitive: Primitive, description: SceneDescriptio
                       else line_and_point_fog_coordinates(primitive, description, depth))
 
 
+def _wound_as_front(quads: np.ndarray, origin: np.ndarray, t: np.ndarray, front_face: int
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The (Q, 4, 3) window quads (and what their corners carry) in the winding GL calls front
+    under ``front_face``. GL has no facing for points and lines: Mesa lights them with the front
+    material, normal as given, also under two-sided lighting, and its per-fragment programs see
+    them front-facing; a material that reads Blender's facing (Phong mode) then sees the front
+    too, whichever way the line runs across the window."""
+    x, y = quads[:, :, 0], quads[:, :, 1]
+    twice_area = (x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y).sum(axis=1)
+    wrong = twice_area < 0 if front_face != GL_CW else twice_area > 0
+    reverse = [0, 3, 2, 1]  # the same first corner, walked the other way round
+    quads, origin, t = quads.copy(), origin.copy(), t.copy()
+    quads[wrong] = quads[wrong][:, reverse]
+    origin[wrong] = origin[wrong][:, reverse]
+    t[wrong] = t[wrong][:, reverse]
+    return quads, origin, t
+
+
 def _quads(primitive: Primitive, description: SceneDescription, depth: float | None, smooth: bool = False
            ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """(C, 3) world positions of the triangles covering the primitive's fragments, and what
@@ -139,6 +158,7 @@ def _quads(primitive: Primitive, description: SceneDescription, depth: float | N
         quads[:, 1, :2] -= across
         quads[:, 2, :2] += across
         quads[:, 3, :2] += across
+    quads, origin, t = _wound_as_front(quads, origin, t, primitive.front_face)
     flat_window = quads.reshape(-1, 3)
     if depth is not None:
         flat_window[:, 2] = depth

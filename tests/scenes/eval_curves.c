@@ -157,6 +157,7 @@ void init(void)
     glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0f);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
     glMap1f(GL_MAP1_VERTEX_3, 0.0f, 1.0f, 3, 5, &curve[0][0]);
     glMap1f(GL_MAP1_COLOR_4, -0.5f, 1.5f, 4, 3, &curve_colours[0][0]);
     glMap1f(GL_MAP1_VERTEX_4, 0.0f, 1.0f, 4, 4, &arc[0][0]);
