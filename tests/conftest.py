@@ -61,6 +61,7 @@ MODULE_MARKERS = {
     "test_usd_assets": ("slow",),
     "test_bench": ("blender", "mesa", "slow"),
     "test_fog_blend": (),
+    "test_line_facing": ("blender", "mesa"),  # the winding test needs neither; the rest do
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),
@@ -80,6 +81,7 @@ SLOW_TESTS = {
     ("test_vertex_arrays", "test_quads_are_recorded_as_llvmpipe_rasterises_them"),
     ("test_blender_lights", "test_blender_s_own_lighting_changes_no_pixel"),
     ("test_blender_lights", "test_live_edits_render_what_mesa_draws_with_the_edited_value"),
+    ("test_line_facing", "test_phong_lines_take_the_front_material_as_the_reference_does"),
 }
 
 
