@@ -9,8 +9,10 @@
  * - the fragment stage evaluates the GL 1.x equation with the interpolated
  *   values, renormalising the normal only under GL_NORMALIZE; with two-sided
  *   lighting a back-facing fragment takes the back material and the negated
- *   normal; primary and secondary colours are clamped as GL clamps them and
- *   added; the shade model is ignored.  Lighting off: the interpolated colour;
+ *   normal (points and lines are front-facing: llvmpipe sets gl_FrontFacing
+ *   true on them, and its fixed function lights them with the front material,
+ *   tests/test_line_facing.py); primary and secondary colours are clamped as
+ *   GL clamps them and added; the shade model is ignored.  Lighting off: the interpolated colour;
  * - fog (GL_FOG) as Mesa's fixed function applies it: the vertex stage passes
  *   |z_eye| (the eye position's z, not divided by w), the fragment stage takes
  *   the factor from it interpolated (linear (end - z) / (end - start), exp
