@@ -5,8 +5,8 @@ pixel across its minor axis (x-major lines: ±0.5 pixel in y), which covers the
 pixel centres GL's diamond-exit rule picks; a size-1 point becomes a one-pixel
 square around it. The quads are built in window coordinates and taken back to
 world space at each end's depth, so the depth test against the surfaces holds.
-Each quad winds as GL's front faces do (glFrontFace), since GL lights points and lines
-with the front material. Colours are lit (or not) as GL does for points and lines; flat shading gives a
+Each quad winds as GL's front faces do (glFrontFace): GL lights points and lines with the
+front material. Colours are lit (or not) as GL does for points and lines; flat shading gives a
 segment its second vertex's colour (GL's provoking vertex for lines); a fogged one carries its
 ends' fog coordinates, interpolated per fragment whatever the shade model. User clip planes
 cut segments to their inside part (a new end's colour interpolated, as GL does) and drop
@@ -97,7 +97,7 @@ def _wound_as_front(quads: np.ndarray, origin: np.ndarray, t: np.ndarray, front_
     x, y = quads[:, :, 0], quads[:, :, 1]
     twice_area = (x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y).sum(axis=1)
     wrong = twice_area < 0 if front_face != GL_CW else twice_area > 0
-    reverse = [0, 3, 2, 1]  # the same first corner, walked the other way round
+    reverse = [0, 3, 2, 1]  # walked the other way round from the same corner: the same diagonal, 0-2
     quads, origin, t = quads.copy(), origin.copy(), t.copy()
     quads[wrong] = quads[wrong][:, reverse]
     origin[wrong] = origin[wrong][:, reverse]
