@@ -368,4 +368,4 @@ def test_every_scene_of_ours_renders_per_fragment(scene):
     difference = np.abs(fixed.astype(int) - phong.astype(int)).mean()
     print(f"{scene.stem}: {drawn:.3f} of the frame drawn, mean |fixed - Phong| {difference:.3f} levels")
     assert phong.shape == fixed.shape
-    assert drawn > 0.05
+    assert drawn > 0.02  # the per-fragment program drew the scene (one of lines covers a few per cent)
