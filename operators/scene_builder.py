@@ -24,7 +24,7 @@ from ..addon.scene.corner_data import CornerData, corner_data
 from ..addon.scene.description import Batch, SceneDescription, describe
 from ..addon.scene.draw_order import DepthPlan, plan_depths
 from ..addon.scene.line_geometry import (line_and_point_corners, line_and_point_fog_coordinates,
-                                         per_fragment_line_corners)
+                                         line_and_point_inverse_w, per_fragment_line_corners)
 from . import camera as camera_module
 from ..nodes.fog_stage import set_material_fog
 from . import gl_lights, gl_materials, light_model, render_settings
@@ -216,7 +216,7 @@ def _lines_and_points(description: SceneDescription, script_name: str, depths: D
     ids of primitives built otherwise (lines lit per fragment); ``smooth``: ignore flat shading
     (Phong mode interpolates every line's colours)."""
     import bpy
-    groups: dict = {}  # fog (or None) -> ([positions], [colours], [fog coordinates])
+    groups: dict = {}  # fog (or None) -> ([positions], [colours], [fog coordinates], [1 / w or None])
     for primitive in description.unlit_primitives:
         if id(primitive) in skip:
             continue
@@ -224,17 +224,21 @@ def _lines_and_points(description: SceneDescription, script_name: str, depths: D
         corners = line_and_point_corners(primitive, description, depth, smooth=smooth)
         if corners is None:
             continue
-        positions, colours, coordinates = groups.setdefault(primitive.fog, ([], [], []))
+        positions, colours, coordinates, weights = groups.setdefault(primitive.fog, ([], [], [], []))
         positions.append(corners[0])
         colours.append(corners[1])
         if primitive.fog is not None:
             coordinates.append(line_and_point_fog_coordinates(primitive, description, depth))
+        weights.append(line_and_point_inverse_w(primitive, description, depth))
     objects = []
-    for index, (fog, (positions, colours, coordinates)) in enumerate(groups.items()):
+    for index, (fog, (positions, colours, coordinates, weights)) in enumerate(groups.items()):
+        # Flattened ones (drawing order) interpolate over 1 / clip w, as GL does; the others need no weight.
+        inverse_w = None if all(w is None for w in weights) else np.concatenate(
+            [np.ones(len(p)) if w is None else w for p, w in zip(positions, weights)])
         positions, colours = np.concatenate(positions), np.concatenate(colours)
         zero = np.zeros_like(positions)
         corners = CornerData(positions=positions, lit_positions=positions, normals=zero, colors=colours,
-                             lit=colours, lit_back=None, triangle_count=len(positions) // 3,
+                             lit=colours, lit_back=None, triangle_count=len(positions) // 3, inverse_w=inverse_w,
                              fog_coordinates=np.concatenate(coordinates) if fog is not None else None)
         name = f"{script_name} points and lines" + ("" if fog is None else f" (fog {index})")
         mesh = bpy.data.meshes.new(name)
@@ -243,7 +247,7 @@ def _lines_and_points(description: SceneDescription, script_name: str, depths: D
         if material.node_tree is None:
             material.use_nodes = True
         set_material_fog(material, fog)
-        gl_materials.install_baked_shading(material, two_sided=False, front_face=0)
+        gl_materials.install_baked_shading(material, two_sided=False, front_face=0, rational=inverse_w is not None)
         mesh.materials.append(material)
         objects.append(bpy.data.objects.new(name, mesh))
     return objects

@@ -51,8 +51,9 @@ class CornerData:
     lit: np.ndarray            # (3T, 4) lit front colour
     lit_back: np.ndarray | None  # (3T, 4) lit back colour, with two-sided lighting
     triangle_count: int
-    # (3T,) 1 / the eye-space w of each corner's vertex, where some w is not 1 (glVertex4):
-    # GL weighs its interpolation by 1 / clip w, which is the camera's weight times 1 / w.
+    # (3T,) the interpolation weight of each corner beyond Blender's (interpolation_weights):
+    # 1 / eye w where some w is not 1 (glVertex4), 1 / clip w for triangles flattened to one
+    # depth (drawing order); None where Blender's own interpolation is GL's.
     inverse_w: np.ndarray | None = None
     # Each corner's own material (corner_materials), where glMaterial changed it between vertices.
     materials: dict[str, np.ndarray] | None = None
@@ -122,6 +123,22 @@ def _eye_from_window(eye: np.ndarray, window: np.ndarray, visible: np.ndarray,
         result[visible] = unproject(window[visible], renderable_projection(description.projection),
                                     description.viewport)
     return result
+
+
+def interpolation_weights(batch: Batch, corners: np.ndarray, flattened: bool) -> np.ndarray | None:
+    """(C,) what a corner's attributes are weighed by beyond Blender's own interpolation, so
+    that the result is GL's (which weighs each vertex by 1 / its clip w); None where none is needed.
+
+    A triangle at GL's depths: Blender's camera already weighs by 1 / (camera clip w), which is
+    GL's 1 / clip w but for the eye w, so 1 / eye w (glVertex4). A triangle flattened to one
+    depth (drawing order, see draw_order): it is parallel to the image plane, so Blender
+    interpolates linearly on screen, and the whole 1 / clip w (under the batch's own
+    projection) is carried."""
+    eye = np.asarray(batch.eye_positions, dtype=np.float64)[corners]
+    w = eye @ np.asarray(batch.projection, dtype=np.float64)[3] if flattened else eye[:, 3]
+    if len(w) == 0 or np.all(w == w[0]) and (flattened or w[0] == 1.0):
+        return None
+    return 1.0 / w
 
 
 def kept_triangles(batch: Batch, description: SceneDescription) -> np.ndarray:
@@ -272,8 +289,7 @@ def corner_data(batch: Batch, description: SceneDescription, flat: bool,
         triangle_count += len(extra) // 3
     normals = description.world_normals(batch)
     front, back = lit_vertex_colors(batch)
-    w = np.asarray(batch.eye_positions, dtype=np.float64)[corners, 3]
-    inverse_w = None if np.all(w == 1.0) else 1.0 / w
+    inverse_w = interpolation_weights(batch, corners, flattened=corner_depths is not None)
     materials = None
     setups = batch.block_setups if per_fragment and batch.block_setups else batch.vertex_setups
     distinct, inverse = setup_groups(setups)

@@ -58,6 +58,22 @@ def line_and_point_fog_coordinates(primitive: Primitive, description: SceneDescr
     return lerp(fog_coordinates(eye_positions(primitive.modelview, primitive.positions)), origin, t)
 
 
+def line_and_point_inverse_w(primitive: Primitive, description: SceneDescription,
+                             depth: float | None = None) -> np.ndarray | None:
+    """(C,) 1 / clip w at each corner of the primitive's quads where ``depth`` flattens it (see
+    corner_data.interpolation_weights: Blender then interpolates linearly on screen, GL over
+    1 / clip w), None where Blender's own interpolation is GL's or it draws nothing."""
+    if depth is None:
+        return None
+    quads = _quads(primitive, description, depth, smooth=True)
+    if quads is None:
+        return None
+    _, origin, t = quads
+    eye = eye_positions(primitive.modelview, primitive.positions)
+    clip_w = eye @ np.asarray(primitive.projection, dtype=np.float64)[3]
+    return 1.0 / lerp(clip_w[:, None], origin, t)[:, 0]
+
+
 def per_fragment_line_corners(primitive: Primitive, description: SceneDescription, depth: float | None = None
                               ) -> CornerData | None:
     """A lit line primitive as corner data for Phong mode: every corner carries its end's
@@ -82,6 +98,7 @@ def per_fragment_line_corners(primitive: Primitive, description: SceneDescriptio
                       normals=lerp(normals @ to_world[:3, :3].T, origin, t),
                       colors=lerp(np.asarray(primitive.colors, dtype=np.float64), origin, t),
                       lit=lerp(colours, origin, t), lit_back=None, triangle_count=len(world) // 3,
+                      inverse_w=line_and_point_inverse_w(primitive, description, depth),
                       fog_coordinates=None if primitive.fog is None
                       else line_and_point_fog_coordinates(primitive, description, depth))
 
