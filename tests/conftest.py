@@ -61,6 +61,7 @@ MODULE_MARKERS = {
     "test_usd_assets": ("slow",),
     "test_bench": ("blender", "mesa", "slow"),
     "test_fog_blend": (),
+    "test_draw_order_interpolation": (),  # neither bpy nor Mesa
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),

@@ -140,21 +140,17 @@ def test_a_fogged_line_carries_its_ends_fog_coordinates_on_its_quad():
     assert set(np.round(coordinates, 6)) == {2.0, 6.0}      # each corner its own end's |z_eye|
 
 
-def test_fog_without_the_depth_test_is_refused_where_perspective_depth_varies():
-    """Such geometry gets one depth per triangle (draw_order), over which Blender interpolates on
-    screen, not perspective-correctly as GL interpolates the fog coordinate."""
-    import pytest
-
-    from legacy_gl.addon.script.runtime.interface import NotModelledError
+def test_fog_without_the_depth_test_at_varying_perspective_depths_is_drawn_fogged():
+    """Such geometry gets one depth per triangle (draw_order); its corners carry 1 / clip w
+    (corner_data.interpolation_weights), so the fog coordinate is interpolated as GL does it
+    (the image against Mesa: test_blender_parity's draworder.c)."""
     session = Session()
     session.call("glMatrixMode", GL["GL_PROJECTION"])
     session.call("gluPerspective", 50.0, 1.0, 1.0, 20.0)
     session.call("glMatrixMode", GL["GL_MODELVIEW"])
     session.call("glEnable", GL["GL_FOG"])
-    _triangle(session)                               # every vertex at z = -2: GL's weights are screen-linear
     session.call("glBegin", GL_TRIANGLES)
     for x, y, z in ((0.0, 0.0, -2.0), (1.0, 0.0, -5.0), (0.0, 1.0, -2.0)):
         session.call("glVertex3f", x, y, z)
-    with pytest.raises(NotModelledError, match="fog on geometry drawn without the depth test at varying "
-                                               "perspective depths is not modelled"):
-        session.call("glEnd")
+    session.call("glEnd")
+    assert _last_fog(session) is not None

@@ -5,12 +5,13 @@
  * A lit, smooth floor receding from the eye (a quad strip, positional
  * light), an unlit triangle with one colour per vertex leaning away over
  * it, a lit wall far behind both yet drawn after them (the later drawn
- * wins), and last a blended triangle whose alpha varies per vertex.
+ * wins), all three in linear fog, and last a blended triangle whose alpha
+ * varies per vertex.
  * Key 'f' switches to flat shading.
  *
  * Covers: glDisable(GL_DEPTH_TEST) under gluPerspective, perspective-correct
- * interpolation of lit and unlit colours and of blend alpha on flattened
- * triangles, drawing order against distance, GL_QUAD_STRIP, GL_SRC_ALPHA /
+ * interpolation of lit and unlit colours, of the fog coordinate and of
+ * blend alpha on flattened triangles, drawing order against distance, GL_QUAD_STRIP, GL_SRC_ALPHA /
  * GL_ONE_MINUS_SRC_ALPHA. */
 #include <GL/glut.h>
 
@@ -65,13 +66,14 @@ static void blended_triangle(void)
 
 void display(void)
 {
-    GLfloat position[] = {-0.2f, -0.4f, -4.5f, 1.0f};
+    GLfloat position[] = {-1.0f, 0.5f, -2.0f, 1.0f};
 
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glShadeModel(shading);
     glLoadIdentity();
     glLightfv(GL_LIGHT0, GL_POSITION, position);
     glDisable(GL_DEPTH_TEST);
+    glEnable(GL_FOG);
     glEnable(GL_LIGHTING);
     floor_strip();
     glDisable(GL_LIGHTING);
@@ -79,6 +81,7 @@ void display(void)
     glEnable(GL_LIGHTING);
     far_wall();
     glDisable(GL_LIGHTING);
+    glDisable(GL_FOG);
     blended_triangle();
     glFlush();
 }
@@ -101,9 +104,15 @@ void reshape(int w, int h)
 
 void init(void)
 {
+    GLfloat fog_colour[] = {0.5f, 0.45f, 0.6f, 1.0f};
+
     glClearColor(0.1f, 0.1f, 0.12f, 0.0f);
     glEnable(GL_LIGHT0);
     glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.03f);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 2.0f);
+    glFogf(GL_FOG_END, 16.0f);
+    glFogfv(GL_FOG_COLOR, fog_colour);
 }
 
 int main(int argc, char **argv)

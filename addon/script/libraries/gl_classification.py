@@ -166,8 +166,8 @@ ROWS: tuple[Row, ...] = (
         "them: the fog coordinate |z_eye| per vertex (Mesa's default GL_EYE_PLANE_ABSOLUTE_NV), interpolated "
         "per pixel, the factor from Mesa's float32 parameters, clamped to [0, 1], mixing the colour sum "
         "towards the fog colour (the clear colour is not fogged), on polygons, lines and points; in display "
-        "lists and glPushAttrib(GL_FOG_BIT). GL_FOG_COORD_SRC = GL_FOG_COORD, and fog on geometry drawn without "
-        "the depth test whose perspective depth varies, are refused at the draw",
+        "lists and glPushAttrib(GL_FOG_BIT), also without the depth test under perspective. GL_FOG_COORD_SRC = "
+        "GL_FOG_COORD is refused at the draw",
         reason="fog from glFogCoord's coordinates is not modelled"),
     Row("stipple", UNMODELLED, r"glLineStipple|glPolygonStipple", ("GL_LINE_STIPPLE", "GL_POLYGON_STIPPLE"),
         "refused at the first line (polygon) draw with stippling on and a pattern that is not all ones "

@@ -9,15 +9,13 @@ checked as Mesa's ``fog.c`` checks them: a mode other than GL_LINEAR, GL_EXP and
 GL_INVALID_ENUM, a negative density GL_INVALID_VALUE; the colour is clamped to [0, 1] (integer
 colours map onto [-1, 1] first); GL_FOG_INDEX only matters in colour-index mode.
 GL_FOG_COORD_SRC = GL_FOG_COORD (the glFogCoord values, which the importer does not record)
-is kept and refused at the first fogged draw, and so is fog on geometry drawn without the depth
-test whose clip w varies (``depth_varies_untested``).
+is kept and refused at the first fogged draw. (Fog on geometry drawn without the depth test is
+modelled: its flattened triangles carry 1 / clip w, see corner_data.interpolation_weights.)
 """
 from __future__ import annotations
 
 from dataclasses import replace
 from typing import Callable
-
-import numpy as np
 
 from ...gl.enums import GL_INVALID_ENUM, GL_INVALID_VALUE
 from ...gl.state import FOG_MODE_NAMES, Fog, f32_tuple, round_to_float32
@@ -34,18 +32,6 @@ GL_FOG_COORD_SRC, GL_FOG_COORD, GL_FRAGMENT_DEPTH = 0x8450, 0x8451, 0x8452   # G
 _INT_TO_UNIT = 1.0 / 2147483647.0
 FOG_SETTING = "fog"                 # the key in UnmodelledState.settings
 FOG_COORD_SETTING = "fog_coord_src"
-
-
-def depth_varies_untested(primitive) -> bool:
-    """Drawn without the depth test, with vertices of different clip w (perspective, slanted):
-    the importer gives such geometry one depth per triangle (``draw_order``), over which
-    Blender interpolates linearly on screen, where GL interpolates the fog coordinate
-    perspective-correctly."""
-    if primitive.depth_test or len(primitive.positions) == 0:
-        return False
-    clip_w = (np.asarray(primitive.positions, dtype=np.float64) @ np.asarray(primitive.modelview).T
-              @ np.asarray(primitive.projection)[3])
-    return bool(np.ptp(clip_w) > 1e-6 * np.abs(clip_w).max())
 
 
 def fog_in_force(unmodelled) -> Fog:

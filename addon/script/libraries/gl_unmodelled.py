@@ -41,7 +41,7 @@ from ...gl.enums import (GL_BACK, GL_CULL_FACE, GL_DEPTH_TEST, GL_FRONT, GL_FRON
 from .declarations import header_constant
 from .gl_classification import capability_name, classify
 from .gl_blend import MODELLED_FACTORS, BlendedFrame
-from .gl_fog import FOG_COORD_SETTING, depth_varies_untested, fog_functions, fog_in_force
+from .gl_fog import FOG_COORD_SETTING, fog_functions, fog_in_force
 from ..runtime.interface import NotModelledError, SourcePosition
 
 
@@ -225,9 +225,6 @@ class UnmodelledState:
         if FOG in self.enabled:  # fog is modelled (gl_fog): the primitive carries it
             primitive.fog = fog_in_force(self)
         found = self._rule(kind)
-        if found is None and FOG in self.enabled and depth_varies_untested(primitive):
-            found = (self._enable_setting(FOG), "fog on geometry drawn without the depth test at varying "
-                     "perspective depths", None)
         if found is not None:
             setting, what, enabled = found
             self._refuse(setting, what, enabled, drawn)
