@@ -15,7 +15,7 @@ POSITION_ATTRIBUTE = "gl_position"    # where GL lights the corner (the provokin
 COLOR_ATTRIBUTE = "gl_color"          # the current colour, RGBA
 LIT_ATTRIBUTE = "gl_lit"              # the lit front colour, RGBA
 LIT_BACK_ATTRIBUTE = "gl_lit_back"    # the lit back colour, with two-sided lighting
-INVERSE_W_ATTRIBUTE = "gl_inverse_w"  # 1 / eye w, where a vertex had w != 1
+INVERSE_W_ATTRIBUTE = "gl_inverse_w"  # 1 / eye w (w != 1), or 1 / clip w (flattened, corner_data)
 OVER_W_SUFFIX = "_over_w"             # a colour attribute premultiplied by gl_inverse_w
 LIT_ATTRIBUTES = (LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE,
                   LIT_ATTRIBUTE + OVER_W_SUFFIX, LIT_BACK_ATTRIBUTE + OVER_W_SUFFIX)

@@ -92,6 +92,8 @@ CASES = [
     (SCENES / "blend_alpha.c", "fl", 0),
     (SCENES / "blend_add.c", "", 0),
     (SCENES / "blend_add.c", "x", 0),
+    (SCENES / "draworder.c", "", 0),
+    (SCENES / "draworder.c", "f", 0),
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 # Scenes drawn by the GLU tessellator, whose triangles need not be GLU 9's (the diagonals may

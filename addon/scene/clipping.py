@@ -35,7 +35,10 @@ the difference of the two distances, carried through later cuts), which ``refere
 allows on top of its tolerance.
 The view volume's own planes are not applied: Blender's camera clips (and GL's guard band
 makes x and y clipping invisible); a primitive reaching outside the view volume is reported
-by ``reference.import_check``.
+by ``reference.import_check``. The exception is geometry drawn without the depth test: its
+depths say drawing order (``draw_order``), so no camera clips it, and where it reaches beyond
+GL's near or far plane those two are applied first, as Mesa's clipper orders them
+(``planes_in_force``).
 """
 from __future__ import annotations
 
@@ -61,6 +64,25 @@ class ClippedTriangles:
     @property
     def count(self) -> int:
         return len(self.eye)
+
+
+def depth_range_planes(projection: np.ndarray) -> np.ndarray:
+    """(2, 4) GL's near and far planes in eye space: z_clip >= -w_clip and z_clip <= w_clip."""
+    projection = np.asarray(projection, dtype=np.float64)
+    return np.stack([projection[3] + projection[2], projection[3] - projection[2]])
+
+
+def planes_in_force(primitive, eye: np.ndarray) -> np.ndarray | None:
+    """(P, 4) the planes the importer clips ``primitive`` (its (V, 4) ``eye`` positions) against:
+    its user clip planes, after GL's near and far planes where it was drawn without the depth
+    test and some vertex lies beyond one of them; None where there are none."""
+    planes = primitive.clip_planes
+    if primitive.depth_test or len(eye) == 0:
+        return planes
+    depth = depth_range_planes(primitive.projection)
+    if not (distances(eye, depth) < 0.0).any():
+        return planes
+    return depth if planes is None else np.concatenate([depth, np.asarray(planes, dtype=np.float64)])
 
 
 def distances(eye: np.ndarray, planes: np.ndarray) -> np.ndarray:

@@ -20,7 +20,7 @@ import numpy as np
 
 from ..gl.state import Fog, LightingSetup, Primitive
 from ..lighting.equation import eye_normals, eye_positions
-from .clipping import clip_triangles, mix
+from .clipping import clip_triangles, mix, planes_in_force
 from .triangulate import rasterised_triangles
 
 
@@ -155,8 +155,9 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             vertex_setups = [primitive.setups[i] for i in primitive.setup_index.tolist()]
         colors = primitive.colors
         sources = weights = slack = None
-        if primitive.clip_planes is not None:
-            clipped = clip_triangles(eye, triangles, provoking, primitive.clip_planes, primitive.projection)
+        planes = planes_in_force(primitive, eye)
+        if planes is not None:
+            clipped = clip_triangles(eye, triangles, provoking, planes, primitive.projection)
             triangles, provoking = clipped.triangles, clipped.provoking
             # New vertices carry the interpolated position, normal and colour (what per-fragment
             # shading interpolates); their lit colour is the mix of their sources' (corner_data).

@@ -20,7 +20,7 @@ from ..gl.state import Primitive
 from ..lighting.equation import eye_normals, eye_positions, shade_primitive
 from ..lighting.fog import fog_coordinates
 from .camera_plan import renderable_projection
-from .clipping import clip_segments, lerp, points_kept
+from .clipping import clip_segments, lerp, planes_in_force, points_kept
 from .corner_data import CornerData, unproject, with_secondary
 from .description import SceneDescription
 from .triangulate import line_segments
@@ -114,7 +114,7 @@ def _quads(primitive: Primitive, description: SceneDescription, depth: float | N
     count = primitive.positions.shape[0]
     projection = np.asarray(primitive.projection, dtype=np.float64)
     eye = eye_positions(primitive.modelview, primitive.positions)
-    planes = primitive.clip_planes
+    planes = planes_in_force(primitive, eye)
     if primitive.mode == GL_POINTS:
         kept = np.flatnonzero(np.ones(count, dtype=bool) if planes is None else points_kept(eye, planes))
         if len(kept) == 0:
