@@ -94,6 +94,8 @@ CASES = [
     (SCENES / "blend_add.c", "x", 0),
     (SCENES / "draworder.c", "", 0),
     (SCENES / "draworder.c", "f", 0),
+    (SCENES / "draworder_planes.c", "", 0),
+    (SCENES / "draworder_planes.c", "f", 0),
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 # Scenes drawn by the GLU tessellator, whose triangles need not be GLU 9's (the diagonals may

@@ -49,7 +49,8 @@ import numpy as np
 
 from ..gl.enums import GL_CCW, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK, GL_POINTS
 from ..lighting.equation import eye_positions, light_vertices, shade_primitive
-from ..scene.clipping import clip_segments, clip_triangles, lerp, mix, points_kept, weight_slack_of
+from ..scene.clipping import (clip_segments, clip_triangles, lerp, mix, planes_in_force, points_kept,
+                              weight_slack_of)
 from ..scene.description import Batch, Frame, describe
 from ..scene.triangulate import line_segments, triangulate
 from ..scene.window import window_coordinates
@@ -128,7 +129,9 @@ def _where(source: tuple | None) -> str:
 def _outside_view_volume(eye: np.ndarray, projection: np.ndarray) -> np.ndarray:
     clip = eye @ np.asarray(projection, dtype=np.float64).T
     w = clip[:, 3:4]
-    return np.any(np.abs(clip[:, :3]) > w, axis=1) | (w[:, 0] <= 0)
+    # A vertex made on the near or far plane (geometry drawn without the depth test, clipped
+    # there as Mesa clips it) lies on the boundary up to rounding: inside.
+    return np.any(np.abs(clip[:, :3]) > w * (1 + 1e-9), axis=1) | (w[:, 0] <= 0)
 
 
 def _signed_area(corners: np.ndarray) -> float:
@@ -174,7 +177,7 @@ def predict_feedback(frame: Frame) -> list[PredictedItem]:
         lit = shade_primitive(primitive)
         front = np.asarray(lit.front, dtype=np.float64)
         back = front if lit.back is None else np.asarray(lit.back, dtype=np.float64)
-        planes = primitive.clip_planes
+        planes = planes_in_force(primitive, eye)   # user planes; near and far without the depth test
         flat = primitive.shade_model == GL_FLAT
         source = primitive.position
 

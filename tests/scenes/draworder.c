@@ -24,9 +24,9 @@ static void floor_strip(void)
     glNormal3f(0.0f, 1.0f, 0.0f);
     glBegin(GL_QUAD_STRIP);
     for (int i = 0; i <= 2; i++) {
-        GLfloat z = -1.5f - 6.0f * i;
-        glVertex3f(-1.6f, -1.0f, z);
-        glVertex3f(1.6f, -1.0f, z);
+        GLfloat z = -2.0f - 6.0f * i;
+        glVertex3f(-1.2f, -0.9f, z);
+        glVertex3f(1.2f, -0.9f, z);
     }
     glEnd();
 }
@@ -34,8 +34,8 @@ static void floor_strip(void)
 static void leaning_triangle(void)
 {
     glBegin(GL_TRIANGLES);
-    glColor3f(1.0f, 0.1f, 0.1f); glVertex3f(-1.3f, -0.8f, -1.6f);
-    glColor3f(0.1f, 1.0f, 0.2f); glVertex3f(0.1f, -0.8f, -1.8f);
+    glColor3f(1.0f, 0.1f, 0.1f); glVertex3f(-1.1f, -0.7f, -2.0f);
+    glColor3f(0.1f, 1.0f, 0.2f); glVertex3f(0.2f, -0.7f, -2.2f);
     glColor3f(0.1f, 0.2f, 1.0f); glVertex3f(-1.0f, 2.5f, -11.0f);
     glEnd();
 }
@@ -45,8 +45,8 @@ static void far_wall(void)
     GLfloat wall_colour[] = {0.3f, 0.5f, 0.9f, 1.0f};
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, wall_colour);
     glBegin(GL_QUADS);
-    glNormal3f(-0.6f, 0.0f, 0.8f); glVertex3f(0.1f, -1.2f, -3.0f);
-    glNormal3f(-0.2f, 0.0f, 1.0f); glVertex3f(3.5f, -1.2f, -12.0f);
+    glNormal3f(-0.6f, 0.0f, 0.8f); glVertex3f(0.1f, -1.0f, -3.0f);
+    glNormal3f(-0.2f, 0.0f, 1.0f); glVertex3f(3.5f, -1.0f, -12.0f);
     glNormal3f(-0.2f, 0.3f, 1.0f); glVertex3f(3.5f, 3.5f, -12.0f);
     glNormal3f(-0.6f, 0.3f, 0.8f); glVertex3f(0.1f, 0.9f, -3.0f);
     glEnd();
