@@ -110,3 +110,19 @@ def test_a_flattened_line_carries_its_ends_inverse_clip_w():
     assert len(weights) == 6 and np.ptp(weights) > 0
     assert set(np.round(1.0 / weights, 9)) == set(np.round(clip_w, 9))   # each corner its own end's
     assert line_and_point_inverse_w(line, description, None) is None
+
+
+def test_untested_geometry_beyond_the_near_and_far_planes_is_clipped_there():
+    """No camera clips geometry at drawing-order depths, so the importer clips it at GL's near
+    and far planes (clipping.planes_in_force); depth-tested geometry is left to the camera.
+    (Against Mesa's feedback and frame: draworder_planes.c in test_import_vs_mesa and the parity test.)"""
+    reaching = (((-0.3, -0.3, -0.5), (1.0, 0.0, 0.0)), ((0.8, -0.6, -3.0), (0.0, 1.0, 0.0)),
+                ((0.5, 0.8, -30.0), (0.0, 0.0, 1.0)))
+    for depth_test, clipped in ((True, False), (False, True)):
+        description = _description(depth_test=depth_test, vertices=reaching)
+        batch, = description.batches
+        clip = np.asarray(batch.eye_positions) @ np.asarray(batch.projection).T
+        inside = np.abs(clip[:, 2]) <= clip[:, 3] * (1 + 1e-12)
+        used = np.unique(batch.triangles)
+        assert inside[used].all() == clipped
+    assert _description(depth_test=False).batches[0].clip_sources is None   # inside both: not cut
