@@ -3,12 +3,14 @@
  * A lit sphere drawn with the depth test, then without it a triangle
  * with one vertex between the eye and the near plane, a triangle and a
  * line reaching past the far plane (each drawn over the sphere: the later
- * drawn wins), all with one colour per vertex under perspective.
+ * drawn wins), all with one colour per vertex under perspective, and a lit
+ * line strip reaching past the far plane.
  * Key 'f' switches to flat shading.
  *
  * Covers: near- and far-plane clipping of triangles and lines drawn without
  * the depth test (new vertices interpolated in clip space, perspective-
- * correct colours on them), overlays drawn after depth-tested geometry. */
+ * correct colours on them), lit lines without the depth test (per fragment
+ * in Phong mode), overlays drawn after depth-tested geometry. */
 #include <GL/glut.h>
 
 static GLenum shading = GL_SMOOTH;
@@ -41,6 +43,13 @@ void display(void)
     glColor3f(1.0f, 1.0f, 1.0f); glVertex3f(-1.0f, 0.5f, -2.0f);
     glColor3f(0.0f, 0.0f, 1.0f); glVertex3f(0.5f, 1.0f, -40.0f);
     glEnd();
+    glEnable(GL_LIGHTING);
+    glBegin(GL_LINE_STRIP);
+    glNormal3f(0.0f, 0.0f, 1.0f); glVertex3f(-1.2f, -0.7f, -2.0f);
+    glNormal3f(0.8f, 0.6f, 0.0f); glVertex3f(-0.2f, -0.9f, -6.0f);
+    glNormal3f(0.0f, 1.0f, 0.0f); glVertex3f(2.0f, -1.5f, -35.0f);
+    glEnd();
+    glDisable(GL_LIGHTING);
     glFlush();
 }
 
