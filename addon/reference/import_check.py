@@ -49,8 +49,8 @@ import numpy as np
 
 from ..gl.enums import GL_CCW, GL_FLAT, GL_FRONT, GL_FRONT_AND_BACK, GL_POINTS
 from ..lighting.equation import eye_positions, light_vertices, shade_primitive
-from ..scene.clipping import (clip_segments, clip_triangles, lerp, mix, planes_in_force, points_kept,
-                              weight_slack_of)
+from ..scene.clipping import (clip_segments, clip_triangles, lerp, mix, mixes_depth_test, planes_in_force,
+                              points_kept, weight_slack_of)
 from ..scene.description import Batch, Frame, describe
 from ..scene.triangulate import line_segments, triangulate
 from ..scene.window import window_coordinates
@@ -169,6 +169,7 @@ def _facing_is_rounding(corners: np.ndarray, slack: np.ndarray | None = None) ->
 def predict_feedback(frame: Frame) -> list[PredictedItem]:
     """What Mesa's feedback of this frame's display() must hold, in drawing order."""
     items: list[PredictedItem] = []
+    mixed = mixes_depth_test(frame.primitives)
     for primitive in frame.primitives:
         count = primitive.positions.shape[0]
         if count == 0:
@@ -177,7 +178,7 @@ def predict_feedback(frame: Frame) -> list[PredictedItem]:
         lit = shade_primitive(primitive)
         front = np.asarray(lit.front, dtype=np.float64)
         back = front if lit.back is None else np.asarray(lit.back, dtype=np.float64)
-        planes = planes_in_force(primitive, eye)   # user planes; near and far without the depth test
+        planes = planes_in_force(primitive, eye, mixed)   # user planes; near and far where the importer clips
         flat = primitive.shade_model == GL_FLAT
         source = primitive.position
 

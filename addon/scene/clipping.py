@@ -36,9 +36,10 @@ allows on top of its tolerance.
 The view volume's own planes are not applied: Blender's camera clips (and GL's guard band
 makes x and y clipping invisible); a primitive reaching outside the view volume is reported
 by ``reference.import_check``. The exception is geometry drawn without the depth test: its
-depths say drawing order (``draw_order``), so no camera clips it, and where it reaches beyond
-GL's near or far plane those two are applied first, as Mesa's clipper orders them
-(``planes_in_force``).
+depths say drawing order (``draw_order``), so no camera clips it (nor anything else in a frame
+that also has depth-tested geometry: the camera's clip range is widened past GL's planes), and
+where it reaches beyond GL's near or far plane those two are applied first, as Mesa's clipper
+orders them (``planes_in_force``).
 """
 from __future__ import annotations
 
@@ -72,17 +73,29 @@ def depth_range_planes(projection: np.ndarray) -> np.ndarray:
     return np.stack([projection[3] + projection[2], projection[3] - projection[2]])
 
 
-def planes_in_force(primitive, eye: np.ndarray) -> np.ndarray | None:
+def mixes_depth_test(primitives) -> bool:
+    """Some primitive drawn with the depth test and some without: draw_order then widens the
+    camera's clip range past GL's near and far planes, so it clips neither kind there."""
+    drawn = {bool(primitive.depth_test) for primitive in primitives if len(primitive.positions)}
+    return len(drawn) == 2
+
+
+def planes_in_force(primitive, eye: np.ndarray, mixed: bool = False) -> np.ndarray | None:
     """(P, 4) the planes the importer clips ``primitive`` (its (V, 4) ``eye`` positions) against:
-    its user clip planes, after GL's near and far planes where it was drawn without the depth
-    test and some vertex lies beyond one of them; None where there are none."""
+    its user clip planes, after GL's near and far planes where no camera clips it there (drawn
+    without the depth test, or with it in a frame that ``mixes_depth_test``: ``mixed``) and some
+    vertex lies beyond one of them; None where there are none."""
     planes = primitive.clip_planes
-    if primitive.depth_test or len(eye) == 0:
+    if (primitive.depth_test and not mixed) or not reaches_beyond_depth_range(primitive, eye):
         return planes
     depth = depth_range_planes(primitive.projection)
-    if not (distances(eye, depth) < 0.0).any():
-        return planes
     return depth if planes is None else np.concatenate([depth, np.asarray(planes, dtype=np.float64)])
+
+
+def reaches_beyond_depth_range(primitive, eye: np.ndarray) -> bool:
+    """Some of the (V, 4) ``eye`` positions lies beyond GL's near or far plane: Mesa's draw module
+    then sends the whole draw through its clipping pipeline (z has no guard band)."""
+    return len(eye) > 0 and bool((distances(eye, depth_range_planes(primitive.projection)) < 0.0).any())
 
 
 def distances(eye: np.ndarray, planes: np.ndarray) -> np.ndarray:

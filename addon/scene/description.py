@@ -18,10 +18,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..gl.enums import GL_QUADS
 from ..gl.state import Fog, LightingSetup, Primitive
 from ..lighting.equation import eye_normals, eye_positions
-from .clipping import clip_triangles, mix, planes_in_force
-from .triangulate import rasterised_triangles
+from .clipping import clip_triangles, mix, mixes_depth_test, planes_in_force, reaches_beyond_depth_range
+from .triangulate import rasterised_triangles, triangulate
 
 
 @dataclass
@@ -83,6 +84,7 @@ class SceneDescription:
     unlit_primitives: list[Primitive]     # points and lines: recorded, not lit
     unlit_draw_order: list[int] = field(default_factory=list)  # one per unlit primitive, same numbering
     label: str = ""
+    mixes_depth_test: bool = False  # drawn with and without the depth test (clipping.mixes_depth_test)
 
     @property
     def eye_to_world(self) -> np.ndarray:
@@ -133,6 +135,7 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
     unlit_order: list[int] = []
     projection = np.eye(4)
     drawn = 0  # triangles and unlit primitives so far: the frame's drawing order
+    mixed = mixes_depth_test(frame.primitives)
     for primitive in frame.primitives:
         count = primitive.positions.shape[0]
         triangles, provoking = split(primitive.mode, count)
@@ -155,7 +158,12 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             vertex_setups = [primitive.setups[i] for i in primitive.setup_index.tolist()]
         colors = primitive.colors
         sources = weights = slack = None
-        planes = planes_in_force(primitive, eye)
+        planes = planes_in_force(primitive, eye, mixed)
+        if split is rasterised_triangles and primitive.mode == GL_QUADS and reaches_beyond_depth_range(
+                primitive, eye):
+            # A draw that needs clipping goes through Mesa's draw pipeline, which splits quads as
+            # feedback reports them (triangulate), not as llvmpipe's own path draws them.
+            triangles, provoking = triangulate(primitive.mode, count)
         if planes is not None:
             clipped = clip_triangles(eye, triangles, provoking, planes, primitive.projection)
             triangles, provoking = clipped.triangles, clipped.provoking
@@ -221,4 +229,4 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
     return SceneDescription(window_size=frame.window_size, viewport=frame.viewport,
                             clear_color=frame.clear_color, projection=projection, view=view,
                             batches=batches, unlit_primitives=unlit, unlit_draw_order=unlit_order,
-                            label=frame.label)
+                            label=frame.label, mixes_depth_test=mixed)

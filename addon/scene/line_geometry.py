@@ -114,7 +114,7 @@ def _quads(primitive: Primitive, description: SceneDescription, depth: float | N
     count = primitive.positions.shape[0]
     projection = np.asarray(primitive.projection, dtype=np.float64)
     eye = eye_positions(primitive.modelview, primitive.positions)
-    planes = planes_in_force(primitive, eye)
+    planes = planes_in_force(primitive, eye, description.mixes_depth_test)
     if primitive.mode == GL_POINTS:
         kept = np.flatnonzero(np.ones(count, dtype=bool) if planes is None else points_kept(eye, planes))
         if len(kept) == 0:

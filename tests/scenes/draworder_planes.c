@@ -1,6 +1,8 @@
 /* draworder_planes.c: geometry drawn with GL_DEPTH_TEST off that reaches
  * beyond GL's near and far planes, which clip it whatever the depth test.
- * A lit sphere drawn with the depth test, then without it a triangle
+ * A lit sphere and a floor reaching past the far plane drawn with the
+ * depth test (GL clips the floor there, and so must the importer: the
+ * camera's clip range holds the drawing-order depths), then without it a triangle
  * with one vertex between the eye and the near plane, a triangle and a
  * line reaching past the far plane (each drawn over the sphere: the later
  * drawn wins), all with one colour per vertex under perspective, and a lit
@@ -30,6 +32,12 @@ void display(void)
     glutSolidSphere(0.6, 16, 12);
     glPopMatrix();
     glDisable(GL_LIGHTING);
+    glBegin(GL_QUADS);
+    glColor3f(0.9f, 0.6f, 0.1f); glVertex3f(0.4f, -2.4f, -8.0f);
+    glColor3f(0.2f, 0.7f, 0.9f); glVertex3f(3.0f, -2.4f, -8.0f);
+    glColor3f(0.9f, 0.9f, 0.9f); glVertex3f(6.0f, -3.0f, -30.0f);
+    glColor3f(0.6f, 0.1f, 0.7f); glVertex3f(1.0f, -3.0f, -30.0f);
+    glEnd();
     glDisable(GL_DEPTH_TEST);
     glBegin(GL_TRIANGLES);
     glColor3f(1.0f, 0.1f, 0.1f); glVertex3f(-0.3f, -0.3f, -0.5f);
