@@ -126,3 +126,43 @@ def test_untested_geometry_beyond_the_near_and_far_planes_is_clipped_there():
         used = np.unique(batch.triangles)
         assert inside[used].all() == clipped
     assert _description(depth_test=False).batches[0].clip_sources is None   # inside both: not cut
+
+
+def test_quads_a_draw_clips_are_split_as_mesas_clipping_pipeline_splits_them():
+    """llvmpipe draws a quad along its 0–2 diagonal, but a draw its clipper cuts (here at the far
+    plane) goes through Mesa's draw pipeline, split along 1–3 as feedback reports (triangulate).
+    (Against Mesa's frame: draworder_planes.c's floor and clipteapot.c 's' in the parity test.)"""
+    from legacy_gl.addon.gl.enums import GL_QUADS
+    from legacy_gl.addon.scene.triangulate import rasterised_triangles
+    inside = tuple(((x, y, -4.0 - y), (0.5, 0.5, 0.5)) for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)))
+    reaching = inside[:2] + (((1.0, 1.0, -30.0), (0.5, 0.5, 0.5)),) + inside[3:]   # vertex 2 past the far plane
+    batch, = _description(depth_test=False, mode=GL_QUADS, vertices=inside).batches
+    assert {tuple(t) for t in batch.triangles} == {tuple(t) for t in rasterised_triangles(GL_QUADS, 4)[0]}
+    batch, = _description(depth_test=False, mode=GL_QUADS, vertices=reaching).batches
+    assert (0, 1, 3) in {tuple(t) for t in batch.triangles}   # the 1-3 split's uncut half, whole
+
+
+def test_depth_tested_geometry_is_clipped_too_where_the_frame_mixes_the_depth_test():
+    """Drawing-order bands widen the camera's clip range past GL's planes (draw_order), so in such
+    a frame the importer clips depth-tested geometry at GL's near and far planes as well."""
+    gl = GLState()
+    gl.glMatrixMode(GL_PROJECTION)
+    gl.gluPerspective(55.0, SIZE[0] / SIZE[1], 1.0, 20.0)
+    gl.glMatrixMode(GL_MODELVIEW)
+    gl.glEnable(GL_DEPTH_TEST)
+    gl.glBegin(GL_TRIANGLES)
+    for (x, y, z), colour in (((-1.0, -0.8, -3.0), (1, 0, 0)), ((1.0, -0.8, -3.0), (0, 1, 0)),
+                              ((0.0, 1.0, -30.0), (0, 0, 1))):
+        gl.glColor3f(*colour)
+        gl.glVertex3f(x, y, z)
+    gl.glEnd()
+    tested_only = describe(Frame(list(gl.primitives), SIZE, (0, 0, *SIZE), (0.0, 0.0, 0.0, 0.0), None))
+    gl.glDisable(GL_DEPTH_TEST)
+    gl.glBegin(GL_TRIANGLES)
+    for x, y in ((-0.2, -0.2), (0.2, -0.2), (0.0, 0.2)):
+        gl.glVertex3f(x, y, -2.0)
+    gl.glEnd()
+    mixed = describe(Frame(gl.primitives, SIZE, (0, 0, *SIZE), (0.0, 0.0, 0.0, 0.0), None))
+    assert tested_only.batches[0].clip_sources is None                 # the camera clips it
+    tested = next(batch for batch in mixed.batches if batch.depth_test)
+    assert tested.clip_sources is not None and len(tested.triangles) == 2  # cut at the far plane

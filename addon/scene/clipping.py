@@ -92,6 +92,15 @@ def planes_in_force(primitive, eye: np.ndarray, mixed: bool = False) -> np.ndarr
     return depth if planes is None else np.concatenate([depth, np.asarray(planes, dtype=np.float64)])
 
 
+def goes_through_mesa_clipper(primitive, eye: np.ndarray) -> bool:
+    """Some of the (V, 4) ``eye`` positions lies outside an enabled user clip plane or beyond GL's
+    near or far plane: Mesa's draw module then sends the whole draw through its pipeline, which
+    splits quads as feedback reports them (``triangulate``), not as llvmpipe's own path draws them."""
+    planes = primitive.clip_planes
+    outside_user_plane = planes is not None and len(eye) > 0 and bool((distances(eye, planes) < 0.0).any())
+    return outside_user_plane or reaches_beyond_depth_range(primitive, eye)
+
+
 def reaches_beyond_depth_range(primitive, eye: np.ndarray) -> bool:
     """Some of the (V, 4) ``eye`` positions lies beyond GL's near or far plane: Mesa's draw module
     then sends the whole draw through its clipping pipeline (z has no guard band)."""

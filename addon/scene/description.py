@@ -21,7 +21,7 @@ import numpy as np
 from ..gl.enums import GL_QUADS
 from ..gl.state import Fog, LightingSetup, Primitive
 from ..lighting.equation import eye_normals, eye_positions
-from .clipping import clip_triangles, mix, mixes_depth_test, planes_in_force, reaches_beyond_depth_range
+from .clipping import clip_triangles, goes_through_mesa_clipper, mix, mixes_depth_test, planes_in_force
 from .triangulate import rasterised_triangles, triangulate
 
 
@@ -159,11 +159,8 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
         colors = primitive.colors
         sources = weights = slack = None
         planes = planes_in_force(primitive, eye, mixed)
-        if split is rasterised_triangles and primitive.mode == GL_QUADS and reaches_beyond_depth_range(
-                primitive, eye):
-            # A draw that needs clipping goes through Mesa's draw pipeline, which splits quads as
-            # feedback reports them (triangulate), not as llvmpipe's own path draws them.
-            triangles, provoking = triangulate(primitive.mode, count)
+        if split is rasterised_triangles and primitive.mode == GL_QUADS and goes_through_mesa_clipper(primitive, eye):
+            triangles, provoking = triangulate(primitive.mode, count)  # the pipeline's split
         if planes is not None:
             clipped = clip_triangles(eye, triangles, provoking, planes, primitive.projection)
             triangles, provoking = clipped.triangles, clipped.provoking

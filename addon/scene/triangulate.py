@@ -12,7 +12,10 @@ One split differs between what Mesa reports and what it draws: feedback gives a
 quad as (0, 1, 3), (1, 2, 3), but llvmpipe rasterises it along the other diagonal,
 (0, 1, 2), (0, 2, 3) (tests/test_blender_parity.py shows it on a rendered frame).
 ``triangulate`` is the split feedback reports; ``rasterised_triangles`` the one
-the frame shows, which is what Blender must draw.
+the frame shows, which is what Blender must draw — but for a draw Mesa clips (a vertex
+outside a user clip plane, or beyond the near or far plane): its draw module sends that
+through the clipping pipeline, which splits quads as feedback does (``describe`` then uses
+``triangulate``; ``clipping.goes_through_mesa_clipper``).
 """
 from __future__ import annotations
 
