@@ -96,6 +96,8 @@ CASES = [
     (SCENES / "draworder.c", "f", 0),
     (SCENES / "draworder_planes.c", "", 0),
     (SCENES / "draworder_planes.c", "f", 0),
+    (SCENES / "clipquads.c", "", 0),
+    (SCENES / "clipquads.c", "f", 0),
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 # Scenes drawn by the GLU tessellator, whose triangles need not be GLU 9's (the diagonals may
