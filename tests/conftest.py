@@ -62,6 +62,7 @@ MODULE_MARKERS = {
     "test_bench": ("blender", "mesa", "slow"),
     "test_fog_blend": (),
     "test_line_facing": ("blender", "mesa"),  # the winding test needs neither; the rest do
+    "test_draw_order_interpolation": (),  # neither bpy nor Mesa
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),

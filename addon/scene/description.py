@@ -18,10 +18,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..gl.enums import GL_QUADS
 from ..gl.state import Fog, LightingSetup, Primitive
 from ..lighting.equation import eye_normals, eye_positions
-from .clipping import clip_triangles, mix
-from .triangulate import rasterised_triangles
+from .clipping import clip_triangles, goes_through_mesa_clipper, mix, mixes_depth_test, planes_in_force
+from .triangulate import rasterised_triangles, triangulate
 
 
 @dataclass
@@ -83,6 +84,7 @@ class SceneDescription:
     unlit_primitives: list[Primitive]     # points and lines: recorded, not lit
     unlit_draw_order: list[int] = field(default_factory=list)  # one per unlit primitive, same numbering
     label: str = ""
+    mixes_depth_test: bool = False  # drawn with and without the depth test (clipping.mixes_depth_test)
 
     @property
     def eye_to_world(self) -> np.ndarray:
@@ -133,6 +135,7 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
     unlit_order: list[int] = []
     projection = np.eye(4)
     drawn = 0  # triangles and unlit primitives so far: the frame's drawing order
+    mixed = mixes_depth_test(frame.primitives)
     for primitive in frame.primitives:
         count = primitive.positions.shape[0]
         triangles, provoking = split(primitive.mode, count)
@@ -155,8 +158,11 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
             vertex_setups = [primitive.setups[i] for i in primitive.setup_index.tolist()]
         colors = primitive.colors
         sources = weights = slack = None
-        if primitive.clip_planes is not None:
-            clipped = clip_triangles(eye, triangles, provoking, primitive.clip_planes, primitive.projection)
+        planes = planes_in_force(primitive, eye, mixed)
+        if split is rasterised_triangles and primitive.mode == GL_QUADS and goes_through_mesa_clipper(primitive, eye):
+            triangles, provoking = triangulate(primitive.mode, count)  # the pipeline's split
+        if planes is not None:
+            clipped = clip_triangles(eye, triangles, provoking, planes, primitive.projection)
             triangles, provoking = clipped.triangles, clipped.provoking
             # New vertices carry the interpolated position, normal and colour (what per-fragment
             # shading interpolates); their lit colour is the mix of their sources' (corner_data).
@@ -220,4 +226,4 @@ def describe(frame: Frame, split=rasterised_triangles) -> SceneDescription:
     return SceneDescription(window_size=frame.window_size, viewport=frame.viewport,
                             clear_color=frame.clear_color, projection=projection, view=view,
                             batches=batches, unlit_primitives=unlit, unlit_draw_order=unlit_order,
-                            label=frame.label)
+                            label=frame.label, mixes_depth_test=mixed)
