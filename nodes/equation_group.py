@@ -23,6 +23,7 @@ SHADER_PREFIX = "GL lighting"
 VERTEX_PREFIX = "GL vertex lighting"
 RATIONAL_SUFFIX = " | over w"
 CLIPPED_SUFFIX = " | clipped"
+PER_POINT_SUFFIX = " | per point"
 
 
 def group_name(prefix: str, key: LightingKey) -> str:
@@ -76,8 +77,10 @@ def shader_group(key: LightingKey, per_corner: bool = False) -> bpy.types.Shader
 
 
 def vertex_group(key: LightingKey, per_corner: bool = False, rational: bool = False,
-                 clipped: bool = False) -> bpy.types.GeometryNodeTree:
-    """The per-vertex geometry-nodes group of a key: stores gl_lit (and gl_lit_back) on corners.
+                 clipped: bool = False, per_point: bool = False) -> bpy.types.GeometryNodeTree:
+    """The per-vertex geometry-nodes group of a key: stores gl_lit (and gl_lit_back) on corners,
+    or with ``per_point`` on points (a mesh whose corners of one GL vertex share a point, its
+    attributes on the POINT domain: corner_data.shared_points), lighting each point once.
 
     Flat shading reads the provoking vertex's position from a ``gl_position`` corner
     attribute where the mesh has one (its normal and colour are already copied).
@@ -88,12 +91,13 @@ def vertex_group(key: LightingKey, per_corner: bool = False, rational: bool = Fa
     three corners' lighting (``gl_clip_source_0..2`` and ``gl_clip_weights``, see
     addon/scene/corner_data.py); the group lights every corner, then mixes."""
     key_text = (group_key_text(key, per_corner) + (RATIONAL_SUFFIX if rational else "")
-                + (CLIPPED_SUFFIX if clipped else ""))
+                + (CLIPPED_SUFFIX if clipped else "") + (PER_POINT_SUFFIX if per_point else ""))
     group = _existing(key_text, "GeometryNodeTree")
     if group is not None:
         return group
     group = bpy.data.node_groups.new(group_name(VERTEX_PREFIX, key) + ("*" if per_corner else "")
-                                     + ("/w" if rational else "") + (" clipped" if clipped else ""),
+                                     + ("/w" if rational else "") + (" clipped" if clipped else "")
+                                     + (" points" if per_point else ""),
                                      "GeometryNodeTree")
     group["legacy_gl_key"] = key_text
     graph = Graph(group)
@@ -152,7 +156,8 @@ def vertex_group(key: LightingKey, per_corner: bool = False, rational: bool = Fa
         for channel, axis in zip(("Red", "Green", "Blue"), ("X", "Y", "Z")):
             graph.feed(combine.inputs[channel], split.outputs[axis])
         graph.feed(combine.inputs["Alpha"], alpha)
-        store = graph.node("GeometryNodeStoreNamedAttribute", data_type="FLOAT_COLOR", domain="CORNER")
+        store = graph.node("GeometryNodeStoreNamedAttribute", data_type="FLOAT_COLOR",
+                           domain="POINT" if per_point else "CORNER")
         store.inputs["Name"].default_value = attribute
         graph.feed(store.inputs["Geometry"], geometry)
         graph.feed(store.inputs["Selection"], selection.outputs["Selection"])

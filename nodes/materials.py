@@ -208,12 +208,18 @@ def remove_vertex_modifier(obj: bpy.types.Object, material: bpy.types.Material) 
         obj.modifiers.remove(modifier)
 
 
+def _per_point(mesh) -> bool:
+    """Whether the mesh's corners of one GL vertex share a point (its lighting inputs on points)."""
+    normal = mesh.attributes.get(NORMAL_ATTRIBUTE)
+    return normal is not None and normal.domain == "POINT"
+
+
 def install_vertex_modifier(obj: bpy.types.Object, material, key: LightingKey, lights) -> bpy.types.Modifier:
     """A geometry-nodes modifier lighting ``material``'s corners of ``obj`` with the key's group."""
     remove_vertex_modifier(obj, material)
     attributes = obj.data.attributes
     group = vertex_group(key, _per_corner(material), INVERSE_W_ATTRIBUTE in attributes,
-                         clipped=CLIP_WEIGHTS_ATTRIBUTE in attributes)
+                         clipped=CLIP_WEIGHTS_ATTRIBUTE in attributes, per_point=_per_point(obj.data))
     name = _modifier_name(material)
     modifier = obj.modifiers.new(name, "NODES")
     modifier.node_group = group

@@ -34,16 +34,31 @@ class MeshAttributeError(ValueError):
     pass
 
 
+def _corner_points(mesh: bpy.types.Mesh) -> np.ndarray:
+    points = np.empty(len(mesh.loops), dtype=np.int32)
+    mesh.loops.foreach_get("vertex_index", points)
+    return points
+
+
 def _corner_attribute(mesh: bpy.types.Mesh, name: str, width: int, field: str) -> np.ndarray | None:
+    """Per corner: a corner attribute as it is, a point attribute (corners of one GL vertex
+    sharing a point, corner_data.shared_points) as each corner's point's value."""
     attribute = mesh.attributes.get(name)
     if attribute is None:
         return None
-    if attribute.domain != "CORNER":
-        raise MeshAttributeError(f"mesh {mesh.name!r}: attribute {name!r} must be on face corners, "
+    if attribute.domain not in ("CORNER", "POINT"):
+        raise MeshAttributeError(f"mesh {mesh.name!r}: attribute {name!r} must be on face corners or points, "
                                  f"not {attribute.domain}")
-    values = np.empty(len(mesh.loops) * width, dtype=np.float32)
+    values = np.empty(len(attribute.data) * width, dtype=np.float32)
     attribute.data.foreach_get(field, values)
-    return values.reshape(-1, width).astype(np.float64)
+    values = values.reshape(-1, width).astype(np.float64)
+    return values[_corner_points(mesh)] if attribute.domain == "POINT" else values
+
+
+def _lighting_domain(mesh: bpy.types.Mesh) -> str:
+    """Where the mesh keeps its lighting inputs, so its lit colours go there too."""
+    normal = mesh.attributes.get(NORMAL_ATTRIBUTE)
+    return "POINT" if normal is not None and normal.domain == "POINT" else "CORNER"
 
 
 def corner_mask(obj: bpy.types.Object, material: bpy.types.Material) -> np.ndarray:
@@ -57,13 +72,13 @@ def corner_mask(obj: bpy.types.Object, material: bpy.types.Material) -> np.ndarr
     return np.repeat(np.isin(indices, slots), totals)
 
 
-def _ensure_color_attribute(mesh: bpy.types.Mesh, name: str):
+def _ensure_color_attribute(mesh: bpy.types.Mesh, name: str, domain: str = "CORNER"):
     attribute = mesh.attributes.get(name)
-    if attribute is not None and (attribute.domain != "CORNER" or attribute.data_type != "FLOAT_COLOR"):
+    if attribute is not None and (attribute.domain != domain or attribute.data_type != "FLOAT_COLOR"):
         mesh.attributes.remove(attribute)
         attribute = None
     if attribute is None:
-        attribute = mesh.attributes.new(name, "FLOAT_COLOR", "CORNER")
+        attribute = mesh.attributes.new(name, "FLOAT_COLOR", domain)
     return attribute
 
 
@@ -199,13 +214,16 @@ def write_corner_colors(obj: bpy.types.Object, material: bpy.types.Material, cam
     if inverse_w is not None:  # vertices of w != 1: GL's interpolation needs colour / w too
         outputs += [(name + OVER_W_SUFFIX, None if values is None else values * inverse_w[mask])
                     for name, values in outputs]
+    domain = _lighting_domain(mesh)
+    # On points, each masked corner's colour goes to its point (corners of a point agree).
+    targets = _corner_points(mesh)[mask] if domain == "POINT" else mask
     for name, values in outputs:
         if values is None:
             continue
-        attribute = _ensure_color_attribute(mesh, name)
-        stored = np.empty(len(mesh.loops) * 4, dtype=np.float32)
+        attribute = _ensure_color_attribute(mesh, name, domain)
+        stored = np.empty(len(attribute.data) * 4, dtype=np.float32)
         attribute.data.foreach_get("color", stored)
         stored = stored.reshape(-1, 4)
-        stored[mask] = values
+        stored[targets] = values
         attribute.data.foreach_set("color", stored.ravel())
     mesh.update()

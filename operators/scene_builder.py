@@ -101,65 +101,98 @@ def _select_every_edge(mesh) -> None:
         "value", np.ones(len(mesh.edges), dtype=bool))
 
 
+def _write_topology(mesh, corner_points: np.ndarray, point_count: int) -> None:
+    """Triangles of shared points: corners, faces, and each distinct side once as an edge
+    (written rather than found: calc_edges hashes every corner pair)."""
+    count = len(corner_points) // 3
+    mesh.loops.add(3 * count)
+    mesh.attributes[".corner_vert"].data.foreach_set("value", corner_points.astype(np.int32))
+    mesh.polygons.add(count)
+    mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * count, 3, dtype=np.int32))
+    triangles = corner_points.reshape(-1, 3).astype(np.int64)
+    # Corner k's edge runs to the next corner of its triangle; triangles sharing a side share its edge.
+    starts, ends = triangles.ravel(), np.roll(triangles, -1, axis=1).ravel()
+    low, high = np.minimum(starts, ends), np.maximum(starts, ends)
+    sides, corner_edges = np.unique(low * point_count + high, return_inverse=True)
+    mesh.edges.add(len(sides))
+    mesh.attributes[".edge_verts"].data.foreach_set(
+        "value", np.stack([sides // point_count, sides % point_count], axis=1).astype(np.int32).ravel())
+    mesh.attributes[".corner_edge"].data.foreach_set("value", corner_edges.reshape(-1).astype(np.int32))
+
+
 def _write_mesh(mesh, corners: CornerData) -> None:
     # Whole arrays through the mesh's attributes: "position" and ".corner_vert" take them at
     # memory speed, where MeshVertex.co and MeshLoop.vertex_index go item by item.
     count = corners.triangle_count
-    positions = corners.positions.astype(np.float32)
-    mesh.vertices.add(3 * count)
+    shared = corners.corner_points is not None
+    # Shared points carry the data on the POINT domain: ``one`` takes a corner array to the points
+    # (any corner of a point will do: they carry the same values, corner_data.shared_points).
+    if shared:
+        point_count = corners.point_count
+        first_corner = np.empty(point_count, dtype=np.int64)
+        first_corner[corners.corner_points] = np.arange(len(corners.corner_points))
+        domain, one = "POINT", (lambda values: values[first_corner])
+    else:
+        domain, one = "CORNER", (lambda values: values)
+    positions = one(corners.positions).astype(np.float32)
+    mesh.vertices.add(len(positions))
     mesh.attributes["position"].data.foreach_set("vector", positions.ravel())
-    mesh.loops.add(3 * count)
-    mesh.attributes[".corner_vert"].data.foreach_set("value", np.arange(3 * count, dtype=np.int32))
-    mesh.polygons.add(count)
-    mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * count, 3, dtype=np.int32))
-    # The edges, written rather than found (calc_edges hashes every corner pair): triangle t
-    # has corners 3t, 3t+1, 3t+2, and corner k's edge runs to the next corner of its triangle.
-    first = np.arange(0, 3 * count, 3, dtype=np.int32)
-    mesh.edges.add(3 * count)
-    mesh.attributes[".edge_verts"].data.foreach_set(
-        "value", np.stack([first, first + 1, first + 1, first + 2, first, first + 2], axis=1).ravel())
-    mesh.attributes[".corner_edge"].data.foreach_set("value", np.arange(3 * count, dtype=np.int32))
+    if shared:
+        _write_topology(mesh, corners.corner_points, point_count)
+    else:
+        mesh.loops.add(3 * count)
+        mesh.attributes[".corner_vert"].data.foreach_set("value", np.arange(3 * count, dtype=np.int32))
+        mesh.polygons.add(count)
+        mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * count, 3, dtype=np.int32))
+        # The edges, written rather than found (calc_edges hashes every corner pair): triangle t
+        # has corners 3t, 3t+1, 3t+2, and corner k's edge runs to the next corner of its triangle.
+        first = np.arange(0, 3 * count, 3, dtype=np.int32)
+        mesh.edges.add(3 * count)
+        mesh.attributes[".edge_verts"].data.foreach_set(
+            "value", np.stack([first, first + 1, first + 1, first + 2, first, first + 2], axis=1).ravel())
+        mesh.attributes[".corner_edge"].data.foreach_set("value", np.arange(3 * count, dtype=np.int32))
     mesh.update()
     _select_every_edge(mesh)
-    vectors = {NORMAL_ATTRIBUTE: corners.normals, POSITION_ATTRIBUTE: corners.lit_positions}
-    if corners.inverse_w is not None:  # Phong interpolates these as GL does its varyings (see below)
-        vectors.update({name + OVER_W_SUFFIX: values * corners.inverse_w[:, None]
+    inverse_w = None if corners.inverse_w is None else one(corners.inverse_w)
+    vectors = {NORMAL_ATTRIBUTE: one(corners.normals), POSITION_ATTRIBUTE: one(corners.lit_positions)}
+    if inverse_w is not None:  # Phong interpolates these as GL does its varyings (see below)
+        vectors.update({name + OVER_W_SUFFIX: values * inverse_w[:, None]
                         for name, values in list(vectors.items())})
     for name, values in vectors.items():
-        mesh.attributes.new(name, "FLOAT_VECTOR", "CORNER").data.foreach_set(
+        mesh.attributes.new(name, "FLOAT_VECTOR", domain).data.foreach_set(
             "vector", values.astype(np.float32).ravel())
-    colours = {COLOR_ATTRIBUTE: corners.colors, LIT_ATTRIBUTE: corners.lit}
+    colours = {COLOR_ATTRIBUTE: one(corners.colors), LIT_ATTRIBUTE: one(corners.lit)}
     if corners.lit_back is not None:
-        colours[LIT_BACK_ATTRIBUTE] = corners.lit_back
-    if corners.inverse_w is not None:
+        colours[LIT_BACK_ATTRIBUTE] = one(corners.lit_back)
+    if inverse_w is not None:
         # GL's interpolation weights carry 1/w: interpolate colour/w and 1/w, then divide.
-        mesh.attributes.new(INVERSE_W_ATTRIBUTE, "FLOAT", "CORNER").data.foreach_set(
-            "value", corners.inverse_w.astype(np.float32))
+        mesh.attributes.new(INVERSE_W_ATTRIBUTE, "FLOAT", domain).data.foreach_set(
+            "value", inverse_w.astype(np.float32))
         for name in list(colours):
-            colours[name + OVER_W_SUFFIX] = colours[name] * corners.inverse_w[:, None]
+            colours[name + OVER_W_SUFFIX] = colours[name] * inverse_w[:, None]
     for name, values in colours.items():
-        mesh.color_attributes.new(name, "FLOAT_COLOR", "CORNER").data.foreach_set(
+        mesh.color_attributes.new(name, "FLOAT_COLOR", domain).data.foreach_set(
             "color", values.astype(np.float32).ravel())
     if corners.fog_coordinates is not None:  # a varying: over 1/w like the others where w != 1
-        fog = {FOG_COORDINATE_ATTRIBUTE: corners.fog_coordinates}
-        if corners.inverse_w is not None:
-            fog[FOG_COORDINATE_ATTRIBUTE + OVER_W_SUFFIX] = corners.fog_coordinates * corners.inverse_w
+        fog = {FOG_COORDINATE_ATTRIBUTE: one(corners.fog_coordinates)}
+        if inverse_w is not None:
+            fog[FOG_COORDINATE_ATTRIBUTE + OVER_W_SUFFIX] = fog[FOG_COORDINATE_ATTRIBUTE] * inverse_w
         for name, values in fog.items():
-            mesh.attributes.new(name, "FLOAT", "CORNER").data.foreach_set("value", values.astype(np.float32))
+            mesh.attributes.new(name, "FLOAT", domain).data.foreach_set("value", values.astype(np.float32))
     for name, values in (corners.materials or {}).items():
         vector = values.ndim == 2
-        mesh.attributes.new(name, "FLOAT_VECTOR" if vector else "FLOAT", "CORNER").data.foreach_set(
-            "vector" if vector else "value", values.astype(np.float32).ravel())
+        mesh.attributes.new(name, "FLOAT_VECTOR" if vector else "FLOAT", domain).data.foreach_set(
+            "vector" if vector else "value", one(values).astype(np.float32).ravel())
     if corners.clip_sources is not None:  # clipped corners mix the lighting of these corners
         for k, name in enumerate(CLIP_SOURCE_ATTRIBUTES):
             mesh.attributes.new(name, "INT", "CORNER").data.foreach_set(
                 "value", corners.clip_sources[:, k].astype(np.int32))
         mesh.attributes.new(CLIP_WEIGHTS_ATTRIBUTE, "FLOAT_VECTOR", "CORNER").data.foreach_set(
             "vector", corners.clip_weights.astype(np.float32).ravel())
-    # Every corner is a vertex of its own, every face a triangle of three of them and every
-    # edge one of a triangle's sides, so Mesh.validate finds nothing to fix but non-finite
-    # coordinates (which it zeroes; tests/test_mesh_writing.py); it costs seconds at a million
-    # triangles, so it runs only where it has something to do.
+    # Every face is a triangle of three distinct points and every edge one of a triangle's sides
+    # (once), so Mesh.validate finds nothing to fix but non-finite coordinates (which it zeroes;
+    # tests/test_mesh_writing.py; corner_data shares no points there); it costs seconds at a
+    # million triangles, so it runs only where it has something to do.
     if not np.isfinite(positions).all():
         mesh.validate(clean_customdata=False)
 

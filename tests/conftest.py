@@ -25,6 +25,7 @@ MODULE_MARKERS = {
     "test_blender_parity": ("blender", "mesa", "slow"),
     "test_blender_scene": ("blender",),
     "test_mesh_writing": ("blender",),
+    "test_shared_points": ("blender",),
     "test_event_animation": ("blender", "mesa", "slow"),
     "test_extension_package": ("blender", "slow"),
     "test_nodes": ("blender",),

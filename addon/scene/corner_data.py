@@ -63,6 +63,17 @@ class CornerData:
     # (3T,) the fog coordinate of each corner's own vertex (|z_eye|, even under flat shading:
     # GL interpolates it per fragment), where the batch was drawn with fog; None otherwise.
     fog_coordinates: np.ndarray | None = None
+    # (3T,) the mesh point of each corner, where corners of one GL vertex carry the same values
+    # (shared_points): the mesh then has one point per distinct vertex, its data on the POINT
+    # domain, and the per-vertex lighting runs once per point. None: every corner a point of its own.
+    corner_points: np.ndarray | None = None
+
+    @property
+    def point_count(self) -> int:
+        """Mesh points (corners sharing one count once)."""
+        if self.corner_points is None:
+            return 3 * self.triangle_count
+        return int(self.corner_points.max()) + 1 if len(self.corner_points) else 0
 
 
 def front_facing(batch: Batch, description: SceneDescription) -> np.ndarray:
@@ -240,6 +251,22 @@ def _clip_mixing(batch: Batch, corners: np.ndarray):
     return np.asarray(extra, dtype=np.int64), sources, weights
 
 
+def shared_points(vertices: np.ndarray, vertex_count: int) -> np.ndarray:
+    """(3T,) a mesh point for each corner of ``vertices`` (the corners' GL vertices): one per
+    vertex used, numbered in order of vertex. A triangle that names one vertex twice (a strip's
+    degenerate joint) gets points of its own: a Blender face cannot repeat a point."""
+    used = np.zeros(vertex_count, dtype=bool)
+    used[vertices] = True
+    rank = np.cumsum(used) - 1
+    points = rank[vertices]
+    triangles = points.reshape(-1, 3)
+    repeated = ((triangles[:, 0] == triangles[:, 1]) | (triangles[:, 1] == triangles[:, 2])
+                | (triangles[:, 0] == triangles[:, 2]))
+    if repeated.any():
+        triangles[repeated] = int(used.sum()) + np.arange(3 * int(repeated.sum())).reshape(-1, 3)
+    return points
+
+
 def corner_data(batch: Batch, description: SceneDescription, flat: bool,
                 triangle_depths: np.ndarray | None = None, per_fragment: bool = False) -> CornerData:
     """``triangle_depths``: (T,) window depths replacing GL's (see draw_order).
@@ -280,10 +307,19 @@ def corner_data(batch: Batch, description: SceneDescription, flat: bool,
     used = np.unique(inverse[source]) if len(distinct) > 1 else range(min(len(source), 1))
     if materials_vary([distinct[i] for i in used], batch.setup):
         materials = corner_materials(distinct, inverse[source])
+    # Per vertex (Gouraud) with GL's own depths and nothing clipped, every corner's values are its
+    # GL vertex's alone (positions, normals, colours, materials, 1/w, fog): corners of one vertex
+    # can be one mesh point. Flat shading (the provoking vertex's values), Phong and clipped or
+    # re-depthed corners keep a point per corner.
+    points = None
+    if not flat and not per_fragment and mixing is None and corner_depths is None and \
+            np.isfinite(mesh_world).all():
+        points = shared_points(corners, len(batch.eye_positions))
     return CornerData(positions=mesh_world[:, :3], lit_positions=world[source], normals=normals[source],
                       colors=batch.colors[source], lit=front[source],
                       lit_back=None if back is None else back[source], triangle_count=triangle_count,
                       inverse_w=inverse_w, materials=materials,
                       clip_sources=None if mixing is None else mixing[1],
                       clip_weights=None if mixing is None else mixing[2],
-                      fog_coordinates=None if batch.fog is None else fog_coordinates(batch.eye_positions)[corners])
+                      fog_coordinates=None if batch.fog is None else fog_coordinates(batch.eye_positions)[corners],
+                      corner_points=points)

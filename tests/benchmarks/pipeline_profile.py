@@ -20,7 +20,10 @@ The stages, in the order ``render`` runs them:
   render       the first frame (``pipeline.render_png``; it evaluates the geometry-nodes lighting)
 
 ``--gn-evaluation`` also times one evaluation of the built scene after the render (apart from
-the total), which is mostly the geometry-nodes lighting of every corner.
+the total), which is mostly the geometry-nodes lighting of every mesh point (corners of one GL
+vertex share a point: ``corner_data.shared_points``), and counts the points and corners lit.
+``--corner-path`` builds every corner as a point of its own (the lighting then runs per corner,
+as before shared points), for a side-by-side measurement.
 
 ``--profile STAGE`` runs cProfile over one stage (interpreter, describe, build, render) of the
 first run and prints its 25 most expensive functions by cumulative and by own time.
@@ -104,13 +107,15 @@ def patched(module, name: str, replacement):
 
 
 def run_once(scene_path: Path, blender: bool, engine: str, profile: str | None, render_size, output: Path,
-             gn_evaluation: bool = False) -> dict:
+             gn_evaluation: bool = False, corner_path: bool = False) -> dict:
+    from legacy_gl.addon.scene import corner_data as corner_data_module
     from legacy_gl.addon.scene import triangulate
     from legacy_gl.addon.scene.description import describe
     from legacy_gl.addon.script.importer import import_script
 
     clock = StageClock()
     extra: dict[str, float] = {}
+    counts: dict[str, int] = {}
     with clock.stage("interpreter"), profiled(profile == "interpreter", "interpreter"):
         result = import_script(str(scene_path))
     split = clock.wrap("triangulate", triangulate.rasterised_triangles)
@@ -132,6 +137,8 @@ def run_once(scene_path: Path, blender: bool, engine: str, profile: str | None, 
             for stage, targets in wrapped.items():
                 for module, name in targets:
                     stack.enter_context(patched(module, name, clock.wrap(stage, getattr(module, name))))
+            if corner_path:  # no shared points: every corner lit on its own
+                stack.enter_context(patched(corner_data_module, "shared_points", lambda *_: None))
             with clock.stage("build"), profiled(profile == "build", "build_scene"):
                 scene_builder.build_scene(scene, description, scene_path, render_size=render_size)
         for measure in (clock.seconds, clock.cpu):
@@ -145,10 +152,13 @@ def run_once(scene_path: Path, blender: bool, engine: str, profile: str | None, 
             started = time.perf_counter()
             bpy.context.view_layer.update()
             extra["gn evaluation"] = time.perf_counter() - started
+            lit = [obj.data for obj in scene.objects if obj.modifiers and obj.type == "MESH"]
+            counts["points lit"] = sum(len(mesh.vertices) for mesh in lit)
+            counts["corners lit"] = sum(len(mesh.loops) for mesh in lit)
     vertices = sum(len(batch.eye_positions) for batch in description.batches)
     triangles = sum(len(batch.triangles) for batch in description.batches)
     return {"seconds": dict(clock.seconds), "cpu": dict(clock.cpu), "vertices": vertices, "triangles": triangles,
-            "batches": len(description.batches), "extra": extra}
+            "batches": len(description.batches), "extra": extra, "counts": counts}
 
 
 def peak_memory_mb() -> float:
@@ -163,6 +173,8 @@ def main() -> None:
     parser.add_argument("--size", default=None, help="render size WxH (default: the script's window)")
     parser.add_argument("--no-blender", action="store_true", help="interpreter and description only")
     parser.add_argument("--profile", choices=("interpreter", "describe", "build", "render"), default=None)
+    parser.add_argument("--corner-path", action="store_true",
+                        help="a mesh point per corner (no shared points), as before shared points")
     parser.add_argument("--gn-evaluation", action="store_true",
                         help="after the render, time one evaluation of the scene (geometry-nodes lighting "
                              "of every corner), apart from the total")
@@ -173,7 +185,7 @@ def main() -> None:
         for index in range(options.repeat):
             run = run_once(options.scene, not options.no_blender, options.engine,
                            options.profile if index == 0 else None, render_size, Path(folder) / "frame.png",
-                           options.gn_evaluation)
+                           options.gn_evaluation, options.corner_path)
             runs.append(run)
             stages = [s for s in STAGES if s in run["seconds"]]
             print(f"run {index + 1}: " + "  ".join(f"{s} {run['seconds'][s]:.2f}" for s in stages)
@@ -189,6 +201,8 @@ def main() -> None:
         print(f"  {stage:<12} {wall:7.2f} s  ({cpu:6.2f} s){note}")
     for name in runs[0]["extra"]:
         print(f"  {name:<12} {statistics.median(run['extra'][name] for run in runs):7.2f} s  (apart from the total)")
+    for name, count in runs[0]["counts"].items():
+        print(f"  {name:<12} {count:,}")
     print(f"  peak memory  {peak_memory_mb():7.0f} MB (maximum resident set of this process)")
 
 

@@ -1,0 +1,111 @@
+"""Corners of one GL vertex share a mesh point (``corner_data.shared_points``), so the
+geometry-nodes lighting runs once per vertex instead of once per corner.
+
+Exactness: the lit colours of every corner, as the evaluated mesh holds them (a point's
+colour read at each of its corners), are bit-identical to those of the corner path (a
+point per corner, as before), on scenes with strips, fans, two-sided lighting, colour
+material, per-vertex materials, user clip planes and flat shading; the numpy method lights
+the shared points as the geometry nodes do.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import bpy
+import numpy as np
+import pytest
+
+from legacy_gl.addon.blender_contract import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, NORMAL_ATTRIBUTE
+from legacy_gl.addon.scene import corner_data as corner_data_module
+from legacy_gl.addon.scene.corner_data import shared_points
+from legacy_gl.nodes import materials as node_materials
+from legacy_gl.operators import pipeline, scene_builder
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENES = [ROOT / "examples" / "light.c", ROOT / "examples" / "movelight.c", ROOT / "examples" / "tent.c",
+          ROOT / "tests" / "scenes" / "arrays_strips.c", ROOT / "tests" / "scenes" / "twoside.c",
+          ROOT / "tests" / "scenes" / "colormaterial.c", ROOT / "tests" / "scenes" / "clipsphere.c",
+          ROOT / "tests" / "scenes" / "spotlights.c", ROOT / "tests" / "scenes" / "arrays_mesh.c",
+          ROOT / "tests" / "scenes" / "lightspaces.c", ROOT / "tests" / "scenes" / "fog_linear.c"]
+
+
+def _per_corner(mesh, name: str) -> np.ndarray | None:
+    attribute = mesh.attributes.get(name)
+    if attribute is None:
+        return None
+    values = np.empty(len(attribute.data) * 4, dtype=np.float32)
+    attribute.data.foreach_get("color", values)
+    values = values.reshape(-1, 4)
+    if attribute.domain == "POINT":
+        points = np.empty(len(mesh.loops), dtype=np.int32)
+        mesh.loops.foreach_get("vertex_index", points)
+        return values[points]
+    assert attribute.domain == "CORNER"
+    return values
+
+
+def _lit_corners(path: Path, shared: bool, method: str = "GEOMETRY_NODES", shading: str = "AUTO") -> list:
+    """Per lit object: (points, corners, gl_lit per corner, gl_lit_back per corner or None)."""
+    pipeline.empty_file()
+    original = corner_data_module.shared_points
+    if not shared:
+        corner_data_module.shared_points = lambda *_: None
+    try:
+        built = scene_builder.import_into(bpy.context.scene, path, shading=shading, approximate=True)
+    finally:
+        corner_data_module.shared_points = original
+    if method != "GEOMETRY_NODES":
+        for material in built.materials:
+            node_materials.install_shading(material, material[node_materials.MODE_PROPERTY], method)
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    result = []
+    for obj in built.objects:
+        if obj.type != "MESH" or NORMAL_ATTRIBUTE not in obj.data.attributes:
+            continue
+        mesh = obj.evaluated_get(depsgraph).data
+        result.append((len(mesh.vertices), len(mesh.loops), _per_corner(mesh, LIT_ATTRIBUTE),
+                       _per_corner(mesh, LIT_BACK_ATTRIBUTE)))
+    return result
+
+
+@pytest.mark.parametrize("path", SCENES, ids=lambda p: p.stem)
+def test_shared_points_light_every_corner_bit_identically(path):
+    shared, per_corner = _lit_corners(path, shared=True), _lit_corners(path, shared=False)
+    assert len(shared) == len(per_corner) and shared
+    for (points, corners, lit, back), (corner_points, corner_count, corner_lit, corner_back) in zip(shared, per_corner):
+        assert corners == corner_count and corner_points == corner_count and points <= corners
+        np.testing.assert_array_equal(lit, corner_lit)
+        assert (back is None) == (corner_back is None)
+        if back is not None:
+            np.testing.assert_array_equal(back, corner_back)
+
+
+@pytest.mark.parametrize("path", [ROOT / "examples" / "light.c", ROOT / "examples" / "movelight.c"],
+                         ids=lambda p: p.stem)
+def test_smooth_strips_light_each_vertex_once(path):
+    shared, per_corner = _lit_corners(path, shared=True), _lit_corners(path, shared=False)
+    points, corners = sum(item[0] for item in shared), sum(item[1] for item in shared)
+    assert points < corners / 2  # strips and meshes repeat vertices: a point for several corners
+    assert sum(item[0] for item in per_corner) == corners
+
+
+def test_flat_shading_keeps_a_point_per_corner():
+    for points, corners, _, _ in _lit_corners(ROOT / "examples" / "light.c", shared=True, shading="FLAT"):
+        assert points == corners
+
+
+def test_numpy_method_lights_shared_points_as_the_nodes_do():
+    path = ROOT / "examples" / "light.c"
+    nodes = _lit_corners(path, shared=True)
+    numpy = _lit_corners(path, shared=True, method="NUMPY")
+    assert len(nodes) == len(numpy) and nodes[0][0] < nodes[0][1]
+    for (_, _, lit, _), (_, _, numpy_lit, _) in zip(nodes, numpy):
+        assert np.abs(lit - numpy_lit).max() < 2e-4  # float32 nodes against the float64 core
+
+
+def test_a_degenerate_strip_triangle_gets_points_of_its_own():
+    # Triangles (0, 1, 2), (1, 1, 2) (a strip's joint naming vertex 1 twice) and (2, 1, 3).
+    points = shared_points(np.array([0, 1, 2, 1, 1, 2, 2, 1, 3]), 4)
+    triangles = points.reshape(-1, 3)
+    assert list(triangles[0]) == [0, 1, 2] and list(triangles[2]) == [2, 1, 3]
+    assert len(set(triangles[1].tolist())) == 3 and set(triangles[1].tolist()).isdisjoint(range(4))
