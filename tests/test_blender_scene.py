@@ -138,13 +138,16 @@ def test_mesh_corners_carry_gl_data(scene):
     mesh = obj.data
     batch = description.batches[0]
     corners = batch.triangles.reshape(-1)
-    assert len(mesh.polygons) == 2 and len(mesh.vertices) == 6  # every triangle owns its corners
-    normals = np.array([value.vector for value in mesh.attributes["gl_normal"].data])
+    # Smooth shading: the two triangles share the quad's two diagonal vertices (one point each).
+    assert len(mesh.polygons) == 2 and len(mesh.vertices) == 4 and len(mesh.loops) == 6
+    corner_points = np.array([loop.vertex_index for loop in mesh.loops])
+    assert list(corners) == [0, 1, 2, 0, 2, 3] and list(corner_points) == list(corners)
+    normals = np.array([value.vector for value in mesh.attributes["gl_normal"].data])[corner_points]
     np.testing.assert_allclose(normals, description.world_normals(batch)[corners], atol=1e-6)
     assert np.all(np.abs(np.linalg.norm(normals, axis=1) - 1) > 0.5)  # kept as GL has them: not unit
-    positions = np.array([vertex.co for vertex in mesh.vertices])
+    positions = np.array([vertex.co for vertex in mesh.vertices])[corner_points]
     np.testing.assert_allclose(positions, description.world_positions(batch)[corners], atol=1e-3)
-    assert mesh.attributes["gl_normal"].domain == "CORNER"
+    assert mesh.attributes["gl_normal"].domain == "POINT"
     assert mesh.color_attributes["gl_color"].data_type == "FLOAT_COLOR"
     # GL's winding: Blender's face normal points at GL's eye for a front-facing triangle.
     eye = np.linalg.inv(view)[:3, 3]
@@ -444,17 +447,25 @@ def test_a_vertex_with_w_2_weighs_the_interpolation_as_gl_does(scene, tmp_path):
     assert checked >= 3
 
 
+def _mesh_corner_colours(mesh, name: str) -> np.ndarray:
+    """A colour attribute per corner (a point attribute, shared points, read at each corner's point)."""
+    attribute = mesh.attributes[name]
+    values = np.empty(len(attribute.data) * 4, dtype=np.float32)
+    attribute.data.foreach_get("color", values)
+    values = values.reshape(-1, 4)
+    if attribute.domain == "POINT":
+        points = np.empty(len(mesh.loops), dtype=np.int32)
+        mesh.loops.foreach_get("vertex_index", points)
+        return values[points]
+    return values
+
+
 def _evaluated_corner_colours(obj, name: str) -> np.ndarray:
-    evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
-    values = np.empty(len(evaluated.loops) * 4, dtype=np.float32)
-    evaluated.attributes[name].data.foreach_get("color", values)
-    return values.reshape(-1, 4)
+    return _mesh_corner_colours(obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data, name)
 
 
 def _baked_corner_colours(obj, name: str) -> np.ndarray:
-    values = np.empty(len(obj.data.loops) * 4, dtype=np.float32)
-    obj.data.attributes[name].data.foreach_get("color", values)
-    return values.reshape(-1, 4)
+    return _mesh_corner_colours(obj.data, name)
 
 
 def test_the_node_groups_light_as_the_import_baked_it(scene):

@@ -32,7 +32,10 @@ def _read(collection, key: str, width: int, dtype) -> np.ndarray:
 
 
 def _corner_values(mesh, name: str, key: str, width: int) -> np.ndarray:
-    return _read(mesh.attributes[name].data, key, width, np.float32)
+    """An attribute per corner: a point attribute (shared points) read at each corner's point."""
+    attribute = mesh.attributes[name]
+    values = _read(attribute.data, key, width, np.float32)
+    return values[_read(mesh.loops, "vertex_index", 1, np.int32)] if attribute.domain == "POINT" else values
 
 
 @pytest.mark.parametrize("path", SCENES, ids=lambda p: p.stem)
@@ -48,24 +51,29 @@ def test_written_meshes_need_no_validation(path, flat):
         mesh = bpy.data.meshes.new(f"batch {index}")
         scene_builder._write_mesh(mesh, corners)
         count = corners.triangle_count
-        assert (len(mesh.vertices), len(mesh.loops), len(mesh.polygons), len(mesh.edges)) == \
-            (3 * count, 3 * count, count, 3 * count)
+        # A point per corner, or (Gouraud, corner_data.shared_points) one per GL vertex used.
+        points = 3 * count if corners.corner_points is None else len(np.unique(corners.corner_points))
+        assert corners.point_count == points and (flat or corners.corner_points is not None
+                                                  or batch.clip_sources is not None)
+        assert (len(mesh.vertices), len(mesh.loops), len(mesh.polygons)) == (points, 3 * count, count)
         # Each triangle's sides, and the side from each corner to the next corner of its triangle.
         loops = _read(mesh.loops, "vertex_index", 1, np.int32).reshape(-1, 3)
         sides = np.sort(np.stack([loops, np.roll(loops, -1, axis=1)], axis=2).reshape(-1, 2), axis=1)
         edges = np.sort(_read(mesh.edges, "vertices", 2, np.int32), axis=1)
         assert np.array_equal(np.unique(edges, axis=0), np.unique(sides, axis=0))
+        assert len(np.unique(edges, axis=0)) == len(edges)  # each side once
         corner_edges = _read(mesh.loops, "edge_index", 1, np.int32)
         assert np.array_equal(edges[corner_edges], sides)
         assert _read(mesh.edges, "select", 1, bool).all()
         # The corner data arrive as float32, unchanged.
-        np.testing.assert_array_equal(_read(mesh.vertices, "co", 3, np.float32),
+        corner_points = _read(mesh.loops, "vertex_index", 1, np.int32)
+        np.testing.assert_array_equal(_read(mesh.vertices, "co", 3, np.float32)[corner_points],
                                       corners.positions.astype(np.float32))
         np.testing.assert_array_equal(_corner_values(mesh, NORMAL_ATTRIBUTE, "vector", 3),
                                       corners.normals.astype(np.float32))
         np.testing.assert_array_equal(_corner_values(mesh, POSITION_ATTRIBUTE, "vector", 3),
                                       corners.lit_positions.astype(np.float32))
-        np.testing.assert_array_equal(_read(mesh.color_attributes[LIT_ATTRIBUTE].data, "color", 4, np.float32),
+        np.testing.assert_array_equal(_corner_values(mesh, LIT_ATTRIBUTE, "color", 4),
                                       corners.lit.astype(np.float32))
         # Blender's own check finds nothing to fix (it returns whether it changed the mesh).
         assert not mesh.validate(verbose=False, clean_customdata=False)
