@@ -9,7 +9,8 @@ from __future__ import annotations
 from .gl.enums import (GL_AMBIENT, GL_AMBIENT_AND_DIFFUSE, GL_BACK, GL_DIFFUSE, GL_EMISSION, GL_FRONT,
                        GL_FRONT_AND_BACK, GL_SPECULAR)
 
-# -- corner attributes (mesh face-corner domain) ------------------------------------------------
+# -- corner attributes (mesh face-corner domain; on the POINT domain where corners of one GL
+# vertex share a mesh point, corner_data.shared_points: the per-vertex lighting then runs per point)
 NORMAL_ATTRIBUTE = "gl_normal"        # GL's normal as given (Blender would normalise a custom normal)
 POSITION_ATTRIBUTE = "gl_position"    # where GL lights the corner (the provoking vertex's, when flat)
 COLOR_ATTRIBUTE = "gl_color"          # the current colour, RGBA

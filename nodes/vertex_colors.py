@@ -8,7 +8,8 @@ the primary after both are clamped; the renderer's interpolation of the sum equa
 GL's sum of the interpolated colours, and the output clamps it.
 
 The mesh is in world space (its object's transform is identity), as the scene builder
-writes it. Flat shading reads the provoking vertex's position from a ``gl_position``
+writes it. Where its lighting inputs are on points (corners of one GL vertex sharing a point),
+they are read at each corner's point and the lit colours go back onto the points. Flat shading reads the provoking vertex's position from a ``gl_position``
 corner attribute where the mesh has one. Corners made by user clip planes mix the lit
 colours of the corners ``gl_clip_source_0..2`` by ``gl_clip_weights`` (corner_data.py).
 """
