@@ -15,7 +15,8 @@ import bpy
 import numpy as np
 import pytest
 
-from legacy_gl.addon.blender_contract import LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, NORMAL_ATTRIBUTE
+from legacy_gl.addon.blender_contract import (INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_ATTRIBUTES, LIT_BACK_ATTRIBUTE,
+                                             NORMAL_ATTRIBUTE)
 from legacy_gl.addon.scene import corner_data as corner_data_module
 from legacy_gl.addon.scene.corner_data import shared_points
 from legacy_gl.nodes import materials as node_materials
@@ -109,3 +110,79 @@ def test_a_degenerate_strip_triangle_gets_points_of_its_own():
     triangles = points.reshape(-1, 3)
     assert list(triangles[0]) == [0, 1, 2] and list(triangles[2]) == [2, 1, 3]
     assert len(set(triangles[1].tolist())) == 3 and set(triangles[1].tolist()).isdisjoint(range(4))
+
+
+RATIONAL_STRIP = r"""
+#include <GL/glut.h>
+void display(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glLoadIdentity();
+    GLfloat light_position[] = { 1.0, 2.0, 3.0, 1.0 };
+    glLightfv(GL_LIGHT0, GL_POSITION, light_position);
+    GLfloat red[] = { 0.9, 0.1, 0.1, 1.0 };
+    GLfloat blue[] = { 0.1, 0.2, 0.9, 1.0 };
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int i = 0; i < 8; i++) {
+        if (i % 4 == 0)  /* a batch per setup; a batch's corners of the other setup: per-corner materials */
+            glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, i ? red : blue);
+        glNormal3f(0.1 * i, 0.3, 1.0);
+        float x = -1.5 + 0.4 * i, y = (i % 2) ? 0.8 : -0.8;
+        if (i % 4 == 1)
+            glVertex4f(2.0 * x, 2.0 * y, -8.0, 2.0);
+        else
+            glVertex3f(x, y, -4.0);
+    }
+    glEnd();
+    glFlush();
+}
+void init(void)
+{
+    glShadeModel(GL_SMOOTH);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+}
+void reshape(int w, int h)
+{
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(40.0, (GLfloat) w / (GLfloat) h, 1.0, 20.0);
+    glMatrixMode(GL_MODELVIEW);
+}
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH);
+    glutInitWindowSize(120, 100);
+    glutCreateWindow(argv[0]);
+    init();
+    glutDisplayFunc(display);
+    glutReshapeFunc(reshape);
+    glutMainLoop();
+    return 0;
+}
+"""
+
+
+def test_w_other_than_1_and_per_vertex_materials_on_shared_points(tmp_path):
+    path = tmp_path / "rational_strip.c"
+    path.write_text(RATIONAL_STRIP)
+    colours, counts = {}, {}
+    for shared in (True, False):
+        lit = _lit_corners(path, shared=shared)
+        counts[shared] = [(points, corners) for points, corners, _, _ in lit]
+        objects = [obj for obj in bpy.context.scene.objects if obj.type == "MESH"]
+        meshes = [obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data for obj in objects]
+        assert all(INVERSE_W_ATTRIBUTE in mesh.attributes for mesh in meshes)
+        assert any(obj.active_material.legacy_gl.material_per_corner for obj in objects)
+        colours[shared] = [{name: _per_corner(mesh, name) for name in LIT_ATTRIBUTES} for mesh in meshes]
+    # Two batches (one per setup) of 2 and 4 strip triangles over 4 and 6 vertices.
+    assert counts[True] == [(4, 6), (6, 12)] and counts[False] == [(6, 6), (12, 12)]
+    for shared, per_corner in zip(colours[True], colours[False]):
+        for name in LIT_ATTRIBUTES:  # front, back, and both over w
+            assert shared[name] is not None, name
+            np.testing.assert_array_equal(shared[name], per_corner[name])
+        assert not np.array_equal(shared[LIT_ATTRIBUTE], shared[LIT_BACK_ATTRIBUTE])
