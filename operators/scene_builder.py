@@ -101,23 +101,16 @@ def _select_every_edge(mesh) -> None:
         "value", np.ones(len(mesh.edges), dtype=bool))
 
 
-def _write_topology(mesh, corner_points: np.ndarray, point_count: int) -> None:
-    """Triangles of shared points: corners, faces, and each distinct side once as an edge
-    (written rather than found: calc_edges hashes every corner pair)."""
+def _write_topology(mesh, corner_points: np.ndarray) -> None:
+    """Triangles of shared points: corners and faces from whole arrays; the edges (each side
+    once, triangles sharing a side share its edge) found by Blender's calc_edges, which at a
+    million triangles takes a third of numpy's unique over the sides."""
     count = len(corner_points) // 3
     mesh.loops.add(3 * count)
     mesh.attributes[".corner_vert"].data.foreach_set("value", corner_points.astype(np.int32))
     mesh.polygons.add(count)
     mesh.polygons.foreach_set("loop_start", np.arange(0, 3 * count, 3, dtype=np.int32))
-    triangles = corner_points.reshape(-1, 3).astype(np.int64)
-    # Corner k's edge runs to the next corner of its triangle; triangles sharing a side share its edge.
-    starts, ends = triangles.ravel(), np.roll(triangles, -1, axis=1).ravel()
-    low, high = np.minimum(starts, ends), np.maximum(starts, ends)
-    sides, corner_edges = np.unique(low * point_count + high, return_inverse=True)
-    mesh.edges.add(len(sides))
-    mesh.attributes[".edge_verts"].data.foreach_set(
-        "value", np.stack([sides // point_count, sides % point_count], axis=1).astype(np.int32).ravel())
-    mesh.attributes[".corner_edge"].data.foreach_set("value", corner_edges.reshape(-1).astype(np.int32))
+    mesh.update(calc_edges=True)
 
 
 def _write_mesh(mesh, corners: CornerData) -> None:
@@ -138,7 +131,7 @@ def _write_mesh(mesh, corners: CornerData) -> None:
     mesh.vertices.add(len(positions))
     mesh.attributes["position"].data.foreach_set("vector", positions.ravel())
     if shared:
-        _write_topology(mesh, corners.corner_points, point_count)
+        _write_topology(mesh, corners.corner_points)
     else:
         mesh.loops.add(3 * count)
         mesh.attributes[".corner_vert"].data.foreach_set("value", np.arange(3 * count, dtype=np.int32))
