@@ -30,7 +30,7 @@ from .blend_stage import attribute_alpha, blended_colour, blended_surface
 from .fog_stage import fogged_colour
 from .equation_group import group_key_text, shader_group, vertex_group
 from .graph import node_count  # noqa: F401 - callers count a group's nodes through this module
-from .vertex_colors import write_corner_colors
+from .vertex_colors import lighting_domain, write_corner_colors
 
 MODES = ("GOURAUD", "FLAT", "PHONG")
 METHODS = ("NUMPY", "GEOMETRY_NODES")
@@ -208,18 +208,13 @@ def remove_vertex_modifier(obj: bpy.types.Object, material: bpy.types.Material) 
         obj.modifiers.remove(modifier)
 
 
-def _per_point(mesh) -> bool:
-    """Whether the mesh's corners of one GL vertex share a point (its lighting inputs on points)."""
-    normal = mesh.attributes.get(NORMAL_ATTRIBUTE)
-    return normal is not None and normal.domain == "POINT"
-
-
 def install_vertex_modifier(obj: bpy.types.Object, material, key: LightingKey, lights) -> bpy.types.Modifier:
     """A geometry-nodes modifier lighting ``material``'s corners of ``obj`` with the key's group."""
     remove_vertex_modifier(obj, material)
     attributes = obj.data.attributes
     group = vertex_group(key, _per_corner(material), INVERSE_W_ATTRIBUTE in attributes,
-                         clipped=CLIP_WEIGHTS_ATTRIBUTE in attributes, per_point=_per_point(obj.data))
+                         clipped=CLIP_WEIGHTS_ATTRIBUTE in attributes, 
+                         per_point=lighting_domain(obj.data) == "POINT")
     name = _modifier_name(material)
     modifier = obj.modifiers.new(name, "NODES")
     modifier.node_group = group

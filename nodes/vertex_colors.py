@@ -22,7 +22,8 @@ import bpy
 import numpy as np
 
 from ..addon.blender_contract import (CLIP_SOURCE_ATTRIBUTES, CLIP_WEIGHTS_ATTRIBUTE, COLOR_ATTRIBUTE,
-                                      INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_BACK_ATTRIBUTE, MATERIAL_SIDES,
+                                      INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_ATTRIBUTES, LIT_BACK_ATTRIBUTE,
+                                      MATERIAL_SIDES,
                                       NORMAL_ATTRIBUTE, OVER_W_SUFFIX, POSITION_ATTRIBUTE, corner_material_attribute)
 from ..addon.gl.state import Material
 from ..addon.lighting.equation import light_vertices
@@ -56,10 +57,16 @@ def _corner_attribute(mesh: bpy.types.Mesh, name: str, width: int, field: str) -
     return values[_corner_points(mesh)] if attribute.domain == "POINT" else values
 
 
-def _lighting_domain(mesh: bpy.types.Mesh) -> str:
-    """Where the mesh keeps its lighting inputs, so its lit colours go there too."""
+def lighting_domain(mesh: bpy.types.Mesh) -> str:
+    """Where the lit colours go: POINT where every GL input of the mesh is on points (the
+    builder's shared points), so each point is lit once; else CORNER (an input written per
+    corner later, say a table's face colours, makes the corners of a point differ)."""
     normal = mesh.attributes.get(NORMAL_ATTRIBUTE)
-    return "POINT" if normal is not None and normal.domain == "POINT" else "CORNER"
+    if normal is None or normal.domain != "POINT":
+        return "CORNER"
+    inputs = [attribute for attribute in mesh.attributes
+              if attribute.name.startswith("gl_") and attribute.name not in LIT_ATTRIBUTES]
+    return "POINT" if all(attribute.domain == "POINT" for attribute in inputs) else "CORNER"
 
 
 def corner_mask(obj: bpy.types.Object, material: bpy.types.Material) -> np.ndarray:
@@ -215,7 +222,7 @@ def write_corner_colors(obj: bpy.types.Object, material: bpy.types.Material, cam
     if inverse_w is not None:  # vertices of w != 1: GL's interpolation needs colour / w too
         outputs += [(name + OVER_W_SUFFIX, None if values is None else values * inverse_w[mask])
                     for name, values in outputs]
-    domain = _lighting_domain(mesh)
+    domain = lighting_domain(mesh)
     # On points, each masked corner's colour goes to its point (corners of a point agree).
     targets = _corner_points(mesh)[mask] if domain == "POINT" else mask
     for name, values in outputs:

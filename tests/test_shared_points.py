@@ -15,8 +15,8 @@ import bpy
 import numpy as np
 import pytest
 
-from legacy_gl.addon.blender_contract import (INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_ATTRIBUTES, LIT_BACK_ATTRIBUTE,
-                                             NORMAL_ATTRIBUTE)
+from legacy_gl.addon.blender_contract import (COLOR_ATTRIBUTE, INVERSE_W_ATTRIBUTE, LIT_ATTRIBUTE, LIT_ATTRIBUTES,
+                                             LIT_BACK_ATTRIBUTE, NORMAL_ATTRIBUTE)
 from legacy_gl.addon.scene import corner_data as corner_data_module
 from legacy_gl.addon.scene.corner_data import shared_points
 from legacy_gl.nodes import materials as node_materials
@@ -186,3 +186,19 @@ def test_w_other_than_1_and_per_vertex_materials_on_shared_points(tmp_path):
             assert shared[name] is not None, name
             np.testing.assert_array_equal(shared[name], per_corner[name])
         assert not np.array_equal(shared[LIT_ATTRIBUTE], shared[LIT_BACK_ATTRIBUTE])
+
+
+def test_an_input_written_per_corner_later_moves_the_lighting_back_to_corners():
+    """A GL input rewritten on corners (a table's face colours, say) may differ between the
+    corners of a point: the lighting then runs per corner, on the same values, to the same bits."""
+    (before,) = _lit_corners(ROOT / "examples" / "light.c", shared=True)
+    (obj,) = [obj for obj in bpy.context.scene.objects if obj.type == "MESH"]
+    mesh = obj.data
+    colours = _per_corner(mesh, COLOR_ATTRIBUTE)
+    mesh.attributes.remove(mesh.attributes[COLOR_ATTRIBUTE])
+    mesh.color_attributes.new(COLOR_ATTRIBUTE, "FLOAT_COLOR", "CORNER").data.foreach_set("color", colours.ravel())
+    material = obj.active_material
+    node_materials.install_shading(material, material[node_materials.MODE_PROPERTY])
+    evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+    assert evaluated.attributes[LIT_ATTRIBUTE].domain == "CORNER"
+    np.testing.assert_array_equal(_per_corner(evaluated, LIT_ATTRIBUTE), before[2])
