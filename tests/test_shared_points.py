@@ -84,9 +84,13 @@ def test_shared_points_light_every_corner_bit_identically(path):
 @pytest.mark.parametrize("path", [ROOT / "examples" / "light.c", ROOT / "examples" / "movelight.c"],
                          ids=lambda p: p.stem)
 def test_smooth_strips_light_each_vertex_once(path):
-    shared, per_corner = _lit_corners(path, shared=True), _lit_corners(path, shared=False)
+    per_corner, shared = _lit_corners(path, shared=False), _lit_corners(path, shared=True)
     points, corners = sum(item[0] for item in shared), sum(item[1] for item in shared)
     assert points < corners / 2  # strips and meshes repeat vertices: a point for several corners
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    for obj in bpy.context.scene.objects:  # the shared build: its group lit the points
+        if obj.modifiers:
+            assert obj.evaluated_get(depsgraph).data.attributes[LIT_ATTRIBUTE].domain == "POINT"
     assert sum(item[0] for item in per_corner) == corners
 
 
