@@ -100,7 +100,11 @@ def render(scene, engine: str, size, output: Path, method: str) -> float:
 
 
 def corner_count(built) -> int:
-    return sum(len(obj.data.loops) for obj in built.objects if obj.type == "MESH")
+    """How many elements the lighting evaluates: a mesh's points where it lights shared points,
+    else its face corners (the report's "corners" column counts this)."""
+    from ...nodes.vertex_colors import lighting_domain
+    return sum(len(obj.data.vertices) if lighting_domain(obj.data) == "POINT" else len(obj.data.loops)
+               for obj in built.objects if obj.type == "MESH")
 
 
 def run_render(job: dict) -> dict:

@@ -107,8 +107,8 @@ def targets(data: dict) -> list[tuple[str, str, str, str]]:
         rows.append(("geometry nodes light 1M vertices, 8 lights, within 2× Mesa's lighting time",
                      f"{seconds(update)} against Mesa's {seconds(lighting)} (×{ratio:.1f}; fastest frames: "
                      f"{seconds(min(live['updates_s']))} against {seconds(least)})",
-                     _verdict(ratio <= 2), f"the group lights {corners:,} face corners for {vertices:,} vertices "
-                     f"({corners / vertices:.1f}× the work); lighting shared vertices once would remove that factor"))
+                     _verdict(ratio <= 2), f"the group lights {corners:,} points or corners for {vertices:,} vertices "
+                     f"({corners / vertices:.1f}× the work per vertex)"))
     else:
         rows.append(("geometry nodes light 1M vertices, 8 lights, within 2× Mesa's lighting time", "—",
                      _verdict(None), "needs the full run"))
