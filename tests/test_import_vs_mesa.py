@@ -98,6 +98,7 @@ CASES = [
     (SCENES / "draworder_planes.c", "f", 0),
     (SCENES / "clipquads.c", "", 0),
     (SCENES / "clipquads.c", "f", 0),
+    (SCENES / "twoside_lines.c", "", 0),
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
 # Scenes drawn by the GLU tessellator, whose triangles need not be GLU 9's (the diagonals may

@@ -38,7 +38,7 @@ static void strip_and_loop(void)
     for (int k = 0; k < 20; k++) {
         float a = 6.2831853f * k / 20.0f;
         glNormal3f(cosf(a), sinf(a), -0.8f);
-        glVertex3f(0.95f * cosf(a), 0.95f * sinf(a), -0.2f);
+        glVertex3f(0.8f * cosf(a), 0.8f * sinf(a), -0.2f);
     }
     glEnd();
 }
