@@ -11,6 +11,7 @@ surfaces then composite over as GL blends into its 8-bit frame.
 from __future__ import annotations
 
 from ..addon.blender_contract import BLEND_PROPERTY, INVERSE_W_ATTRIBUTE, OVER_W_SUFFIX
+from .shader_nodes import labelled_node
 
 _PREFIX = "GL blend "
 ALPHA, ADD = "ALPHA", "ADD"
@@ -34,12 +35,7 @@ def material_blend(material) -> str | None:
 
 
 def _node(tree, type_name: str, name: str, location, **settings):
-    node = tree.nodes.new(type_name)
-    node.name = node.label = _PREFIX + name
-    node.location = location
-    for attribute, value in settings.items():
-        setattr(node, attribute, value)
-    return node
+    return labelled_node(tree, type_name, _PREFIX + name, location, **settings)
 
 
 def _attribute_alpha(tree, attribute: str, rational: bool, location):

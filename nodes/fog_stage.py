@@ -14,6 +14,7 @@ from __future__ import annotations
 from ..addon.blender_contract import FOG_COORDINATE_ATTRIBUTE, FOG_PROPERTY, INVERSE_W_ATTRIBUTE, OVER_W_SUFFIX
 from ..addon.gl.state import GL_EXP2_FOG, GL_EXP_FOG, GL_LINEAR_FOG, Fog
 from ..addon.lighting.fog import optimized_parameters
+from .shader_nodes import labelled_node
 
 _PREFIX = "GL fog "
 
@@ -37,12 +38,7 @@ def set_material_fog(material, fog: Fog | None) -> None:
 
 
 def _node(tree, type_name: str, name: str, location, **settings):
-    node = tree.nodes.new(type_name)
-    node.name = node.label = _PREFIX + name
-    node.location = location
-    for attribute, value in settings.items():
-        setattr(node, attribute, value)
-    return node
+    return labelled_node(tree, type_name, _PREFIX + name, location, **settings)
 
 
 def _math(tree, name: str, operation: str, location, a, b, c=None, clamp: bool = False):

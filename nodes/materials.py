@@ -31,6 +31,7 @@ from .fog_stage import fogged_colour
 from .equation_group import group_key_text, shader_group, vertex_group
 from .graph import node_count  # noqa: F401 - callers count a group's nodes through this module
 from .vertex_colors import lighting_domain, write_corner_colors
+from .shader_nodes import labelled_node
 
 MODES = ("GOURAUD", "FLAT", "PHONG")
 METHODS = ("NUMPY", "GEOMETRY_NODES")
@@ -70,12 +71,7 @@ def _clear(material: bpy.types.Material) -> None:
 
 
 def _node(tree, type_name: str, name: str, location, **settings):
-    node = tree.nodes.new(type_name)
-    node.name = node.label = _PREFIX + name
-    node.location = location
-    for attribute, value in settings.items():
-        setattr(node, attribute, value)
-    return node
+    return labelled_node(tree, type_name, _PREFIX + name, location, **settings)
 
 
 def _front_face(material: bpy.types.Material) -> str:
