@@ -93,3 +93,21 @@ def test_the_launcher_gives_bench_the_mesa_and_bpy_packages():
                            capture_output=True, text=True, timeout=60)
     assert needs.returncode == 0, needs.stderr
     assert needs.stdout.split() == ["mesa", "bpy"]
+
+
+def test_mesas_vertex_work_frames_rasterise_nothing(tmp_path):
+    # The lighting time is lit less unlit with every polygon culled; that is only vertex work if
+    # the culled frame really draws nothing, even where the program enables and disables culling.
+    from legacy_gl.cli.bench.mesa_timing import time_frames
+    from legacy_gl.cli.bench.scenes import generated_scene
+    scene = generated_scene(tmp_path, 1000, 2, "spot+attenuation", window=(64, 64))
+    drawn = time_frames(scene.path, frames=1).image
+    culled = time_frames(scene.path, frames=1, cull_all=True).image
+    background = culled[0, 0]
+    assert (culled == background).all()
+    assert (drawn != background).any(axis=-1).mean() > 0.2
+    # culling.c culls, then disables culling, per box; only its wire shapes (lines) may remain.
+    program = ROOT / "tests" / "scenes" / "culling.c"
+    drawn, culled = (time_frames(program, frames=1, cull_all=cull).image for cull in (False, True))
+    covered = [(image != image[0, 0]).any(axis=-1).mean() for image in (drawn, culled)]
+    assert covered[1] < 0.5 * covered[0], covered

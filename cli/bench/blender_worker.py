@@ -156,7 +156,16 @@ def run_live(job: dict) -> dict:
             bpy.context.view_layer.update()  # the depsgraph handler wrote the mesh: evaluate it again
         updates.append(time.perf_counter() - started)
         changed.append(float(np.abs(_evaluated_colours(built, LIT_ATTRIBUTE) - before).max()))
-    return {"updates_s": updates, "largest_change": max(changed), "corners": corner_count(built)}
+    return {"updates_s": updates, "largest_change": max(changed), "corners": corner_count(built),
+            "geometry_nodes": geometry_node_count(built)}
+
+
+def geometry_node_count(built) -> int:
+    """Working nodes of the geometry node groups the scene's modifiers evaluate (0: none)."""
+    from ...nodes.graph import node_count
+    groups = {modifier.node_group for obj in built.objects if obj.type == "MESH"
+              for modifier in obj.modifiers if modifier.type == "NODES" and modifier.node_group}
+    return sum(node_count(group) for group in groups)
 
 
 def _evaluated_colours(built, attribute: str):

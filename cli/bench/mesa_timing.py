@@ -42,14 +42,16 @@ def _executable(scene: Path, phong: bool) -> Path:
 
 def time_frames(scene: Path, keys: str = "", clicks: int = 0, frames: int = 5, shade: str = "",
                 size: tuple[int, int] | None = None, lighting: bool = True, phong: bool = False,
-                image: bool = True, timeout: float = 600) -> MesaFrames:
+                image: bool = True, cull_all: bool = False, timeout: float = 600) -> MesaFrames:
     """Runs ``scene`` once: its first frame (kept as an image when ``image``) and ``frames``
-    timed frames. ``shade``: "flat", "smooth" or "" (the program's own glShadeModel)."""
+    timed frames. ``shade``: "flat", "smooth" or "" (the program's own glShadeModel);
+    ``cull_all``: every polygon culled, so that the frames time the vertices' work alone."""
     scene = Path(scene).resolve()
     executable = _executable(scene, phong)
     env = xdisplay.display_env()
     env.update(LEGACYGL_KEYS=keys, LEGACYGL_CLICKS=str(clicks), BENCH_FRAMES=str(frames), BENCH_SHADE=shade,
-               BENCH_SIZE=f"{size[0]}x{size[1]}" if size else "", BENCH_NO_LIGHTING="" if lighting else "1")
+               BENCH_SIZE=f"{size[0]}x{size[1]}" if size else "", BENCH_NO_LIGHTING="" if lighting else "1",
+               BENCH_CULL_ALL="1" if cull_all else "")
     with tempfile.TemporaryDirectory(prefix="legacygl-bench-") as folder:
         frame_path = Path(folder) / "frame.ppm"
         env["LEGACYGL_OUT"] = str(frame_path) if image else ""

@@ -92,7 +92,8 @@ def _renders_section(data: dict) -> list[str]:
 
 def _mesa_section(data: dict) -> list[str]:
     rows = [(e["scene"], e["reference"], f"{e['size'][0]}×{e['size'][1]}", seconds(median(e["frames_s"])),
-             spread(e["frames_s"]), seconds(e["first_s"])) for e in data["mesa"].values() if e["lighting"]]
+             spread(e["frames_s"]), seconds(e["first_s"])) for e in data["mesa"].values()
+            if e["lighting"] and e["reference"] != "vertex work"]
     lighting = []
     for name, scene in data["scenes"].items():
         lit, unlit, difference = summary.mesa_lighting(data, name)
@@ -104,10 +105,11 @@ def _mesa_section(data: dict) -> list[str]:
             "Each frame is one `display()` ended by `glFinish`, in a process already started and with its "
             "window mapped (`cli/bench/timed_frames.c`); the first frame is listed apart. \"program\" is "
             "the scene's own shade model.", "", table(MESA_COLUMNS, rows), "",
-            "Mesa's time to light the vertices: the frame with lighting less the same frame with "
-            "GL_LIGHTING never enabled, from the medians and from the fastest frames (the ones other "
-            "processes disturbed least; on shared cores a median of milliseconds can be moved by "
-            "tens of them, and small scenes' lighting is within that noise).", "",
+            "Mesa's time to light the vertices: the program's frame with every polygon culled "
+            "(GL_CULL_FACE, GL_FRONT_AND_BACK: its vertices are transformed and lit, nothing is "
+            "rasterised) less the same frame with GL_LIGHTING never enabled, from the medians and from "
+            "the fastest frames (the ones other processes disturbed least; small scenes' lighting is "
+            "within the noise of shared cores).", "",
             table(LIGHTING_COLUMNS, lighting), ""]
 
 

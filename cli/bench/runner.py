@@ -24,6 +24,11 @@ def mesa_key(scene: str, reference: str, size, lighting: bool = True) -> str:
     return f"{scene}|{reference}|{size[0]}x{size[1]}|{'lit' if lighting else 'unlit'}"
 
 
+# The program with every polygon culled: frames of vertex work alone, lit and unlit, whose
+# difference is Mesa's time to light the vertices without rasterisation's noise in it.
+VERTEX_WORK = "vertex work"
+
+
 class MesaRuns:
     """Each distinct Mesa run once: (scene, shade model, size, lighting)."""
 
@@ -38,14 +43,18 @@ class MesaRuns:
         if key in self.results:
             return key
         shade = {"flat": "flat", "smooth": "smooth"}.get(reference, "")
+        culled = reference == VERTEX_WORK
         frames = mesa_timing.time_frames(scene.path, scene.keys, scene.clicks, self.frames, shade=shade,
-                                         size=tuple(size), lighting=lighting, phong=reference == "phong")
-        png = self.out / f"{key.replace('|', '-')}.png"
-        images.write_png(png, frames.image)
-        self.images[key] = frames.image
+                                         size=tuple(size), lighting=lighting, phong=reference == "phong",
+                                         image=not culled, cull_all=culled)
+        png = None
+        if frames.image is not None:
+            png = self.out / f"{key.replace('|', '-')}.png"
+            images.write_png(png, frames.image)
+            self.images[key] = frames.image
         self.gl = {"renderer": frames.renderer, "version": frames.version}
         self.results[key] = {"scene": scene.name, "reference": reference, "size": list(size), "lighting": lighting,
-                             "first_s": frames.first, "frames_s": frames.frames, "png": str(png)}
+                             "first_s": frames.first, "frames_s": frames.frames, "png": png and str(png)}
         return key
 
 
@@ -150,10 +159,10 @@ def run_plan(plan: Plan, out: Path) -> dict:
             for method in plan.methods:
                 mesa.run(scene, REFERENCE_OF_METHOD[method], size)
         mesa.run(scene, "program", scene.window, lighting=True)
-        mesa.run(scene, "program", scene.window, lighting=False)
-    for scene in [*plan.growth, *plan.light_growth, *plan.live]:
+    for scene in [*plan.matrix, *plan.growth, *plan.light_growth, *plan.live]:
         mesa.run(scene, "program", scene.window, lighting=True)
-        mesa.run(scene, "program", scene.window, lighting=False)
+        mesa.run(scene, VERTEX_WORK, scene.window, lighting=True)
+        mesa.run(scene, VERTEX_WORK, scene.window, lighting=False)
     _say(f"Mesa: {len(mesa.results)} runs of {plan.mesa_frames} timed frames")
 
     blender_results = []

@@ -13,10 +13,11 @@ def mesa_frame(data: dict, key: str) -> float:
 
 
 def mesa_lighting(data: dict, scene: str, pick=median) -> tuple[float, float, float]:
-    """Mesa's frame with lighting, without, and the difference (its time to light the vertices);
-    ``pick`` (median, or min: the frame other processes disturbed least) of each run's frames."""
+    """Mesa's frame of vertex work alone (every polygon culled) with lighting, without, and the
+    difference (its time to light the vertices); ``pick`` (median, or min: the frame other
+    processes disturbed least) of each run's frames."""
     window = data["scenes"][scene]["window"]
-    runs = [data["mesa"].get(f"{scene}|program|{window[0]}x{window[1]}|{kind}") for kind in ("lit", "unlit")]
+    runs = [data["mesa"].get(f"{scene}|vertex work|{window[0]}x{window[1]}|{kind}") for kind in ("lit", "unlit")]
     if not all(runs):
         return math.nan, math.nan, math.nan
     lit, unlit = (float(pick(run["frames_s"])) for run in runs)
@@ -86,6 +87,20 @@ def first_frame_split(data: dict) -> dict | None:
             "disk_cache_first_s": cached["first_s"] if cached else math.nan}
 
 
+def _gn_bound(live: dict, update: float, mesa_lighting_s: float, vertices: int) -> str:
+    """What the geometry nodes' update costs per node and point, against Mesa per vertex: a group
+    evaluates one node at a time over every point, Mesa runs one compiled program per vertex."""
+    corners, nodes = live["corners"], live.get("geometry_nodes", 0)
+    text = f"the group lights {corners:,} points or corners for {vertices:,} vertices ({corners / vertices:.1f}× " \
+           "the work per vertex)"
+    if nodes:
+        text += (f" through {nodes} working nodes, each evaluated over every point: "
+                 f"{update / (nodes * corners) * 1e9:.2f} ns per node and point, "
+                 f"{update / corners * 1e9:.0f} ns per point against Mesa's {mesa_lighting_s / vertices * 1e9:.0f} ns "
+                 "per vertex in one compiled program")
+    return text
+
+
 def _verdict(met: bool | None) -> str:
     return "not measured" if met is None else ("met" if met else "missed")
 
@@ -102,13 +117,11 @@ def targets(data: dict) -> list[tuple[str, str, str, str]]:
         _, _, least = mesa_lighting(data, million, pick=min)
         update = median(live["updates_s"])
         ratio = update / lighting if lighting > 0 else math.nan
-        corners = live["corners"]
         vertices = data["scenes"][million]["vertices"]
         rows.append(("geometry nodes light 1M vertices, 8 lights, within 2× Mesa's lighting time",
                      f"{seconds(update)} against Mesa's {seconds(lighting)} (×{ratio:.1f}; fastest frames: "
                      f"{seconds(min(live['updates_s']))} against {seconds(least)})",
-                     _verdict(ratio <= 2), f"the group lights {corners:,} points or corners for {vertices:,} vertices "
-                     f"({corners / vertices:.1f}× the work per vertex)"))
+                     _verdict(ratio <= 2), _gn_bound(live, update, lighting, vertices)))
     else:
         rows.append(("geometry nodes light 1M vertices, 8 lights, within 2× Mesa's lighting time", "—",
                      _verdict(None), "needs the full run"))

@@ -23,6 +23,8 @@
 #undef glutInitWindowSize
 #undef glEnable
 #undef glPopAttrib
+#undef glDisable
+#undef glCullFace
 
 #include <GL/freeglut.h>
 #include <stdio.h>
@@ -101,11 +103,35 @@ void bench_glEnable(GLenum cap)
     glEnable(cap);
 }
 
+static int culling_all(void) { return strcmp(setting("BENCH_CULL_ALL"), "1") == 0; }
+
+/* Every polygon culled after the vertices are transformed and lit: the frame is vertex work
+ * only, with no rasterisation for the lit and unlit frames' difference to drown in. */
+static void cull_all(void)
+{
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_FRONT_AND_BACK);
+}
+
 void bench_glPopAttrib(void)
 {
     glPopAttrib();
     if (lighting_off())
         glDisable(GL_LIGHTING);
+    if (culling_all())
+        cull_all();
+}
+
+void bench_glDisable(GLenum cap)
+{
+    if (cap == GL_CULL_FACE && culling_all())
+        return;
+    glDisable(cap);
+}
+
+void bench_glCullFace(GLenum mode)
+{
+    glCullFace(culling_all() ? GL_FRONT_AND_BACK : mode);
 }
 
 static double now(void)
@@ -162,6 +188,8 @@ void oneframe_glutMainLoop(void)
         scene_mouse(GLUT_LEFT_BUTTON, GLUT_DOWN, width / 2, height / 2);
         scene_mouse(GLUT_LEFT_BUTTON, GLUT_UP, width / 2, height / 2);
     }
+    if (culling_all())
+        cull_all();
     double start = now();
     scene_display();
     glFinish();

@@ -4,7 +4,9 @@
  *                 (Mesa drawing the shade model a Blender method stands for);
  *   BENCH_SIZE    "WxH": the window size instead of the program's glutInitWindowSize;
  *   BENCH_NO_LIGHTING "1": GL_LIGHTING is never enabled (the frame without lighting, whose
- *                 time taken from the lit frame's is Mesa's time to light the vertices).
+ *                 time taken from the lit frame's is Mesa's time to light the vertices);
+ *   BENCH_CULL_ALL "1": every polygon is culled (GL_CULL_FACE, GL_FRONT_AND_BACK), so the frame
+ *                 transforms and lights its vertices and rasterises nothing.
  * Built with -DBENCH_PHONG (beside phong.h, which wraps glEnable itself) the lighting hook
  * is left out. */
 #ifndef LEGACYGL_TIMED_FRAMES_H
@@ -20,8 +22,12 @@ void bench_glutInitWindowSize(int width, int height);
 #ifndef BENCH_PHONG
 void bench_glEnable(GLenum cap);
 void bench_glPopAttrib(void);
+void bench_glDisable(GLenum cap);
+void bench_glCullFace(GLenum mode);
 #define glEnable bench_glEnable
 #define glPopAttrib bench_glPopAttrib
+#define glDisable bench_glDisable
+#define glCullFace bench_glCullFace
 #endif
 
 #endif
