@@ -70,7 +70,9 @@ def _summary_section(data: dict) -> list[str]:
              f"{e['worst_mean']:.3f}") for e in summary.per_method(data)]
     return ["## Summary", "",
             "Per method and engine over every scene and size of the matrix: the median frame (after the "
-            "first), its median ratio to Mesa's frame of the same scene, size and shade model, the "
+            "first; a frame is `bpy.ops.render.render` into the Render Result, with Cycles' Persistent "
+            "Data on as for an animation, and the PNG written outside the timing, as Mesa's frame ends "
+            "with its pixels in the framebuffer), its median ratio to Mesa's frame of the same scene, size and shade model, the "
             "median first frame and scene build, the worst within-1 share (pixels away from silhouette "
             "edges) and the mean error in 8-bit levels (mean over the renders, and the worst), each "
             "against Mesa drawing the method's shade model (flat: GL_FLAT, Gouraud: GL_SMOOTH, Phong: "

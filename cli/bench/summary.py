@@ -160,7 +160,7 @@ def targets(data: dict) -> list[tuple[str, str, str, str]]:
             fixed = light["frame_s"] < 1.5 * half["frame_s"]
             bound = (f"the frame is {seconds(half['frame_s'])} at 250×250 and {seconds(light['frame_s'])} at "
                      f"500×500: " + ("4× the pixels cost under 1.5× the time, so the per-render cost "
-                                     "(scene sync, film, writing the PNG) bounds it" if fixed else
+                                     "(the render session and its film) bounds it" if fixed else
                                      "it grows with the pixels: Cycles' sampling bounds it"))
         else:
             bound = "—"
