@@ -58,3 +58,15 @@ def test_check_without_a_display_server_is_a_clear_error(monkeypatch, capsys):
     assert check.run(args) == 2
     message = capsys.readouterr().err
     assert message.startswith("legacygl check: the reference could not run the program: Xvfb is not installed")
+
+
+def test_check_prints_the_imports_warnings_with_their_positions():
+    # A check that passes must still say what the import ignored (here: glHint, glClear, glFlush).
+    result = legacygl("check", "tests/scenes/fog_linear.c")
+    assert result.returncode == 0, result.stdout + result.stderr
+    printed = [line for line in result.stderr.splitlines() if line.startswith("legacygl check: warning: ")]
+    expected = list(import_script(ROOT / "tests" / "scenes" / "fog_linear.c").warnings())
+    assert len(printed) == len(expected) >= 1
+    for entry, line in zip(expected, printed):
+        where = "tests/scenes/fog_linear.c:" + str(entry.position).rsplit("fog_linear.c:", 1)[1]
+        assert line == f"legacygl check: warning: {where}: {entry.text.rstrip()}"

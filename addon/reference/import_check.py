@@ -93,6 +93,7 @@ class FeedbackCheck:
     cut_vertices: int = 0
     max_raw_cut_color_error: float = 0.0
     max_raw_cut_position_error: float = 0.0
+    import_warnings: list = field(default_factory=list)  # the import's own warnings (positioned)
 
     @property
     def counts_match(self) -> bool:
@@ -495,4 +496,6 @@ def check_script(scene, keys: str = "", clicks: int = 0) -> FeedbackCheck:
     from ..script.importer import import_script  # the interpreter; imported late, as it is heavy
     from .harness import reference_feedback
     result = import_script(scene, keys=keys, clicks=clicks)
-    return check_frame(result.frame, reference_feedback(scene, keys, clicks))
+    check = check_frame(result.frame, reference_feedback(scene, keys, clicks))
+    check.import_warnings = list(result.warnings())
+    return check

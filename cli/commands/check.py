@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 from .event_arguments import add_event_arguments
+from .reporting import print_warnings
 
 
 def add_arguments(parser) -> None:
@@ -33,5 +34,6 @@ def run(args) -> int:
     except (SceneError, DisplayError) as error:
         print(f"legacygl check: the reference could not run the program: {error}", file=sys.stderr)
         return 2
+    print_warnings("check", check.import_warnings)
     print(check.summary())
     return 0 if check.passes(args.tolerance, args.tolerance) else 1
