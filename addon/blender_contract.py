@@ -36,6 +36,11 @@ def corner_material_attribute(side: str, value: str) -> str:
     return f"gl_{side}_{value}"
 
 
+# -- registered properties -------------------------------------------------------------------------
+# On the scene: the frame's light model (operators/light_model.py); the materials that follow it
+# take its values when it is edited, and, keyed, at each frame (nodes/handlers.py).
+SCENE_LIGHT_MODEL = "legacy_gl_light_model"
+
 # -- custom properties -----------------------------------------------------------------------------
 # On the camera object: how far GL's eye lies along its -Z (an orthographic near plane at or
 # behind the eye, which a Blender camera cannot start at, stands the camera back).

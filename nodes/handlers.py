@@ -10,6 +10,7 @@ from __future__ import annotations
 import bpy
 from bpy.app.handlers import persistent
 
+from ..addon.blender_contract import SCENE_LIGHT_MODEL
 from . import materials
 
 _refreshing = False
@@ -72,15 +73,25 @@ def _set_keyed_value(owner, data_path: str, index: int, value: float) -> None:
         setattr(parent, name, value)
 
 
+def _keyed_curves(owner, path_start: str = ""):
+    animation = owner.animation_data
+    return [curve for curve in keyed_fcurves(animation.action if animation else None)
+            if curve.data_path.startswith(path_start)]
+
+
 def _apply_keyed_gl_values(scene: bpy.types.Scene) -> None:
     """Writes the keyed values of the GL lights, the camera and the GL materials at the
     scene's frame into the datablocks themselves. A render of an animation evaluates the
-    keys in its own depsgraph only, but the numpy colours are computed from these."""
+    keys in its own depsgraph only, but the numpy colours are computed from these. The
+    scene's keyed light model is written too: the animation system runs no property update,
+    and writing it here runs the one an edit runs, which copies it into the materials that
+    follow it (their drivers read those)."""
+    for curve in _keyed_curves(scene, SCENE_LIGHT_MODEL + "."):
+        _set_keyed_value(scene, curve.data_path, curve.array_index, curve.evaluate(scene.frame_current))
     owners = [obj for obj in bpy.data.objects if obj.legacy_gl_light.is_light or obj == scene.camera]
     owners += [material for material in bpy.data.materials if material.legacy_gl.is_gl]
     for owner in owners:
-        animation = owner.animation_data
-        curves = list(keyed_fcurves(animation.action if animation else None))
+        curves = _keyed_curves(owner)
         for curve in curves:
             _set_keyed_value(owner, curve.data_path, curve.array_index, curve.evaluate(scene.frame_current))
         if curves and isinstance(owner, bpy.types.Object) and owner.parent is None:

@@ -17,10 +17,12 @@ from __future__ import annotations
 
 from collections import Counter
 
+from ..addon.blender_contract import SCENE_LIGHT_MODEL
+
 # The scene model's property → the material's (Material.legacy_gl) property of the same state.
 MODEL_PROPERTIES = (("ambient", "model_ambient"), ("local_viewer", "local_viewer"),
                     ("two_side", "two_side"), ("separate_specular", "separate_specular"))
-SCENE_MODEL = "legacy_gl_light_model"  # Scene.legacy_gl_light_model
+SCENE_MODEL = SCENE_LIGHT_MODEL  # Scene.legacy_gl_light_model
 
 
 def _value(group, name: str):

@@ -364,6 +364,30 @@ def test_live_edits_render_what_mesa_draws_with_the_edited_value(scene, program,
     _assert_gl_exact(_render(scene, engine, tmp_path / "put-back.png"), unedited)
 
 
+def test_a_keyed_scene_light_model_reaches_its_materials_at_each_frame(scene, program, tmp_path):
+    """The animation system sets a keyed value without the property's update: the frame-change
+    handler must still carry the scene's keyed global ambient into the materials that follow it,
+    so each frame renders as Mesa draws the program with that frame's ambient."""
+    _import(program)
+    material = _gl_material()
+    assert material.legacy_gl.follows_scene_model
+    model = scene.legacy_gl_light_model
+    unedited = tuple(model.ambient)
+    edited = (0.4, 0.25, 0.05, 1.0)
+    model.keyframe_insert("ambient", frame=1)
+    model.ambient = edited
+    model.keyframe_insert("ambient", frame=5)
+    (tmp_path / "edited").mkdir()
+    written = harness.render_reference(write_program(tmp_path / "edited", AMBIENT=edited[:3]))
+    references = {1: harness.render_reference(program), 5: written}
+    assert compare.compare_images(references[5], references[1]).within_1 < 0.9  # the key shows
+    for frame in (5, 1, 5):
+        scene.frame_set(frame)
+        keyed = unedited if frame == 1 else edited
+        assert tuple(material.legacy_gl.model_ambient) == pytest.approx(keyed), frame
+        _assert_gl_exact(_render(scene, "cycles", tmp_path / f"frame{frame}.png"), references[frame])
+
+
 AMBIENT_PER_CLICK = r"""
 #include <GL/glut.h>
 static int clicks = 0;
