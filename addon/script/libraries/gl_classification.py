@@ -117,8 +117,8 @@ ROWS: tuple[Row, ...] = (
     # -- depth -----------------------------------------------------------------------------
     Row("depth buffer", MODELLED, "", ("GL_DEPTH_TEST",), "GL_LESS, the depth buffer cleared to 1"),
     Row("depth buffer", UNMODELLED, r"glDepthFunc|glDepthMask|glDepthRange|glClearDepth", (),
-        "pass with GL_LESS or GL_LEQUAL (they differ only between equal depths, which the import does not "
-        "order for either), GL_TRUE, [0, 1] and 1, and whatever they are while the depth test is off; "
+        "pass with GL_LESS or GL_LEQUAL (they differ only between equal depths, and depth-tested "
+        "geometry drawn onto coplanar geometry is refused at the frame's end), GL_TRUE, [0, 1] and 1, and whatever they are while the depth test is off; "
         "otherwise refused at the first draw with the depth test on",
         reason="depth functions, masks, ranges and clear values other than GL's defaults are not modelled",
         refused="draw"),

@@ -35,6 +35,7 @@ import re
 from dataclasses import dataclass
 from typing import Callable
 
+from ...scene.coincident import first_coincidence
 from ...scene.description import Frame
 from .declarations import declared_functions, header_constant
 from .gl_library import GLLibrary
@@ -403,6 +404,23 @@ class GLUTLibrary:
             raise ScriptError(f"display() returned with the glBegin at {where} still open (no glEnd)",
                               SourcePosition(*opened) if opened else None)
         gl = self.gl
-        self.frames.append(Frame(primitives=state.take_primitives(), window_size=self.window_size,
-                                 viewport=gl.viewport, clear_color=gl.frame_clear_color or gl.clear_color,
-                                 view=None if gl.view is None else gl.view.copy(), label=label))
+        frame = Frame(primitives=state.take_primitives(), window_size=self.window_size, viewport=gl.viewport,
+                      clear_color=gl.frame_clear_color or gl.clear_color,
+                      view=None if gl.view is None else gl.view.copy(), label=label)
+        _refuse_coincident_surfaces(gl, frame)
+        self.frames.append(frame)
+
+
+def _refuse_coincident_surfaces(gl: GLLibrary, frame: Frame) -> None:
+    """Depth-tested geometry drawn onto coplanar geometry drawn before (``scene.coincident``):
+    GL's depth test breaks the tie by drawing order and rounding, which Blender does not have."""
+    found = first_coincidence(frame.primitives, frame.viewport, frame.window_size)
+    if found is None:
+        return
+    earlier = ":".join(str(part) for part in found.earlier.position) if found.earlier.position else "?"
+    later = found.later.position
+    gl.refuse(f"triangles drawn here lie in the plane of triangles drawn at {earlier} and cover the same pixels "
+              f"(window pixel {found.pixel[0]}, {found.pixel[1]}), both with the depth test on: GL keeps one by "
+              "the depth test's tie (GL_LESS: the first drawn, GL_LEQUAL: the last) or by rounding, which "
+              "Blender does not reproduce; coplanar geometry is not modelled",
+              SourcePosition(*later) if later else None)
