@@ -46,6 +46,7 @@ MODULE_MARKERS = {
     "test_reference": ("mesa",),
     "test_evaluators": ("mesa",),
     "test_tessellator": (),  # neither bpy nor Mesa
+    "test_libtess_stream": (),  # libGLU through a C program of ours, no GL context
     "test_script_gl": ("mesa",),
     "test_script_language": ("mesa",),  # compiled with gcc, the reference's compiler
     "test_shapes": ("mesa",),
@@ -66,6 +67,7 @@ MODULE_MARKERS = {
     "test_draw_order_interpolation": (),  # neither bpy nor Mesa
 }
 SLOW_TESTS = {
+    ("test_libtess_stream", "test_many_random_polygons_give_libglu_s_stream_exactly"),
     ("test_lighting_random", "test_random_states_match_mesa"),
     ("test_lighting_random", "test_agreement_report_detects_a_wrong_core"),
     ("test_script_fuzz", "test_fuzz_mutated_examples"),

@@ -18,7 +18,6 @@ from legacy_gl.addon.script.libraries.glu_tessellator import (GLU_TESS_BEGIN_DAT
                                                               GLU_TESS_ERROR, GLU_TESS_MISSING_BEGIN_POLYGON,
                                                               GLU_TESS_NEED_COMBINE_CALLBACK, GLU_TESS_VERTEX,
                                                               GLU_TESS_VERTEX_DATA, GLU_TESS_WINDING_RULE)
-from legacy_gl.addon.script.runtime.interface import NotModelledError
 from test_script_gl import ArrayPointer, Session
 
 
@@ -43,7 +42,8 @@ def triangles_of(result) -> list:
 
 
 def covered_area(points, result) -> float:
-    p = np.asarray(points)
+    """The signed area the triangles cover (vertices GLU combined numbered after the given ones)."""
+    p = np.asarray(list(points) + result.new_points)
     return sum(0.5 * np.cross(p[b, :2] - p[a, :2], p[c, :2] - p[a, :2]) for a, b, c in triangles_of(result))
 
 
@@ -87,13 +87,20 @@ def test_the_quick_path_is_libtess_s_fan_in_its_order():
 
 def test_edge_flags_mark_the_boundary_and_loops_run_round_kept_regions():
     points, contours = nested((1.0, False), (0.5, False))      # a square with a square hole (odd)
-    result = tessellate(points, contours)
+    result = tessellate(points, contours, edge_flags=True)     # GLU's lone triangles, with their flags
     boundary = {(a, b) for (a, b, c), flags in zip(result.triangles, result.edge_flags)
                 for (a, b), flag in zip(((a, b), (b, c), (c, a)), flags) if flag}
     assert boundary == {(0, 1), (1, 2), (2, 3), (3, 0), (4, 7), (7, 6), (6, 5), (5, 4)}
-    loops = tessellate(points, contours, boundary_only=True).loops
-    assert loops == [[0, 1, 2, 3], [7, 6, 5, 4]]              # the hole's loop clockwise
-    assert tessellate(points, contours, rule=WINDING_NONZERO, boundary_only=True).loops == [[0, 1, 2, 3]]
+    loops = [rotated(loop) for loop in tessellate(points, contours, boundary_only=True).loops]
+    assert loops == [[0, 1, 2, 3], [4, 7, 6, 5]]              # the hole's loop clockwise
+    assert [rotated(loop) for loop in tessellate(points, contours, rule=WINDING_NONZERO,
+                                                 boundary_only=True).loops] == [[0, 1, 2, 3]]
+
+
+def rotated(loop: list) -> list:
+    """A loop started at its smallest vertex (GLU starts it where its mesh happens to)."""
+    k = loop.index(min(loop))
+    return loop[k:] + loop[:k]
 
 
 STAR = [(float(np.sin(a)), float(np.cos(a)), 0.0) for a in np.radians([0, 144, 288, 72, 216])]   # clockwise
@@ -110,13 +117,14 @@ def test_a_self_crossing_star_is_split_at_its_crossings_and_kept_by_winding(rule
     coords, sources, weights = result.crossings[0]
     assert len(sources) == 4 and sum(weights) == pytest.approx(1.0)
     assert np.allclose(coords, sum(w * np.asarray(STAR[v]) for w, v in zip(weights, sources)))
-    points = STAR + [c for c, _, _ in result.crossings]
+    points = STAR
     expected = {"tips": tips, "all": tips + centre, "centre": centre, "none": 0.0}[part]
     # listed clockwise and no normal given: the triangles turn clockwise; the new vertices' coordinates
     # are GLU's weighted sums, with float32 weights
     assert -covered_area(points, result) == pytest.approx(expected, rel=1e-6, abs=1e-12)
     if part == "tips":          # every tip's edges are all boundary; the centre is not drawn
-        assert all(sum(flags) >= 1 for flags in result.edge_flags)
+        flagged = tessellate(STAR, [[0, 1, 2, 3, 4]], rule=rule, edge_flags=True)
+        assert all(sum(flags) >= 1 for flags in flagged.edge_flags)
 
 
 SHARING = {  # contours that share vertices or edges: (points, contours, {rule: area})
@@ -136,21 +144,22 @@ def test_shared_vertices_and_edges_are_joined_as_glu_joins_them(name):
     points, contours, areas = SHARING[name]
     for rule, area in areas.items():
         result = tessellate(points, contours, rule=rule)
-        assert abs(covered_area(points + [c for c, _, _ in result.crossings], result)) == pytest.approx(area), rule
+        assert abs(covered_area(points, result)) == pytest.approx(area), rule
     assert len(tessellate(*SHARING["coincident squares"][:2]).merges) == 4
-    loops = tessellate(points, contours, boundary_only=True, rule=WINDING_NONZERO).loops
-    ring = points + [c for c, _, _ in tessellate(points, contours).crossings]
+    boundary = tessellate(points, contours, boundary_only=True, rule=WINDING_NONZERO)
+    loops, ring = boundary.loops, points + boundary.new_points
     assert abs(sum(_area(np.asarray(ring)[loop, :2]) for loop in loops)) == pytest.approx(
         areas.get(WINDING_NONZERO, areas.get(WINDING_ODD)))
 
 
 def test_boundary_loops_of_crossing_contours_run_round_the_kept_regions():
     result = tessellate(STAR, [[0, 1, 2, 3, 4]], boundary_only=True)        # odd: the five tips
-    ring = np.asarray(STAR + [c for c, _, _ in tessellate(STAR, [[0, 1, 2, 3, 4]]).crossings])[:, :2]
+    ring = np.asarray(STAR + result.new_points)[:, :2]
     assert len(result.loops) == 5 and all(len(loop) == 3 for loop in result.loops)
-    nonzero = tessellate(STAR, [[0, 1, 2, 3, 4]], boundary_only=True, rule=WINDING_NONZERO).loops
+    outline = tessellate(STAR, [[0, 1, 2, 3, 4]], boundary_only=True, rule=WINDING_NONZERO)
+    nonzero, outline_ring = outline.loops, np.asarray(STAR + outline.new_points)[:, :2]
     assert len(nonzero) == 1 and len(nonzero[0]) == 10                       # the star's outline
-    assert abs(_area(ring[nonzero[0]])) == pytest.approx(sum(abs(_area(ring[loop])) for loop in result.loops)
+    assert abs(_area(outline_ring[nonzero[0]])) == pytest.approx(sum(abs(_area(ring[loop])) for loop in result.loops)
                                                    + 2.5 * (np.cos(np.radians(72)) / np.cos(np.radians(36))) ** 2
                                                    * np.sin(np.radians(72)), rel=1e-6)
 
@@ -194,9 +203,10 @@ def test_callbacks_get_glu_s_arguments_data_variants_first():
     assert len(vertices) == 6 and all(entry[2] == "polygon" for entry in vertices)
     assert {entry[1] for entry in vertices} == {"v0", "v1", "v2", "v3"}
     # each flag before the vertex that starts the edge it marks: the square's sides, not its diagonal
-    assert [entry[:2] for entry in log[1:-1]] == [("flag", 1), ("vertex", "v3"), ("vertex", "v0"), ("flag", 0),
-                                                  ("vertex", "v1"), ("flag", 1), ("vertex", "v1"), ("vertex", "v2"),
-                                                  ("flag", 0), ("vertex", "v3")]
+    # (libGLU's stream for this square, as tests/tess_stream prints it)
+    assert [entry[:2] for entry in log[1:-1]] == [("flag", 0), ("vertex", "v1"), ("flag", 1), ("vertex", "v3"),
+                                                  ("vertex", "v0"), ("flag", 0), ("vertex", "v3"), ("flag", 1),
+                                                  ("vertex", "v1"), ("vertex", "v2")]
     assert not any(entry[0] == "plain vertex" for entry in log)
 
 
@@ -240,14 +250,18 @@ def test_crossings_call_the_combine_callback_and_draw_its_vertices():
     vertices = []
     star = [(corner, f"v{k}") for k, corner in enumerate(STAR)]
     _tessellate(session, [star], callbacks={GLU_TESS_VERTEX: vertices.append, GLU_TESS_COMBINE: combine})
-    assert len(log) == 5 and all(len(data) == 4 and set(data) <= {f"v{k}" for k in range(5)} for _, data, _ in log)
+    # an edge split at one crossing is split again at the next: its new end is a combined vertex
+    known = {f"v{k}" for k in range(5)} | {f"new{k}" for k in range(1, 6)}
+    assert len(log) == 5 and all(len(data) == 4 and set(data) <= known for _, data, _ in log)
     assert {f"new{k}" for k in range(1, 6)} <= set(vertices) and len(vertices) == 3 * 5      # odd: the tips
     errors = []
     _tessellate(Session(), [star], callbacks={GLU_TESS_ERROR: errors.append, GLU_TESS_VERTEX: vertices.append})
     assert errors == [GLU_TESS_NEED_COMBINE_CALLBACK]
 
 
-def test_colours_that_vary_across_a_polygon_and_crossing_contours_are_refused():
+def test_colours_that_vary_across_a_polygon_off_the_quick_path_are_drawn_as_glu_draws_them():
+    """Once refused (the importer's triangles were not GLU's): now GLU's own primitives, any colours,
+    lit by any light."""
     session = Session()
     gl = session.gl.functions
     colours = itertools.cycle([(1.0, 0.0, 0.0), (0.0, 1.0, 0.0)])
@@ -259,21 +273,27 @@ def test_colours_that_vary_across_a_polygon_and_crossing_contours_are_refused():
     contour = [(corner, ArrayPointer(list(corner))) for corner in square(0.5)]
     hole = [(corner, ArrayPointer(list(corner))) for corner in square(0.25, clockwise=True)]
     callbacks = {100100: gl["glBegin"], GLU_TESS_VERTEX: coloured_vertex, GLU_TESS_END: gl["glEnd"]}
-    _tessellate(session, [contour], callbacks=callbacks)        # the quick path: GLU's own fan, any colours
+    _tessellate(session, [contour], callbacks=callbacks)        # the quick path: GLU's own fan
     assert session.gl.state.primitives[-1].mode == 0x0006
-    with pytest.raises(NotModelledError, match="differ in colour or normal"):
-        _tessellate(session, [contour, hole], callbacks=callbacks)
+    first = len(session.gl.state.primitives)
+    _tessellate(session, [contour, hole], callbacks=callbacks)
+    points = [corner for corner, _ in contour + hole]
+    expected = tessellate(points, [[0, 1, 2, 3], [4, 5, 6, 7]])
+    drawn = session.gl.state.primitives[first:]
+    assert [p.mode for p in drawn] == [mode for mode, _, _ in expected.primitives()]
+    assert [len(p.positions) for p in drawn] == [len(ids) for _, ids, _ in expected.primitives()]
+    assert len({tuple(c) for p in drawn for c in np.asarray(p.colors)[:, :3]}) == 2
     lit = Session()
     lit.call("glEnable", 0x0B50)
     lit.call("glEnable", 0x4000)
     lit.call("glLightfv", 0x4000, 0x1203, ArrayPointer([0.0, 0.0, 2.0, 1.0]))    # positional
     gl = lit.gl.functions
-    with pytest.raises(NotModelledError, match="positional light"):
-        _tessellate(lit, [contour, hole], callbacks={100100: gl["glBegin"], GLU_TESS_VERTEX: gl["glVertex3dv"],
-                                               GLU_TESS_END: gl["glEnd"]})
+    _tessellate(lit, [contour, hole], callbacks={100100: gl["glBegin"], GLU_TESS_VERTEX: gl["glVertex3dv"],
+                                                 GLU_TESS_END: gl["glEnd"]})
+    assert len(lit.gl.state.primitives) == len(expected.primitives())
 
 
-def test_many_holes_are_bridged_and_a_long_concave_outline_clipped():
+def test_many_holes_and_a_long_concave_outline_are_covered_exactly():
     points, contours = square(50.0), [[0, 1, 2, 3]]
     for i in range(8):
         for j in range(8):

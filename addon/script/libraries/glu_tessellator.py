@@ -4,41 +4,27 @@ as glBegin and glVertex3dv), as GLU 9 (libglu1-mesa) sends it.
 
 The contours gathered between gluTessBeginPolygon and gluTessEndPolygon (or the old
 gluBeginPolygon, gluNextContour, gluEndPolygon) are tessellated by ``scene.tessellate``
-with the winding rule, GLU_TESS_BOUNDARY_ONLY and the normal set; gluTessEndPolygon then
-calls GLU_TESS_BEGIN(GL_TRIANGLES) (GL_LINE_LOOP for each boundary), GLU_TESS_VERTEX with
-each vertex's data pointer, and GLU_TESS_END; with a GLU_TESS_EDGE_FLAG callback the flag
-before each vertex that changes it (the edge from that vertex on the boundary of the kept
-region); the _DATA variants also get gluTessBeginPolygon's data, and take precedence, as
-in GLU. Call-order mistakes call GLU_TESS_ERROR with GLU's codes and recover as GLU does.
-
-Where contours cross, GLU_TESS_COMBINE is called for each crossing with GLU's arguments
-(the new vertex's coordinates, the data of the two edges' ends and GLU's weights, from L1
-distances in the projection plane) and its output vertex data used like any other;
-coincident vertices are made one, as libtess merges them (GLU_TESS_COMBINE with weights 0.5
-and 0.5 where there is one); edges are split where another contour's vertex lies on them
-(touching and overlapping edges), which GLU does without a new vertex.
-
-One contour of at most 100 vertices whose fan from its first vertex turns one way (libtess's
-quick path, convex polygons among them) is sent exactly as GLU 9 sends it: one
-GL_TRIANGLE_FAN (GL_TRIANGLES for three vertices, GL_LINE_LOOP for boundary-only) in GLU's
-vertex order, so its colours may vary freely. Elsewhere GLU 9 may split a region along other
-diagonals than the importer, which shows only on interior edges, and only where the colour
-varies: so a polygon off the quick path whose output vertices differ in colour or normal, or
-that a positional light or a local viewer lights, is refused (not modelled).
+(libtess's quick path, or its general path ported in ``scene.libtess``) with the winding
+rule, GLU_TESS_BOUNDARY_ONLY, the normal set and whether there is an edge-flag callback.
+gluTessEndPolygon then replays GLU's very calls: GLU_TESS_COMBINE for each vertex libtess
+makes (crossings, and coincident vertices merged) with its coordinates, data and float32
+weights, then GLU_TESS_BEGIN with GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP or GL_TRIANGLES
+(GL_LINE_LOOP for boundaries), GLU_TESS_VERTEX with each vertex's data pointer in GLU's
+order, GLU_TESS_EDGE_FLAG where GLU calls it, and GLU_TESS_END. The triangles, their vertex
+order (so flat shading's provoking vertex) and the combined vertices are GLU's, so colours
+and normals may vary freely across a polygon. The _DATA variants also get
+gluTessBeginPolygon's data, and take precedence, as in GLU. Call-order mistakes call
+GLU_TESS_ERROR with GLU's codes and recover as GLU does.
 """
 from __future__ import annotations
 
 from typing import Callable
 
-import numpy as np
-
-from ...gl.enums import GL_TRIANGLES
 from ...scene.tessellate import (WINDING_ABS_GEQ_TWO, WINDING_NEGATIVE, WINDING_NONZERO, WINDING_ODD,
                                  WINDING_POSITIVE, NotTessellated, tessellate)
 from ..runtime.interface import ScriptError
 from ..runtime.memory import Ptr
 
-GL_LINE_LOOP = 0x0002
 GLU_INVALID_ENUM, GLU_INVALID_VALUE = 100900, 100901
 (GLU_TESS_BEGIN, GLU_TESS_VERTEX, GLU_TESS_END, GLU_TESS_ERROR, GLU_TESS_EDGE_FLAG, GLU_TESS_COMBINE,
  GLU_TESS_BEGIN_DATA, GLU_TESS_VERTEX_DATA, GLU_TESS_END_DATA, GLU_TESS_ERROR_DATA, GLU_TESS_EDGE_FLAG_DATA,
@@ -217,38 +203,39 @@ class GLUTessellator:
         except NotTessellated as reason:
             self.gl.refuse(f"gluTessEndPolygon: this polygon ({reason}) is not modelled")
             return
-        self._merge(tess, result.merges)
-        if result.crossings and not self._combine(tess, result.crossings):
+        if result.fan is not None:          # GLU's quick path: its one primitive
+            if result.fan:
+                self._call(tess, "begin", result.fan_mode)
+                for index in result.fan:
+                    self._call(tess, "vertex", tess.data[index])
+                self._call(tess, "end")
             return
-        self._output(tess, result)
+        if self._combine(tess, result.combines):
+            self._output(tess, result.events)
 
-    def _merge(self, tess: TessHandle, merges: list) -> None:
-        """Coincident vertices: GLU_TESS_COMBINE, if there is one, makes the kept vertex's data
-        from both (weights 0.5, 0.5, the other two data NULL, as libtess's SpliceMergeVertices);
-        without one the kept vertex keeps its own."""
-        if not any(which in tess.callbacks for which in KINDS["combine"]):
-            return
-        for dropped, kept in merges:
-            out = Ptr([None], 0, 8)
-            self._call(tess, "combine", Ptr(list(tess.points[kept]), 0, 8),
-                       Ptr([tess.data[kept], tess.data[dropped], None, None], 0, 8), Ptr([0.5, 0.5, 0.0, 0.0], 0, 4),
-                       out)
-            tess.data[kept] = out.mem[0]
-
-    def _combine(self, tess: TessHandle, crossings: list) -> bool:
-        """GLU_TESS_COMBINE for each crossing, as GLU calls it (coords, the four vertices' data,
-        their weights, where to put the new vertex's data); without the callback GLU reports
-        GLU_TESS_NEED_COMBINE_CALLBACK and draws nothing."""
-        plain, with_data = KINDS["combine"]
-        if plain not in tess.callbacks and with_data not in tess.callbacks:
-            self._error(tess, GLU_TESS_NEED_COMBINE_CALLBACK)
-            return False
-        for coords, sources, weights in crossings:
-            out = Ptr([None], 0, 8)
-            self._call(tess, "combine", Ptr(list(coords), 0, 8), Ptr([tess.data[v] for v in sources], 0, 8),
-                       Ptr(list(weights), 0, 4), out)
-            tess.data.append(out.mem[0])
-        return True
+    def _combine(self, tess: TessHandle, combines: list) -> bool:
+        """GLU_TESS_COMBINE for each vertex GLU makes, as libtess's CallCombine calls it: the new
+        vertex's coordinates, the four vertices' data, their weights, where to put the new data.
+        A NULL answer (or no callback) leaves coincident vertices the first one's data; for a
+        crossing GLU reports GLU_TESS_NEED_COMBINE_CALLBACK (once) and draws nothing."""
+        has_callback = any(which in tess.callbacks for which in KINDS["combine"])
+        fatal = False
+        for combine in combines:
+            sources = [None if v is None else tess.data[v] for v in combine.sources]
+            made = None
+            if has_callback:
+                out = Ptr([None], 0, 8)
+                self._call(tess, "combine", Ptr(list(combine.coords), 0, 8), Ptr(sources, 0, 8),
+                           Ptr(list(combine.weights), 0, 4), out)
+                made = out.mem[0]
+            if made is None:
+                if not combine.needed:
+                    made = sources[0]
+                elif not fatal:
+                    self._error(tess, GLU_TESS_NEED_COMBINE_CALLBACK)
+                    fatal = True
+            tess.data.append(made)
+        return not fatal
 
     def old_begin(self, handle) -> None:
         self.begin_polygon(handle, None)
@@ -272,75 +259,13 @@ class GLUTessellator:
         elif plain in tess.callbacks:
             tess.callbacks[plain](*args)
 
-    def _output(self, tess: TessHandle, result) -> None:
-        if result.fan is not None:          # GLU's quick path: its very primitive, any colours
-            if result.fan:
-                self._call(tess, "begin", result.fan_mode)
-                for index in result.fan:
-                    self._call(tess, "vertex", tess.data[index])
+    def _output(self, tess: TessHandle, events: list) -> None:
+        for event in events:
+            if event[0] == "vertex":
+                self._call(tess, "vertex", None if event[1] is None else tess.data[event[1]])
+            elif event[0] == "begin":
+                self._call(tess, "begin", event[1])
+            elif event[0] == "edge_flag":
+                self._call(tess, "edge_flag", event[1])
+            else:
                 self._call(tess, "end")
-            return
-        gl = self.gl
-        check = _UniformOutput(gl)
-        if tess.boundary_only:
-            for loop in result.loops:
-                self._call(tess, "begin", GL_LINE_LOOP)
-                for index in loop:
-                    self._call(tess, "vertex", tess.data[index])
-                self._call(tess, "end")
-        elif result.triangles:
-            flags = KINDS["edge_flag"][0] in tess.callbacks or KINDS["edge_flag"][1] in tess.callbacks
-            self._call(tess, "begin", GL_TRIANGLES)
-            last = None
-            for triangle, edges in zip(result.triangles, result.edge_flags):
-                for index, edge in zip(triangle, edges):
-                    if flags and edge != last:
-                        self._call(tess, "edge_flag", int(edge))
-                        last = edge
-                    self._call(tess, "vertex", tess.data[index])
-            self._call(tess, "end")
-        check.finish()
-
-
-class _UniformOutput:
-    """Refuses tessellated output whose colours could differ inside a region (see the module)."""
-
-    def __init__(self, gl) -> None:
-        self.gl = gl
-        lists = gl.lists
-        self.compiling = lists.recording is not None
-        self.first_entry = len(lists.recording) if self.compiling else 0
-        self.first_primitive = len(gl.state.primitives)
-
-    def finish(self) -> None:
-        gl = self.gl
-        state = gl.state
-        if self.compiling:
-            entries = gl.lists.recording[self.first_entry:]
-            colours = {tuple(round(v, 5) for v in args) for run, args, _ in entries if run == state.color_f32}
-            normals = {tuple(round(v, 5) for v in args) for run, args, _ in entries if run == state.normal_f32}
-            gl.lists.record(self.check_lighting, ())
-            if not gl.lists.execute_while_recording:
-                self._judge(len(colours) <= 1 and len(normals) <= 1, "its vertices differ in colour or normal")
-                return
-        primitives = [p for p in state.primitives[self.first_primitive:] if len(p.positions)]
-        uniform = True
-        if primitives:
-            colour, normal = primitives[0].colors[0], primitives[0].normals[0]
-            # 1e-5: a vertex GLU_TESS_COMBINE made mixes equal colours with float32 weights
-            uniform = all(np.abs(p.colors - colour).max() <= 1e-5 and np.abs(p.normals - normal).max() <= 1e-5
-                          and all(s == p.setups[0] for s in p.setups) for p in primitives)
-        self._judge(uniform, "its vertices differ in colour or normal")
-        self.check_lighting()
-
-    def check_lighting(self) -> None:
-        setup = self.gl.state.lighting_setup()
-        varying = setup.lighting and (setup.model.local_viewer or any(
-            light.position[3] != 0 for _, light in setup.enabled_lights))
-        self._judge(not varying, "it is lit by a positional light or a local viewer")
-
-    def _judge(self, fine: bool, why: str) -> None:
-        if not fine:
-            self.gl.refuse(f"gluTessEndPolygon: a tessellated polygon whose colour may vary across it ({why}: "
-                           f"the importer's triangles need not be GLU 9's, which would move colours inside) "
-                           f"is not modelled")
