@@ -74,7 +74,6 @@ SLOW_TESTS = {
     ("test_shapes", "test_odd_shape_arguments_import_or_fail_with_a_script_error"),
     ("test_import_vs_mesa", "test_scene_description_matches_mesa_triangles"),
     ("test_import_vs_mesa", "test_imported_frame_matches_mesa_feedback"),
-    ("test_import_vs_mesa", "test_tessellated_frame_covers_what_mesa_draws"),
     ("test_script_gl", "test_random_well_typed_calls_never_escape_as_other_exceptions"),
     ("test_hard_cases", "test_all_eight_lights_of_mixed_kinds"),
     ("test_script_hostile", "test_macro_bomb_is_stopped"),

@@ -99,12 +99,12 @@ CASES = [
     (SCENES / "clipquads.c", "", 0),
     (SCENES / "clipquads.c", "f", 0),
     (SCENES / "twoside_lines.c", "", 0),
+    # the GLU tessellator: GLU 9's own triangles, in its order (scene.libtess)
+    *[(SCENES / "tess_polygons.c", keys, 0) for keys in ("", "w", "ww", "www", "wwww", "b", "wb")],
+    *[(SCENES / "tess_winding.c", keys, 0) for keys in ("", "w", "ww", "www", "wwww", "b", "wb")],
+    *[(SCENES / "tess_colours.c", keys, 0) for keys in ("", "w", "ww", "www", "f", "e")],
 ]
 CLIPPED_SCENES = ("clipsphere.c", "clipteapot.c")
-# Scenes drawn by the GLU tessellator, whose triangles need not be GLU 9's (the diagonals may
-# differ): checked by what they cover instead (test_tessellated_frame_covers_what_mesa_draws).
-TESSELLATED_CASES = ([(SCENES / "tess_polygons.c", keys, 0) for keys in ("", "w", "ww", "www", "wwww", "b", "wb")]
-                     + [(SCENES / "tess_winding.c", keys, 0) for keys in ("", "w", "ww", "www", "wwww", "b", "wb")])
 
 
 def _case_id(case) -> str:
@@ -125,7 +125,7 @@ def mesa_feedback(script: Path, keys: str, clicks: int):
 
 def test_every_scene_of_ours_is_checked():
     scenes = {path.name for path in SCENES.glob("*.c")}
-    checked = {script.name for script, _, _ in CASES + TESSELLATED_CASES if script.parent == SCENES}
+    checked = {script.name for script, _, _ in CASES if script.parent == SCENES}
     assert scenes == checked and len(scenes) >= 12
 
 
@@ -139,43 +139,6 @@ def test_imported_frame_matches_mesa_feedback(case):
     assert check.max_position_error <= TOLERANCE, check.summary()
     assert check.max_color_error <= TOLERANCE, check.summary()
     assert (check.cut_vertices > 100) == (script.name in CLIPPED_SCENES), check.summary()
-
-
-def _coverage(items) -> dict:
-    """Per colour (rounded): the triangles' total signed window area and their corners; the
-    line segments (unordered) and points. Triangles of no area (GLU 9 emits some, between
-    collinear vertices; rounding decides their facing) cover nothing and are left out."""
-    cover: dict = {}
-    for item in items:
-        window = np.asarray(item.window if hasattr(item, "window") else item.vertices[:, :3], float)
-        colours = np.asarray(item.colors if hasattr(item, "colors") else item.vertices[:, 3:7], float)
-        key = (item.kind, tuple(np.round(colours[0], 4)))
-        if item.kind == "POLYGON":
-            (x0, y0), (x1, y1), (x2, y2) = window[:, :2]
-            area = 0.5 * ((x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0))
-            if abs(area) < 1e-3:
-                continue
-            entry = cover.setdefault(key, [0.0, set()])
-            entry[0] += area
-            entry[1] |= {tuple(np.round(corner, 3)) for corner in window}
-            continue
-        entry = cover.setdefault(key, [0.0, set()])
-        entry[1].add(frozenset(tuple(np.round(corner, 3)) for corner in window))
-    return cover
-
-
-@pytest.mark.parametrize("case", TESSELLATED_CASES, ids=_case_id)
-def test_tessellated_frame_covers_what_mesa_draws(case):
-    """Same colours, and per colour the same area (within 1e-5 of it: Mesa's window coordinates
-    are float32), corners and segments, as
-    Mesa's feedback of GLU 9's output: the same regions, whatever the diagonals."""
-    ours, theirs = _coverage(predict_feedback(imported_frame(*case))), _coverage(mesa_feedback(*case))
-    assert ours.keys() == theirs.keys(), (sorted(ours), sorted(theirs))
-    for key in ours:
-        assert abs(ours[key][0] - theirs[key][0]) <= 1e-5 * max(1.0, abs(theirs[key][0])), \
-            (key, ours[key][0], theirs[key][0])
-        assert ours[key][1] == theirs[key][1], key
-    assert sum(abs(area) for area, _ in ours.values()) > 100 or sum(len(c) for _, c in ours.values()) > 20
 
 
 @pytest.mark.parametrize("case", CASES, ids=_case_id)
