@@ -126,3 +126,13 @@ def test_the_general_path_is_taken_and_crosses_and_merges():
     assert sum(bool(r.crossings) for r in general) > 100 and sum(bool(r.merges) for r in general) > 50
     modes = {event[1] for r in general for event in r.events if event[0] == "begin"}
     assert modes == {0x0002, 0x0004, 0x0005, 0x0006}
+
+
+def test_a_port_that_strays_from_libtess_is_caught(monkeypatch):
+    """The comparison is fine enough to see a small fault: without render.c's strips (the same
+    triangles, grouped otherwise) many streams differ."""
+    from legacy_gl.addon.scene.libtess import render
+    monkeypatch.setattr(render, "_maximum_strip", lambda edge: (0, edge, "strip"))
+    rng = random.Random(15)
+    cases = [random_case(rng, 12) for _ in range(150)]
+    assert len(compare(cases)) > 15

@@ -308,3 +308,16 @@ def test_many_holes_and_a_long_concave_outline_are_covered_exactly():
     result = tessellate(wavy, [list(range(400))])
     assert result.fan is None and len(result.triangles) == 398
     assert covered_area(wavy, result) == pytest.approx(abs(_area(np.asarray(wavy)[:, :2])))
+
+
+def test_a_polygon_past_the_sweep_s_limits_is_refused(monkeypatch):
+    from legacy_gl.addon.scene import tessellate as module
+    from legacy_gl.addon.script.runtime.interface import NotModelledError
+    monkeypatch.setattr(module, "MAX_COMBINES", 3)
+    with pytest.raises(module.NotTessellated, match="more than 3 crossings"):
+        tessellate(STAR, [[0, 1, 2, 3, 4]])                 # five crossings
+    assert len(tessellate(STAR[:4], [[0, 1, 2, 3]]).crossings) == 1
+    session = Session()
+    star = [(corner, f"v{k}") for k, corner in enumerate(STAR)]
+    with pytest.raises(NotModelledError, match="more than 3 crossings"):
+        _tessellate(session, [star], callbacks={GLU_TESS_VERTEX: list().append, GLU_TESS_COMBINE: print})

@@ -13,7 +13,8 @@ triangulated and sent as GLU sends them: triangle fans, strips and lone triangle
 triangles, with edge flags, when the script wants edge flags), or the boundary loops
 (BOUNDARY_ONLY). ``Tessellation.events`` is that callback stream, ``combines`` the
 GLU_TESS_COMBINE calls made before it; both equal libGLU's (tests/test_libtess_stream.py).
-``NotTessellated`` is input too large for the importer's pure-Python sweep.
+``NotTessellated`` is input too large for the importer's pure-Python sweep (more than 20 000
+vertices, or than 20 000 crossings and merges).
 """
 from __future__ import annotations
 
@@ -21,13 +22,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .libtess import general_path
+from .libtess import TooComplex, general_path
 from .libtess.render import GL_LINE_LOOP, GL_TRIANGLE_FAN, GL_TRIANGLE_STRIP, GL_TRIANGLES
 from .libtess.windings import (WINDING_ABS_GEQ_TWO, WINDING_NEGATIVE, WINDING_NONZERO, WINDING_ODD,  # noqa: F401
                                WINDING_POSITIVE, is_winding_inside)
 
 CACHE_SIZE = 100             # libtess's TESS_MAX_CACHE: vertices kept for the quick path
-MAX_VERTICES = 20_000        # the pure-Python sweep's limit (crossings add vertices)
+MAX_VERTICES = 20_000        # the pure-Python sweep's limits (about 5 s at most)
+MAX_COMBINES = 20_000
 
 
 class NotTessellated(ValueError):
@@ -160,5 +162,8 @@ def tessellate(points, contours: list, normal=(0.0, 0.0, 0.0), rule: int = WINDI
             return quick
     if sum(len(c) for c in filled) > MAX_VERTICES:
         raise NotTessellated(f"more than {MAX_VERTICES} vertices")
-    stream = general_path(points.tolist(), filled, normal, rule, boundary_only, edge_flags)
+    try:
+        stream = general_path(points.tolist(), filled, normal, rule, boundary_only, edge_flags, MAX_COMBINES)
+    except TooComplex as reason:
+        raise NotTessellated(str(reason)) from None
     return Tessellation(events=stream.events, combines=stream.combines)

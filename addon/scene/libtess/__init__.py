@@ -15,6 +15,10 @@ from .render import render_boundary, render_mesh
 from .sweep import Sweep
 
 
+class TooComplex(ValueError):
+    """More vertices made than the caller allows (a pure-Python sweep of n² crossings is slow)."""
+
+
 @dataclass
 class Combine:
     """One GLU_TESS_COMBINE call; its output becomes the vertex data ``result``."""
@@ -50,13 +54,16 @@ def _build_mesh(points, contours: list) -> m.Mesh:
     return mesh
 
 
-def general_path(points, contours: list, normal, rule: int, boundary_only: bool, flag_boundary: bool) -> Stream:
+def general_path(points, contours: list, normal, rule: int, boundary_only: bool, flag_boundary: bool,
+                 max_combines: int | None = None) -> Stream:
     """GLU 9's output for the contours (lists of indices into ``points``; a combined vertex's
-    id is ``len(points)`` + its combine's number)."""
+    id is ``len(points)`` + its combine's number). ``TooComplex`` past ``max_combines``."""
     stream = Stream()
     first_new = len(points)
 
     def combine(coords, data, weights, needed):
+        if max_combines is not None and len(stream.combines) >= max_combines:
+            raise TooComplex(f"more than {max_combines} crossings and merged vertices")
         record = Combine(coords, list(data), list(weights), needed, first_new + len(stream.combines))
         stream.combines.append(record)
         return record.result
