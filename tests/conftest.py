@@ -46,7 +46,7 @@ MODULE_MARKERS = {
     "test_reference": ("mesa",),
     "test_evaluators": ("mesa",),
     "test_tessellator": (),  # neither bpy nor Mesa
-    "test_libtess_stream": (),  # libGLU through a C program of ours, no GL context
+    "test_libtess_stream": ("mesa",),  # Mesa's libGLU through a C program of ours (gcc), no GL context
     "test_script_gl": ("mesa",),
     "test_script_language": ("mesa",),  # compiled with gcc, the reference's compiler
     "test_shapes": ("mesa",),
