@@ -106,6 +106,7 @@ def test_small_random_polygons_give_libglu_s_stream_exactly():
     rng = random.Random(15)
     cases = [random_case(rng, 12) for _ in range(400)]
     differing = compare(cases)
+    print(f"{len(cases) - len(differing)} of {len(cases)} streams equal libGLU's")
     assert not differing, f"{len(differing)} of {len(cases)} differ; first: {differing[0]}"
 
 
@@ -114,6 +115,7 @@ def test_many_random_polygons_give_libglu_s_stream_exactly(seed, count, most):
     rng = random.Random(seed)
     cases = [random_case(rng, most) for _ in range(count)]
     differing = compare(cases)
+    print(f"{len(cases) - len(differing)} of {len(cases)} streams equal libGLU's (at most {most} vertices a contour)")
     assert not differing, f"{len(differing)} of {len(cases)} differ; first: {differing[0]}"
 
 
