@@ -46,6 +46,7 @@ MODULE_MARKERS = {
     "test_reference": ("mesa",),
     "test_evaluators": ("mesa",),
     "test_tessellator": (),  # neither bpy nor Mesa
+    "test_libtess_stream": ("mesa",),  # Mesa's libGLU through a C program of ours (gcc), no GL context
     "test_script_gl": ("mesa",),
     "test_script_language": ("mesa",),  # compiled with gcc, the reference's compiler
     "test_shapes": ("mesa",),
@@ -67,13 +68,13 @@ MODULE_MARKERS = {
     "test_coincident": ("mesa",),
 }
 SLOW_TESTS = {
+    ("test_libtess_stream", "test_many_random_polygons_give_libglu_s_stream_exactly"),
     ("test_lighting_random", "test_random_states_match_mesa"),
     ("test_lighting_random", "test_agreement_report_detects_a_wrong_core"),
     ("test_script_fuzz", "test_fuzz_mutated_examples"),
     ("test_shapes", "test_odd_shape_arguments_import_or_fail_with_a_script_error"),
     ("test_import_vs_mesa", "test_scene_description_matches_mesa_triangles"),
     ("test_import_vs_mesa", "test_imported_frame_matches_mesa_feedback"),
-    ("test_import_vs_mesa", "test_tessellated_frame_covers_what_mesa_draws"),
     ("test_script_gl", "test_random_well_typed_calls_never_escape_as_other_exceptions"),
     ("test_hard_cases", "test_all_eight_lights_of_mixed_kinds"),
     ("test_script_hostile", "test_macro_bomb_is_stopped"),
