@@ -49,29 +49,21 @@ def _planes(window: np.ndarray, triangles: np.ndarray, centre: tuple[float, floa
     return np.stack([slope_x, slope_y, at_centre], axis=1)
 
 
-def _chained(values: np.ndarray, labels: np.ndarray | None, tolerance: float) -> np.ndarray:
-    """New labels: within each label (None: one for all), values chained by gaps of at most
-    ``tolerance`` share one (so any two within it do; a label may hold more than that)."""
+def _shared_chains(values: np.ndarray, labels: np.ndarray | None, owners: np.ndarray,
+                   tolerance: float) -> tuple[np.ndarray, np.ndarray]:
+    """Within each label (None: one for all), chains of values whose gaps are at most
+    ``tolerance`` (so any two values within it share a chain; a chain may hold more): the
+    members of chains that hold more than one owner, as (positions in ``values``, new labels)."""
     order = np.argsort(values) if labels is None else np.lexsort((values, labels))
     starts = np.ones(len(order), dtype=bool)
     starts[1:] = np.diff(values[order]) > tolerance
     if labels is not None:
         starts[1:] |= labels[order][1:] != labels[order][:-1]
-    chained = np.empty(len(order), dtype=np.int64)
-    chained[order] = np.cumsum(starts) - 1
-    return chained
-
-
-def _mixed(labels: np.ndarray, owners: np.ndarray) -> np.ndarray:
-    """(T,) bool: the triangles whose label is shared by triangles of more than one primitive."""
-    order = np.argsort(labels, kind="stable")
-    sorted_labels = labels[order]
-    starts = np.nonzero(np.r_[True, sorted_labels[1:] != sorted_labels[:-1]])[0]
-    lowest = np.minimum.reduceat(owners[order], starts)
-    highest = np.maximum.reduceat(owners[order], starts)
-    mixed = np.zeros(len(labels), dtype=bool)
-    mixed[order] = np.repeat(lowest != highest, np.diff(np.r_[starts, len(order)]))
-    return mixed
+    first = np.nonzero(starts)[0]
+    sorted_owners = owners[order]
+    mixed = np.minimum.reduceat(sorted_owners, first) != np.maximum.reduceat(sorted_owners, first)
+    kept = np.repeat(mixed, np.diff(np.r_[first, len(order)]))
+    return order[kept], (np.cumsum(starts) - 1)[kept]
 
 
 def _state_groups(primitives: list) -> dict:
@@ -123,9 +115,8 @@ def first_coincidence(primitives: list, viewport: tuple[int, int, int, int],
     spread = (planes.max(axis=0) - planes.min(axis=0)) / tolerances
     candidates, labels = np.arange(len(planes)), None
     for column in np.argsort(-spread):
-        labels = _chained(planes[candidates, column], labels, tolerances[column])
-        mixed = _mixed(labels, owners[candidates])
-        candidates, labels = candidates[mixed], labels[mixed]
+        kept, labels = _shared_chains(planes[candidates, column], labels, owners[candidates], tolerances[column])
+        candidates = candidates[kept]
         if len(candidates) == 0:
             return None
     window = np.concatenate(windows)
