@@ -48,8 +48,7 @@ def drawn_window_triangles(positions, modelview, projection, front_face: int, cu
     ``with_depth`` the coordinates are (N, 3), the window depth (in [0, 1]) third, and
     triangles with a vertex on or behind the eye plane are left out; without it, None where
     any vertex is."""
-    eye = eye_positions(modelview, np.asarray(positions, dtype=np.float64))
-    clip = eye @ np.asarray(projection, dtype=np.float64).T
+    clip = eye_positions(np.asarray(projection, dtype=np.float64) @ modelview, positions)
     in_front = clip[:, 3] > 0.0
     drawn = np.arange(len(triangles))
     if not in_front.all():

@@ -54,7 +54,7 @@ def _shared_chains(values: np.ndarray, labels: np.ndarray | None, owners: np.nda
     """Within each label (None: one for all), chains of values whose gaps are at most
     ``tolerance`` (so any two values within it share a chain; a chain may hold more): the
     members of chains that hold more than one owner, as (positions in ``values``, new labels)."""
-    order = np.argsort(values) if labels is None else np.lexsort((values, labels))
+    order = np.argsort(values if labels is None else _label_major_keys(values, labels, tolerance))
     starts = np.ones(len(order), dtype=bool)
     starts[1:] = np.diff(values[order]) > tolerance
     if labels is not None:
@@ -64,6 +64,19 @@ def _shared_chains(values: np.ndarray, labels: np.ndarray | None, owners: np.nda
     mixed = np.minimum.reduceat(sorted_owners, first) != np.maximum.reduceat(sorted_owners, first)
     kept = np.repeat(mixed, np.diff(np.r_[first, len(order)]))
     return order[kept], (np.cumsum(starts) - 1)[kept]
+
+
+def _label_major_keys(values: np.ndarray, labels: np.ndarray, tolerance: float) -> np.ndarray:
+    """Keys whose order is (label, value) as far as the chains need it: each label's values
+    scaled into half of [label, label + 1), where a double still resolves 1/64 of the
+    tolerance; otherwise ``lexsort``'s exact order (as an inverse permutation's keys)."""
+    low, span = float(values.min()), float(np.ptp(values))
+    resolution = span * 2.0 ** (np.log2(float(labels.max()) + 2.0) - 51.0)
+    if span > 0 and resolution <= tolerance / 64.0:
+        return labels + (values - low) * (0.5 / span)
+    keys = np.empty(len(values))
+    keys[np.lexsort((values, labels))] = np.arange(len(values))
+    return keys
 
 
 def _state_groups(primitives: list) -> dict:
