@@ -8,9 +8,12 @@ Not collected by pytest (run it directly):
 Each (variant, run) is a fresh process with an empty ``MESA_SHADER_CACHE_DIR`` (as on a user's
 first render), which builds the scene, applies ``configure_engine`` and then the variant, renders
 the first frame and ``--warm`` more; it prints a JSON line. The parent prints, per variant, the
-median first frame over the runs, the median warm frame over every run's warm frames, and
-whether every PNG is byte-for-byte the baseline's pixels (``same pixels``).
+median first frame over the runs, the median warm frame over every run's warm frames (wall clock, and the process's CPU
+time: all its threads, the steadier figure on a shared machine), and
+whether every PNG is byte-for-byte the baseline's pixels (``same pixels``). The files in the
+shader cache after the first frame count the programs Mesa compiled for it, which no load moves.
 
+A variant may join several with "+" (``world_probe_128+shadow_pool_16``).
 ``--child VARIANT`` is the fresh process's own entry point.
 """
 from __future__ import annotations
@@ -57,6 +60,14 @@ def _plain_world(scene):
     scene.world = world
 
 
+def _world_probe(resolution: str):
+    """The world's light probe (EEVEE bakes the world into a sphere probe on every render)."""
+    def apply(scene):
+        if scene.world is not None:
+            scene.world.probe_resolution = resolution
+    return apply
+
+
 def _preferences(**values):
     """Preferences read when the GPU backend starts (before the first render)."""
     def apply(scene):
@@ -89,12 +100,17 @@ VARIANTS = {
     "threads_1": (_render(threads_mode="FIXED", threads=1), False),
     "no_world": (_no_world, False),
     "plain_world": (_plain_world, False),
+    "world_probe_128": (_world_probe("128"), False),
+    "world_probe_512": (_world_probe("512"), False),
     "subprocess_1": (_preferences(shader_compilation_method="SUBPROCESS", gpu_shader_workers=1), True),
     "workers_2": (_preferences(gpu_shader_workers=2), True),
-    "pool16_cube128": (_combined(_eevee(shadow_pool_size="16"), _eevee(gi_cubemap_resolution="128")), False),
-    "pool16_cube128_plain_world": (_combined(_eevee(shadow_pool_size="16", gi_cubemap_resolution="128"),
-                                             _plain_world), False),
 }
+
+
+def variant(name: str):
+    """(apply, before the first render only) for a variant, or for several joined by "+"."""
+    parts = [VARIANTS[part] for part in name.split("+")]
+    return _combined(*(apply for apply, _ in parts)), any(before for _, before in parts)
 
 
 def child(arguments) -> None:
@@ -103,7 +119,7 @@ def child(arguments) -> None:
     from legacy_gl.cli.bench import blender_worker
     from legacy_gl.operators import render_settings
     from legacy_gl.operators.pipeline import blender_stdout_silenced, empty_file
-    apply, before_only = VARIANTS[arguments.child]
+    apply, before_only = variant(arguments.child)
     size = tuple(int(v) for v in arguments.size.split("x"))
     started = time.perf_counter()
     empty_file()
@@ -130,8 +146,18 @@ def child(arguments) -> None:
             bpy.ops.render.render(write_still=True, scene=scene.name)
         times.append(time.perf_counter() - wall)
         cpu.append(time.process_time() - used)
+        if frame == 0:
+            compiled = _cache_entries()
     print(json.dumps({"variant": arguments.child, "build_s": build_s, "first_s": times[0],
-                      "warm_s": times[1:], "first_cpu_s": cpu[0], "warm_cpu_s": cpu[1:]}), flush=True)
+                      "warm_s": times[1:], "first_cpu_s": cpu[0], "warm_cpu_s": cpu[1:],
+                      "cache_entries": compiled[0], "cache_bytes": compiled[1]}), flush=True)
+
+
+def _cache_entries() -> tuple[int, int]:
+    """Files and bytes in Mesa's shader cache: the programs Mesa compiled so far, a count the
+    machine's load does not move."""
+    files = [p for p in Path(os.environ["MESA_SHADER_CACHE_DIR"]).rglob("*") if p.is_file() and p.name != "index"]
+    return len(files), sum(p.stat().st_size for p in files)
 
 
 def _pixels(png: Path):
@@ -166,17 +192,24 @@ def parent(arguments) -> None:
                 result["pixels"] = frames[0]
                 rows.setdefault(variant, []).append(result)
                 print(f"{variant} run {run}: first {result['first_s']:.2f} s (cpu {result['first_cpu_s']:.2f}), "
-                      f"warm {statistics.median(result['warm_s']):.2f} s, build {result['build_s']:.2f} s, "
+                      f"warm {statistics.median(result['warm_s']):.2f} s (cpu {statistics.median(result['warm_cpu_s']):.2f}), build {result['build_s']:.2f} s, "
+                      f"Mesa cache {result['cache_entries']} files {result['cache_bytes'] / 1e6:.1f} MB, "
                       f"load {os.getloadavg()[0]:.1f}", flush=True)
-    print("\n| variant | first frame (median of runs) | warm frame (median) | same pixels as baseline |")
-    print("| --- | --- | --- | --- |")
+    print("\n| variant | first frame, wall (CPU) | Mesa programs compiled | warm frame, wall (CPU) "
+          "| same pixels as baseline |")
+    print("| --- | --- | --- | --- | --- |")
     for variant, results in rows.items():
         first = statistics.median(r["first_s"] for r in results)
         warm = statistics.median(t for r in results for t in r["warm_s"])
+        first_cpu = statistics.median(r["first_cpu_s"] for r in results)
+        warm_cpu = statistics.median(t for r in results for t in r["warm_cpu_s"])
         same = "no baseline" if baseline_pixels is None else (
             "yes" if all(np.array_equal(r["pixels"], baseline_pixels) and r["frames_agree"] for r in results)
             else f"no (max diff {max(int(np.abs(r['pixels'].astype(int) - baseline_pixels.astype(int)).max()) for r in results)})")
-        print(f"| {variant} | {first:.2f} s ({len(results)} runs) | {warm:.2f} s | {same} |")
+        entries = statistics.median(r["cache_entries"] for r in results)
+        print(f"| {variant} | {first:.2f} s ({first_cpu:.2f} s), {len(results)} runs | {entries:.0f} "
+              f"| {warm:.2f} s ({warm_cpu:.2f} s) "
+              f"| {same} |")
 
 
 def main() -> None:
