@@ -5,11 +5,19 @@ view transform is Raw (no tone mapping, no display curve), the look None,
 exposure 0, gamma 1 and dither 0. Shading is emission only, so one sample at
 the pixel centre (a box filter 0.01 pixels wide) is the whole answer: Cycles
 needs no bounces, no denoising and no adaptive sampling; EEVEE one TAA sample.
+
+EEVEE bakes the world into a sphere light probe at the start of every render (each F12
+render is a fresh EEVEE instance), at the world's ``probe_resolution``. Nothing we draw reads
+that probe: the materials are emission only and the background is the world's shader drawn
+per pixel. On llvmpipe the bake at Blender's default resolution (1024) was most of a warm
+frame (light.c at 500×500: 1.37 s, 0.35 s at 128; the same pixels), so EEVEE renders use the
+smallest resolution (``tests/benchmarks/eevee_warm_frames.py`` measures it).
 """
 from __future__ import annotations
 
 ENGINES = {"cycles": "CYCLES", "eevee": "BLENDER_EEVEE"}
 CENTRE_FILTER_WIDTH = 0.01  # pixels: samples land on the pixel centre, as GL rasterises
+WORLD_PROBE_RESOLUTION = "128"  # the smallest: the world's probe lights nothing we draw
 
 
 def configure_colour_management(scene) -> None:
@@ -64,3 +72,18 @@ def configure_engine(scene, engine: str) -> None:
         render.filter_size = CENTRE_FILTER_WIDTH
         render.motion_blur_shutter = 0.0
         render.use_motion_blur = False
+        configure_world_probe(scene, WORLD_PROBE_RESOLUTION)
+
+
+def configure_world_probe(scene, resolution: str) -> None:
+    """The resolution EEVEE bakes the scene's world at (a world from a library, which cannot be
+    edited, is left as it is)."""
+    world = scene.world
+    if world is not None and world.is_editable:
+        world.probe_resolution = resolution
+
+
+def default_world_probe_resolution() -> str:
+    """Blender's own default, for renders whose materials do read the world's light."""
+    import bpy
+    return bpy.types.World.bl_rna.properties["probe_resolution"].default

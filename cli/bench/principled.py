@@ -64,8 +64,11 @@ def convert_scene(built) -> None:
 
 
 def configure_samples(scene, engine: str) -> None:
+    from ...operators import render_settings
     if engine == "cycles":
         scene.cycles.samples = CYCLES_SAMPLES
         scene.cycles.max_bounces = 2
     else:
         scene.eevee.taa_render_samples = EEVEE_SAMPLES
+        # Principled BSDF is lit by the world's probe: Blender's resolution, as a user renders.
+        render_settings.configure_world_probe(scene, render_settings.default_world_probe_resolution())
