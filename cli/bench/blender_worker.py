@@ -7,8 +7,9 @@ jobs start processes of their own). Job kinds (JSON objects, written by ``plan.p
   method (timed), render at each size: the first frame, then ``repeats`` frames;
 * ``live``: build with geometry nodes or numpy colours, then move a light ``repeats`` times and
   time each update until the evaluated mesh holds the new colours;
-* ``first_frame``: steps on a fresh process (a plain Principled sphere, then scenes by method),
-  each step's first frame and its warm frames.
+* ``first_frame``: steps on a fresh process (a plain Principled sphere and a world, its world
+  probe at Blender's resolution, then at ours; then scenes by method), each step's first frame
+  and its warm frames.
 
 Each result carries the process's peak resident memory so far (``resource.getrusage``).
 """
@@ -30,6 +31,11 @@ METHODS = {
     "phong_all_on": ("PHONG", True, "ALL_ON"),
     "principled": ("GOURAUD", False, "PRINCIPLED"),
 }
+
+# The first-frame split's plain steps: a Principled sphere and a world, rendered under our
+# EEVEE settings except the world probe's resolution (Blender's default), then under ours.
+PLAIN_BLENDER_DEFAULTS, PLAIN_OURS = "plain", "plain_ours"
+PLAIN_STEPS = (PLAIN_BLENDER_DEFAULTS, PLAIN_OURS)
 
 _descriptions: dict = {}
 
@@ -89,6 +95,8 @@ def render(scene, engine: str, size, output: Path, method: str) -> float:
     render_settings.configure_engine(scene, engine)
     if method == "principled":
         principled.configure_samples(scene, engine)
+    elif method == PLAIN_BLENDER_DEFAULTS:
+        render_settings.configure_world_probe(scene, render_settings.default_world_probe_resolution())
     if size:
         scene.render.resolution_x, scene.render.resolution_y = size
     output.parent.mkdir(parents=True, exist_ok=True)
@@ -177,9 +185,10 @@ def _evaluated_colours(built, attribute: str):
     return np.concatenate(parts) if parts else np.zeros(0, np.float32)
 
 
-def _plain_scene(scene, size) -> None:
+def _plain_scene(scene, size, world: bool = False) -> None:
     """A UV sphere with Blender's default Principled material, a camera and a sun: EEVEE's own
-    pipeline with the simplest material a user makes."""
+    pipeline with the simplest material a user makes; ``world``: and a new world, as a user's
+    default scene has (EEVEE bakes it into a sphere probe on every render)."""
     import bpy
     bpy.ops.mesh.primitive_uv_sphere_add(radius=1.0)
     sphere = bpy.context.active_object
@@ -193,6 +202,8 @@ def _plain_scene(scene, size) -> None:
     scene.camera = camera
     sun = bpy.data.objects.new("sun", bpy.data.lights.new("sun", "SUN"))
     scene.collection.objects.link(sun)
+    if world:
+        scene.world = bpy.data.worlds.new("plain")
     scene.render.resolution_x, scene.render.resolution_y = size
 
 
@@ -205,8 +216,8 @@ def run_first_frame(job: dict) -> dict:
         empty_file()
         scene = bpy.context.scene
         started = time.perf_counter()
-        if step["method"] == "plain":
-            _plain_scene(scene, job["size"])
+        if step["method"] in PLAIN_STEPS:
+            _plain_scene(scene, job["size"], world=True)
             nodes = 0
         else:
             description, _, _ = describe_scene(job)

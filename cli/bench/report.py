@@ -182,9 +182,12 @@ def _first_frame_section(data: dict) -> list[str]:
             f"process that finds the compiled shaders in Mesa's disk cache: "
             f"{seconds(split['disk_cache_first_s'])}. Split, in one fresh process with an empty cache: a plain "
             "sphere with Blender's "
-            f"default material pays EEVEE's own pipeline ({seconds(split['pipeline_s'])}); light.c after it "
-            f"pays only our materials' shaders ({seconds(split['ours_s'])}); then Phong specialised and "
-            "all-on, each a new shader. Node counts are the working nodes of the scene's node groups.", "",
+            f"default material and a world pays EEVEE's own pipeline ({seconds(split['pipeline_s'])}), its "
+            "world probe baked at Blender's resolution (`plain`), then at ours (`plain_ours`: "
+            "`configure_engine` bakes the world at the smallest resolution, which changes none of our "
+            f"pixels); light.c after them pays only our materials' shaders ({seconds(split['ours_s'])}); "
+            "then Phong specialised and all-on, each a new shader. Node counts are the working nodes of "
+            "the scene's node groups.", "",
             table(FIRST_FRAME_COLUMNS, rows), "", "![first frame](first_frame.png)", ""]
 
 

@@ -115,7 +115,7 @@ def _first_frame_jobs(plan: Plan, out: Path) -> tuple[list[dict], list[dict]]:
     common = {"kind": "first_frame", "script": str(scene.path), "keys": scene.keys, "clicks": scene.clicks,
               "size": list(scene.window), "repeats": 2, "output": str(out), "scene": scene.name}
     split = dict(common, id="first-frame-split",
-                 steps=[{"method": m} for m in ("plain", "gouraud_gn", "phong", "phong_all_on")])
+                 steps=[{"method": m} for m in ("plain", "plain_ours", "gouraud_gn", "phong", "phong_all_on")])
     cold = dict(common, id="first-frame-cold", steps=[{"method": "gouraud_gn"}])
     return [cold], [split]
 

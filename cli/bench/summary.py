@@ -79,7 +79,10 @@ def first_frame_split(data: dict) -> dict | None:
         return step["first_s"] - median(step["frames_s"]) if step else math.nan
     cold = _first_steps(data, "cold").get("gouraud_gn")
     cached = _first_steps(data, "disk_cache").get("gouraud_gn")
+    plain_ours = steps.get("plain_ours")  # absent from runs before it was measured
     return {"steps": steps, "pipeline_s": compile_s("plain"), "ours_s": compile_s("gouraud_gn"),
+            "plain_warm_s": median(steps["plain"]["frames_s"]) if "plain" in steps else math.nan,
+            "plain_ours_warm_s": median(plain_ours["frames_s"]) if plain_ours else math.nan,
             "phong_compile_s": compile_s("phong"), "all_on_compile_s": compile_s("phong_all_on"),
             "cold_first_s": cold["first_s"] if cold else math.nan,
             "cold_warm_s": median(cold["frames_s"]) if cold else math.nan,
@@ -132,7 +135,9 @@ def targets(data: dict) -> list[tuple[str, str, str, str]]:
                      f"(×{render_gain:.2f})", _verdict(compile_gain >= 1.5 and render_gain >= 1.5),
                      f"node groups' working nodes {split['steps']['phong']['nodes']} vs "
                      f"{split['steps']['phong_all_on']['nodes']}; a warm EEVEE frame of a plain sphere takes "
-                     f"{seconds(median(split['steps']['plain']['frames_s']))} here, a floor no shader removes"))
+                     f"{seconds(split['plain_ours_warm_s'])} here under our settings "
+                     f"({seconds(split['plain_warm_s'])} with the world probe at Blender's resolution), "
+                     "a floor no shader removes"))
     else:
         rows.append(("EEVEE first frame of light.c under 10 s", "—", _verdict(None), "needs the full run"))
         rows.append(("specialised Phong ≥ 1.5× faster to compile and to render than all-on", "—", _verdict(None),
