@@ -102,6 +102,7 @@ VARIANTS = {
     "plain_world": (_plain_world, False),
     "world_probe_128": (_world_probe("128"), False),
     "world_probe_512": (_world_probe("512"), False),
+    "world_probe_1024": (_world_probe("1024"), False),  # Blender's default, before configure_engine set 128
     "subprocess_1": (_preferences(shader_compilation_method="SUBPROCESS", gpu_shader_workers=1), True),
     "workers_2": (_preferences(gpu_shader_workers=2), True),
 }
