@@ -68,6 +68,16 @@ def _world_probe(resolution: str):
     return apply
 
 
+def _objects(**values):
+    """Every object's visibility flags (``visible_shadow``: whether EEVEE renders it into shadow maps)."""
+    def apply(scene):
+        for obj in scene.objects:
+            for name, value in values.items():
+                if hasattr(obj, name):
+                    setattr(obj, name, value)
+    return apply
+
+
 def _preferences(**values):
     """Preferences read when the GPU backend starts (before the first render)."""
     def apply(scene):
@@ -103,6 +113,7 @@ VARIANTS = {
     "world_probe_128": (_world_probe("128"), False),
     "world_probe_512": (_world_probe("512"), False),
     "world_probe_1024": (_world_probe("1024"), False),  # Blender's default, before configure_engine set 128
+    "no_object_shadows": (_objects(visible_shadow=False), False),
     "subprocess_1": (_preferences(shader_compilation_method="SUBPROCESS", gpu_shader_workers=1), True),
     "workers_2": (_preferences(gpu_shader_workers=2), True),
 }
