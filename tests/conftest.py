@@ -66,6 +66,7 @@ MODULE_MARKERS = {
     "test_line_facing": ("blender", "mesa"),  # the winding test needs neither; the rest do
     "test_draw_order_interpolation": (),  # neither bpy nor Mesa
     "test_coincident": ("mesa",),
+    "test_render_settings_eevee": ("blender", "slow"),
 }
 SLOW_TESTS = {
     ("test_libtess_stream", "test_many_random_polygons_give_libglu_s_stream_exactly"),
