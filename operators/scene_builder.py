@@ -303,6 +303,9 @@ def _world_with_colour(name: str, colour) -> object:
     background.inputs["Color"].default_value = (*shown, 1.0)
     background.inputs["Strength"].default_value = 1.0
     world.color = shown
+    # One colour everywhere: EEVEE's smallest sphere probe holds it as well as any, and baking it
+    # is most of a warm frame at Blender's default size.
+    world.probe_resolution = render_settings.WORLD_PROBE_RESOLUTION
     world[CLEAR_COLOR_PROPERTY] = [float(c) for c in colour]
     return world
 

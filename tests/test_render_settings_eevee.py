@@ -42,6 +42,8 @@ def test_world_probe_resolution_changes_no_pixel(tmp_path, script, shading):
     scene = bpy.context.scene
     scene_builder.import_into(scene, ROOT / "tests" / "scenes" / script, shading=shading, render_size=SIZE)
     assert scene.world is not None and any(c > 0 for c in scene.world.color)
+    # The imported world bakes small already, for a render from Blender's own F12 too.
+    assert scene.world.probe_resolution == render_settings.WORLD_PROBE_RESOLUTION
     ours = _render(scene, tmp_path / "ours.png", None)
     assert scene.world.probe_resolution == render_settings.WORLD_PROBE_RESOLUTION
     blenders = _render(scene, tmp_path / "blender-default.png", render_settings.default_world_probe_resolution())
