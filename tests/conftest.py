@@ -64,6 +64,7 @@ MODULE_MARKERS = {
     "test_fog_blend": (),
     "test_line_facing": ("blender", "mesa"),  # the winding test needs neither; the rest do
     "test_draw_order_interpolation": (),  # neither bpy nor Mesa
+    "test_fast_paths": (),  # neither bpy nor Mesa
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),

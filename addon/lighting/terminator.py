@@ -95,6 +95,65 @@ def primitive_terminator(primitive: Primitive) -> list[TerminatorVertex]:
     return merged_vertices(found)
 
 
+SCREEN_ROWS = 1 << 18   # rows the screen lights at once (bounds its temporaries)
+
+
+def primitives_to_check(primitives: list[Primitive]) -> list[bool]:
+    """Per primitive, whether ``primitive_terminator`` could find a vertex in it: a cheap screen
+    that lights the primitives sharing a setup and a modelview together (one numpy pass instead
+    of one per primitive and light) and keeps every vertex with |n·VP| within twice ``ROUNDING``'s
+    bound. False only where no vertex is that close, so the exact test, run on the rest, finds
+    what it would find on every primitive: twice the bound absorbs the float64 rounding of
+    lighting the rows in other groupings, which is about 1e-16 against a bound of 5e-7·|n|."""
+    flagged = [False] * len(primitives)
+    groups: dict[tuple, list] = {}
+    for number, primitive in enumerate(primitives):
+        for index, setup in enumerate(primitive.setups):
+            if setup.lighting and setup.enabled_lights:
+                key = (id(setup), primitive.modelview.tobytes())
+                groups.setdefault(key, [setup, primitive.modelview, []])[2].append((number, index))
+    for setup, modelview, members in groups.values():
+        start = 0
+        while start < len(members):
+            slab, rows = [], 0
+            while start < len(members) and (not slab or rows < SCREEN_ROWS):
+                number, index = members[start]
+                primitive = primitives[number]
+                selected = primitive.setup_index == index if len(primitive.setups) > 1 else slice(None)
+                slab.append((number, primitive.positions[selected], primitive.normals[selected]))
+                rows += len(slab[-1][1])
+                start += 1
+            near = _near_terminator(setup, modelview, np.concatenate([entry[1] for entry in slab]),
+                                    np.concatenate([entry[2] for entry in slab]))
+            offset = 0
+            for number, positions, _normals in slab:
+                if near[offset:offset + len(positions)].any():
+                    flagged[number] = True
+                offset += len(positions)
+    return flagged
+
+
+def _near_terminator(setup: LightingSetup, modelview: np.ndarray, positions: np.ndarray,
+                     normals: np.ndarray) -> np.ndarray:
+    """(N,) whether a vertex's |n·VP| is within twice the terminator's bound under some light."""
+    eye = eye_positions(modelview, positions.astype(np.float64))[:, :3]
+    normals = eye_normals(setup, modelview, normals.astype(np.float64))
+    bound = 2 * ROUNDING * np.linalg.norm(normals, axis=1)
+    near = np.zeros(len(normals), dtype=bool)
+    with np.errstate(all="ignore"):
+        for _index, light in setup.enabled_lights:
+            position = np.asarray(light.position, dtype=np.float64)
+            if light.is_directional:
+                to_light = position[:3] / np.sqrt(position[:3] @ position[:3])
+            else:
+                offset = position[:3] / position[3] - eye
+                to_light = offset / np.sqrt(np.sum(offset * offset, axis=1))[:, None]
+            n_dot_l = np.sum(normals * to_light, axis=1)
+            # NaN (a vertex at the light, a zero direction) is left to the exact test
+            near |= ~(np.abs(n_dot_l) > bound)
+    return near
+
+
 def merged_vertices(vertices: list[TerminatorVertex]) -> list[TerminatorVertex]:
     """Each (light, object position) once, with its largest specular (a vertex strips repeat)."""
     found: dict[tuple, TerminatorVertex] = {}

@@ -92,11 +92,12 @@ def import_script(path, keys: str = "", clicks: int = 0, all_frames: bool = Fals
 def _terminator_warnings(frames: list[Frame]) -> list[LogEntry]:
     """One warning per draw call (a source position) with vertices whose specular only rounding
     decides (see ``lighting.terminator``), each vertex and light once across frames."""
-    from ..lighting.terminator import merged_vertices, primitive_terminator, terminator_warning
+    from ..lighting.terminator import merged_vertices, primitive_terminator, primitives_to_check, terminator_warning
     by_draw: dict[tuple | None, list] = {}
     for frame in frames:
-        for primitive in frame.primitives:
-            by_draw.setdefault(primitive.position, []).extend(primitive_terminator(primitive))
+        for primitive, check in zip(frame.primitives, primitives_to_check(frame.primitives)):
+            found = primitive_terminator(primitive) if check else []
+            by_draw.setdefault(primitive.position, []).extend(found)
     entries = []
     for position, vertices in by_draw.items():
         text = terminator_warning(merged_vertices(vertices))
