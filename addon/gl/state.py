@@ -234,7 +234,7 @@ RECORDED_SETUP_BYTES = 640          # an entry of a primitive's setups (a new on
 class _OpenPrimitive:
     """A glBegin/glEnd being recorded."""
     __slots__ = ("mode", "position", "positions", "normals", "colors", "sealed", "sealed_count",
-                 "setups", "setup_starts", "last_setup", "untracked")
+                 "setups", "setup_starts", "last_setup", "untracked", "uncharged", "room")
 
     def __init__(self, mode: int, position: tuple | None, untracked: bool) -> None:
         self.mode, self.position = mode, position
@@ -243,6 +243,11 @@ class _OpenPrimitive:
         self.colors: list = []
         self.sealed: list = []          # sealed chunks: (positions, normals, colours) flat float32
         self.sealed_count = 0
+        # Vertices recorded as arrays at once (``add_arrays``) but not yet charged: the chunk being
+        # filled holds them and the lists, and is charged and sealed when it holds VERTEX_CHUNK
+        # (``room`` more in the lists), as vertices recorded one by one are.
+        self.uncharged = 0
+        self.room = VERTEX_CHUNK
         self.setups: list = []
         self.setup_starts: list = []    # the first vertex given each entry of ``setups``
         self.last_setup = None
@@ -270,6 +275,18 @@ class _OpenPrimitive:
             self.sealed_count += count
             self.positions, self.normals, self.colors = [], [], []
         return count
+
+    def add_arrays(self, positions: np.ndarray, normals: np.ndarray, colors: np.ndarray) -> int:
+        """Appends (N, 4), (N, 3), (N, 4) float32 vertices to the chunk being filled; returns how
+        many whole chunks that completes (the caller charges them: as many as N vertices
+        recorded one by one would have charged)."""
+        filled = self.uncharged + len(self.positions)
+        self.seal()
+        self.sealed.append((positions.ravel(), normals.ravel(), colors.ravel()))
+        self.sealed_count += len(positions)
+        chunks, self.uncharged = divmod(filled + len(positions), VERTEX_CHUNK)
+        self.room = VERTEX_CHUNK - self.uncharged
+        return chunks
 
     def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(positions, normals, colours, setup index) of the whole primitive, sealed first;
@@ -817,15 +834,16 @@ class GLState:
         primitive.positions.append((x, y, z, w))
         primitive.normals.append(self.current_normal)
         primitive.colors.append(self.current_color)
-        if len(primitive.positions) >= VERTEX_CHUNK:
+        if len(primitive.positions) >= primitive.room:
             self._seal_chunk(primitive)
 
     def glVertex3f(self, x, y, z) -> None:
         self.glVertex4f(x, y, z, 1.0)
 
     def _seal_chunk(self, primitive: _OpenPrimitive) -> None:
-        self._charge_recording(len(primitive.positions) * RECORDED_VERTEX_BYTES)
+        self._charge_recording((primitive.uncharged + len(primitive.positions)) * RECORDED_VERTEX_BYTES)
         primitive.seal()
+        primitive.uncharged, primitive.room = 0, VERTEX_CHUNK
 
     def glBegin(self, mode: int) -> None:
         if self._open is not None:
@@ -853,7 +871,7 @@ class GLState:
             self._error(GL_INVALID_OPERATION, "glEnd", "glEnd without glBegin")
             return
         primitive = self._open
-        self._charge_recording(len(primitive.positions) * RECORDED_VERTEX_BYTES)
+        self._charge_recording((primitive.uncharged + len(primitive.positions)) * RECORDED_VERTEX_BYTES)
         positions, normals, colors, setup_index = primitive.arrays()
         self._open = None
         if primitive.untracked:

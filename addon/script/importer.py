@@ -25,7 +25,7 @@ from ..scene.description import Frame
 from .libraries.gl_library import GLLibrary
 from .libraries.glu_library import GLULibrary
 from .libraries.glut_library import GLUTLibrary, parse_keys
-from .runtime.interface import LogEntry, ScriptContext, ScriptError, SourcePosition
+from .runtime.interface import VERTEX_LOOP, LogEntry, ScriptContext, ScriptError, SourcePosition
 
 
 @dataclass
@@ -58,6 +58,7 @@ def _libraries(context: ScriptContext, gl: GLLibrary, glut: GLUTLibrary) -> dict
         glut.exit_position = context.position  # callbacks restore the position as they unwind
         return libc_exit(*args)
     libraries["exit"] = exit_noting_where
+    libraries[VERTEX_LOOP] = gl.drawing.vertex_loop  # vectorised loops record through it
     return libraries
 
 

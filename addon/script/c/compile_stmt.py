@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 from pycparser import c_ast
 
+from .compile_vector_loop import vector_loop
 from .ctypes_model import IntType, StructType, VoidType, promote
 
 
@@ -232,6 +233,19 @@ class StatementCompiler:
         has_continue = node.stmt is not None and contains(node.stmt, c_ast.Continue,
                                                           (c_ast.For, c_ast.While, c_ast.DoWhile))
         flag = self.temp() if (has_continue and node.next is not None) else None
+        vector = None
+        if node.stmt is not None and node.cond is not None and not flag:
+            self.set_position(node)
+            vector = vector_loop(self, node, statement_count(node.stmt))
+        if vector is not None:  # run over the whole range at once where it can; else the loop below
+            program, index, bound, invariants = vector
+            result = self.temp()
+            self.emit(f"{result} = _vloop({self.unit.constant(program)}, {index}, {bound}, "
+                      f"({''.join(name + ', ' for name in invariants)}))")
+            self.emit(f"if {result} is not None:")
+            self.emit(f"    {index} = {result}")
+            self.emit("else:")
+            self.fn.indent += 1
         if flag:
             self.emit(f"{flag} = False")
         self.emit("while True:")
@@ -254,6 +268,8 @@ class StatementCompiler:
             self.fn.indent += 1
             self.set_position(node.next)
             self.expression_statement(node.next)
+            self.fn.indent -= 1
+        if vector is not None:
             self.fn.indent -= 1
         self.pop_scope()
 

@@ -47,11 +47,13 @@ from pycparser.c_parser import ParseError
 from ..runtime import libc, memory
 from .compiler import Compiler, CompiledUnit
 from .ctypes_model import FloatType, IntType, StructType
-from ..runtime.interface import ScriptContext, ScriptError, ScriptExit, SourcePosition
+from ..runtime import vector_loop
+from ..runtime.interface import VERTEX_LOOP, ScriptContext, ScriptError, ScriptExit, SourcePosition
 from ..runtime.memory import FuncRef, MemoryBudget, Ptr, round_to_float32
 from .preprocess import PreprocessedScript, preprocess_script
 
 GENERATED_FILE = "<legacy-gl-script>"
+VECTOR_LOOP_MINIMUM = 64   # iterations below which numpy's per-call cost exceeds the scalar loop's
 STACK_BYTES = 512 * 2**20
 _RUNTIME_FILES = {Path(memory.__file__).resolve(), Path(__file__).resolve(), Path(libc.__file__).resolve()}
 
@@ -286,7 +288,34 @@ class Program:
             block[index:index + len(values)] = values
             return values
 
+        vertex_loop = libraries.get(VERTEX_LOOP)
+        if vertex_loop is not None and not vertex_loop.serves(libraries):
+            vertex_loop = None
+
+        def run_vector_loop(loop, start, bound, invariants):
+            """A vectorised loop (``compile_vector_loop``) run over its whole index range: its final
+            index once its GL calls are recorded, or None, and the scalar loop runs instead."""
+            if vertex_loop is None:
+                return None
+            count = vector_loop.iterations(start, bound, loop.inclusive)
+            if count is None or count < VECTOR_LOOP_MINIMUM:
+                return None
+            steps = loop.steps_per_iteration * (count + 1)   # the scalar loop tests its condition count + 1 times
+            vertex_calls = sum(1 for statement in loop.body if statement[:2] == ("call", "vertex"))
+            if ns["_steps"] < steps or not vertex_loop.ready(count * vertex_calls):
+                return None
+            try:
+                calls = vector_loop.evaluate(loop, start, count, invariants)
+            except vector_loop.Fallback:
+                return None
+            context.position = ns[next(position for kind, position, _ in calls if kind == "vertex")]
+            vertex_loop.record([(kind, arrays) for kind, _, arrays in calls], count)
+            context.position = ns[loop.last_position]
+            ns["_steps"] -= steps
+            return start + count
+
         ns.update({
+            "_vloop": run_vector_loop,
             "_steps": limits.step_budget, "_depth": 0, "_ctx": context,
             "_Ptr": Ptr, "_padd": memory.ptr_add, "_pld": memory.ptr_load, "_pst": memory.ptr_store,
             "_pslice": memory.ptr_slice, "_pstslice": memory.ptr_store_slice,

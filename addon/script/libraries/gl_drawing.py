@@ -17,6 +17,7 @@ import numpy as np
 
 from ...gl.enums import GL_INVALID_OPERATION, GL_QUADS
 from .gl_values import COMPONENT_TO_FLOAT, round3, round4
+from .gl_vertex_loop import VertexLoop
 from ..runtime.interface import ScriptError
 
 
@@ -27,6 +28,7 @@ class DrawingCalls:
         self.state, self.lists, self.emit = library.state, library.lists, library.emit
         self._load, self._check_finite = library.load, library.check_finite
         self.compile_begin_open = False     # GL_COMPILE: the list being compiled has an open glBegin
+        self.vertex_loop: VertexLoop | None = None
 
     def functions(self) -> dict[str, Callable]:
         state, lists = self.state, self.lists
@@ -135,6 +137,9 @@ class DrawingCalls:
         for suffix in ("f", "d", "b", "s", "i"):
             table[f"glNormal3{suffix}"] = normal3(suffix)
             table[f"glNormal3{suffix}v"] = normal_array(suffix)
+        # A vectorised loop's glNormal3f/glVertex2f/glVertex3f calls, recorded at once (the
+        # interpreter finds it under interface.VERTEX_LOOP among the libraries)
+        self.vertex_loop = VertexLoop(state, lists, table)
 
         # glColor: {3,4} × every component type, GL's integer → float mapping.
         def color3(suffix):

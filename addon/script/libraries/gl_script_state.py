@@ -10,7 +10,7 @@ which may refuse it).
 """
 from __future__ import annotations
 
-from ...gl.state import ERROR_NAMES, RECORDED_SETUP_BYTES, VERTEX_CHUNK, GLState
+from ...gl.state import ERROR_NAMES, RECORDED_SETUP_BYTES, GLState
 from ..runtime.interface import LogEntry, ScriptContext, ScriptError, SourcePosition
 
 
@@ -116,5 +116,5 @@ class ScriptGLState(GLState):
         positions.append((x, y, z, w))
         primitive.normals.append(self.current_normal)
         primitive.colors.append(self.current_color)
-        if len(positions) >= VERTEX_CHUNK:
+        if len(positions) >= primitive.room:
             self._seal_chunk(primitive)

@@ -23,6 +23,11 @@ from dataclasses import dataclass, field
 from typing import Callable, Protocol
 
 
+# The key under which the libraries hand the interpreter the GL library's ``VertexLoop`` (no C
+# name can be it): vectorised loops record their vertex calls through it.
+VERTEX_LOOP = "<vertex loop>"
+
+
 @dataclass(frozen=True)
 class SourcePosition:
     file: str
