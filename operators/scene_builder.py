@@ -120,14 +120,9 @@ def _write_mesh(mesh, corners: CornerData) -> None:
     shared = corners.corner_points is not None
     # Shared points carry the data on the POINT domain: ``one`` takes a corner array to the points
     # (any corner of a point will do: they carry the same values, corner_data.shared_points).
-    if shared:
-        point_count = corners.point_count
-        first_corner = np.empty(point_count, dtype=np.int64)
-        first_corner[corners.corner_points] = np.arange(len(corners.corner_points))
-        domain, one = "POINT", (lambda values: values[first_corner])
-    else:
-        domain, one = "CORNER", (lambda values: values)
-    positions = one(corners.positions).astype(np.float32)
+    domain = "POINT" if shared else "CORNER"
+    one = corners.point_values  # a field on the mesh's points (its corners where none are shared)
+    positions = one("positions").astype(np.float32)
     mesh.vertices.add(len(positions))
     mesh.attributes["position"].data.foreach_set("vector", positions.ravel())
     if shared:
@@ -146,17 +141,17 @@ def _write_mesh(mesh, corners: CornerData) -> None:
         mesh.attributes[".corner_edge"].data.foreach_set("value", np.arange(3 * count, dtype=np.int32))
     mesh.update()
     _select_every_edge(mesh)
-    inverse_w = None if corners.inverse_w is None else one(corners.inverse_w)
-    vectors = {NORMAL_ATTRIBUTE: one(corners.normals), POSITION_ATTRIBUTE: one(corners.lit_positions)}
+    inverse_w = one("inverse_w")
+    vectors = {NORMAL_ATTRIBUTE: one("normals"), POSITION_ATTRIBUTE: one("lit_positions")}
     if inverse_w is not None:  # Phong interpolates these as GL does its varyings (see below)
         vectors.update({name + OVER_W_SUFFIX: values * inverse_w[:, None]
                         for name, values in list(vectors.items())})
     for name, values in vectors.items():
         mesh.attributes.new(name, "FLOAT_VECTOR", domain).data.foreach_set(
             "vector", values.astype(np.float32).ravel())
-    colours = {COLOR_ATTRIBUTE: one(corners.colors), LIT_ATTRIBUTE: one(corners.lit)}
-    if corners.lit_back is not None:
-        colours[LIT_BACK_ATTRIBUTE] = one(corners.lit_back)
+    colours = {COLOR_ATTRIBUTE: one("colors"), LIT_ATTRIBUTE: one("lit")}
+    if corners.two_sided:
+        colours[LIT_BACK_ATTRIBUTE] = one("lit_back")
     if inverse_w is not None:
         # GL's interpolation weights carry 1/w: interpolate colour/w and 1/w, then divide.
         mesh.attributes.new(INVERSE_W_ATTRIBUTE, "FLOAT", domain).data.foreach_set(
@@ -167,7 +162,7 @@ def _write_mesh(mesh, corners: CornerData) -> None:
         mesh.color_attributes.new(name, "FLOAT_COLOR", domain).data.foreach_set(
             "color", values.astype(np.float32).ravel())
     if corners.fog_coordinates is not None:  # a varying: over 1/w like the others where w != 1
-        fog = {FOG_COORDINATE_ATTRIBUTE: one(corners.fog_coordinates)}
+        fog = {FOG_COORDINATE_ATTRIBUTE: one("fog_coordinates")}
         if inverse_w is not None:
             fog[FOG_COORDINATE_ATTRIBUTE + OVER_W_SUFFIX] = fog[FOG_COORDINATE_ATTRIBUTE] * inverse_w
         for name, values in fog.items():
@@ -175,7 +170,7 @@ def _write_mesh(mesh, corners: CornerData) -> None:
     for name, values in (corners.materials or {}).items():
         vector = values.ndim == 2
         mesh.attributes.new(name, "FLOAT_VECTOR" if vector else "FLOAT", domain).data.foreach_set(
-            "vector" if vector else "value", one(values).astype(np.float32).ravel())
+            "vector" if vector else "value", corners.to_points(values).astype(np.float32).ravel())
     if corners.clip_sources is not None:  # clipped corners mix the lighting of these corners
         for k, name in enumerate(CLIP_SOURCE_ATTRIBUTES):
             mesh.attributes.new(name, "INT", "CORNER").data.foreach_set(
@@ -218,11 +213,11 @@ def _add_lit_object(label: str, setup, mode: str, front_face: int, corners: Corn
         lights_by_index[index] = context.light_objects[key]
     rational = corners.inverse_w is not None
     per_corner = corners.materials is not None
-    material_key = (setup, mode, front_face, corners.lit_back is not None, rational, per_corner, fog, blend)
+    material_key = (setup, mode, front_face, corners.two_sided, rational, per_corner, fog, blend)
     if material_key not in context.materials:
         material = gl_materials.build_material(
             f"{label} GL material", setup, mode, front_face, lights_by_index,
-            two_sided=corners.lit_back is not None, rational=rational, fog=fog, blend=blend)
+            two_sided=corners.two_sided, rational=rational, fog=fog, blend=blend)
         material.legacy_gl.material_per_corner = per_corner
         context.materials[material_key] = material
         context.modes[material.name] = mode

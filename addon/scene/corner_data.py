@@ -76,6 +76,61 @@ class CornerData:
             return 3 * self.triangle_count
         return int(self.corner_points.max()) + 1 if len(self.corner_points) else 0
 
+    @property
+    def two_sided(self) -> bool:
+        """Whether there is a lit back colour."""
+        return self.lit_back is not None
+
+    def point_values(self, name: str) -> np.ndarray | None:
+        """A per-corner field on the mesh points (``to_points``)."""
+        return self.to_points(getattr(self, name))
+
+    def to_points(self, values: np.ndarray | None) -> np.ndarray | None:
+        """Per-corner values on the mesh points: any corner of a point, where corners share
+        points (they carry the same values), else the corners' own."""
+        if values is None or self.corner_points is None:
+            return values
+        first_corner = self.__dict__.get("_first_corner")
+        if first_corner is None:
+            first_corner = np.empty(self.point_count, dtype=np.int64)
+            first_corner[self.corner_points] = np.arange(len(self.corner_points))
+            self.__dict__["_first_corner"] = first_corner
+        return values[first_corner]
+
+
+class SharedCornerData(CornerData):
+    """CornerData of corners that share points: every per-vertex field is held per GL vertex
+    and gathered per corner only if read (a million-vertex mesh writes its points from the
+    vertices' values, without the three million corner copies)."""
+
+    PER_VERTEX = ("positions", "lit_positions", "normals", "colors", "lit", "lit_back")
+
+    def __init__(self, vertex_values: dict, corner_vertices: np.ndarray, **fields):  # noqa: D107
+        self.vertex_values = vertex_values      # name in PER_VERTEX -> (V, k) array or None
+        self.corner_vertices = corner_vertices  # (3T,) the GL vertex of each corner
+        for name, value in fields.items():
+            setattr(self, name, value)
+
+    def __getattr__(self, name):  # only for what __init__ did not set: a per-vertex field, gathered once
+        if name not in SharedCornerData.PER_VERTEX:
+            raise AttributeError(name)
+        values = self.__dict__["vertex_values"][name]
+        gathered = None if values is None else values[self.__dict__["corner_vertices"]]
+        self.__dict__[name] = gathered
+        return gathered
+
+    @property
+    def two_sided(self) -> bool:
+        return self.vertex_values["lit_back"] is not None
+
+    def point_values(self, name: str) -> np.ndarray | None:
+        if name not in SharedCornerData.PER_VERTEX:
+            return super().point_values(name)
+        values = self.vertex_values[name]
+        if values is None:
+            return None
+        return values[self.to_points(self.corner_vertices)]
+
 
 def front_facing(batch: Batch, description: SceneDescription) -> np.ndarray:
     """(T,) whether GL sees each triangle's front: window-space signed area and glFrontFace."""
@@ -145,8 +200,10 @@ def interpolation_weights(batch: Batch, corners: np.ndarray, flattened: bool) ->
     depth (drawing order, see draw_order): it is parallel to the image plane, so Blender
     interpolates linearly on screen, and the whole 1 / clip w (under the batch's own
     projection) is carried."""
-    eye = np.asarray(batch.eye_positions, dtype=np.float64)[corners]
-    w = eye @ np.asarray(batch.projection, dtype=np.float64)[3] if flattened else eye[:, 3]
+    if flattened:
+        w = np.asarray(batch.eye_positions, dtype=np.float64)[corners] @ np.asarray(batch.projection, dtype=np.float64)[3]
+    else:  # the eye w of each corner's vertex (gathering w alone)
+        w = np.asarray(batch.eye_positions, dtype=np.float64)[:, 3][corners]
     if len(w) == 0 or np.all(w == w[0]) and (flattened or w[0] == 1.0):
         return None
     return 1.0 / w
@@ -284,6 +341,27 @@ def shared_points(vertices: np.ndarray, vertex_count: int) -> np.ndarray:
     return points
 
 
+def _shared_corner_data(batch: Batch, description: SceneDescription, corners: np.ndarray,
+                        vertex_world: np.ndarray, world: np.ndarray) -> SharedCornerData:
+    """``corner_data``'s result where every corner is lit as its own GL vertex at GL's depths and
+    nothing was clipped: corners of one vertex share a mesh point (``shared_points``), and the
+    per-vertex fields stay per vertex (the values ``corner_data`` gathers per corner otherwise)."""
+    front, back = lit_vertex_colors(batch)
+    distinct, inverse = setup_groups(batch.vertex_setups)
+    used = np.unique(inverse[corners]) if len(distinct) > 1 else range(min(len(corners), 1))
+    materials = None
+    if materials_vary([distinct[i] for i in used], batch.setup):
+        materials = corner_materials(distinct, inverse[corners])
+    vertex_values = {"positions": vertex_world[:, :3], "lit_positions": world,
+                     "normals": description.world_normals(batch), "colors": batch.colors, "lit": front,
+                     "lit_back": back}
+    return SharedCornerData(vertex_values, corners, triangle_count=len(corners) // 3,
+                            inverse_w=interpolation_weights(batch, corners, flattened=False), materials=materials,
+                            clip_sources=None, clip_weights=None,
+                            fog_coordinates=None if batch.fog is None else fog_coordinates(batch.eye_positions)[corners],
+                            corner_points=shared_points(corners, len(batch.eye_positions)))
+
+
 def corner_data(batch: Batch, description: SceneDescription, flat: bool,
                 triangle_depths: np.ndarray | None = None, per_fragment: bool = False) -> CornerData:
     """``triangle_depths``: (T,) window depths replacing GL's (see draw_order).
@@ -302,7 +380,11 @@ def corner_data(batch: Batch, description: SceneDescription, flat: bool,
     if corner_depths is None:  # per vertex, then per corner (see corner_eye_positions)
         window, visible = snapped_window(batch, description.viewport)
         eye = _eye_from_window(batch.eye_positions, window, visible, description)
-        mesh_world = (np.c_[eye, np.ones(len(eye))] @ description.eye_to_world.T)[corners]
+        vertex_world = np.c_[eye, np.ones(len(eye))] @ description.eye_to_world.T
+        shareable = not flat and not per_fragment and mixing is None
+        if shareable and np.isfinite(vertex_world).all(axis=1)[corners].all():
+            return _shared_corner_data(batch, description, corners, vertex_world, world)
+        mesh_world = vertex_world[corners]
     else:
         eye = corner_eye_positions(batch, corners, description, corner_depths)
         mesh_world = np.c_[eye, np.ones(len(eye))] @ description.eye_to_world.T
