@@ -136,6 +136,9 @@ CASES = {
     glEnd();
     glEndList();
     glCallList(1);"""},
+    "float to int stays scalar": {"display": STRIP % {"count": 100, "body": """
+        int k = j * 0.5f;
+        glVertex3f(k * 0.01f, 0.0f, 0.0f);"""}},
     "integer division by zero": {"display": STRIP % {"count": 100, "body": """
         int k = 100 / (j - 70);
         glVertex3f(k * 0.01f, 0.0f, 0.0f);"""}},
@@ -157,7 +160,9 @@ def _outcome(path, limits=None):
     return ("frames", frames, [(entry.kind, entry.text, entry.position) for entry in result.log])
 
 
-def _vector_and_scalar(monkeypatch, path, limits=None) -> tuple[tuple, tuple, int]:
+def _vector_and_scalar(monkeypatch, path, limits=None, block=None) -> tuple[tuple, tuple, int]:
+    """The outcome with vectorised loops (evaluated ``block`` iterations at a time, if given), the
+    outcome with the scalar loops alone, and how many loops ran vectorised."""
     runs = []
     evaluate = vector_loop.evaluate
 
@@ -167,6 +172,8 @@ def _vector_and_scalar(monkeypatch, path, limits=None) -> tuple[tuple, tuple, in
         return calls
     with monkeypatch.context() as patch:
         patch.setattr(vector_loop, "evaluate", counted)
+        if block:
+            patch.setattr(vector_loop, "BLOCK", block)
         vectorised = _outcome(path, limits)
     with monkeypatch.context() as patch:
         patch.setattr(program, "VECTOR_LOOP_MINIMUM", 2**40)
@@ -174,11 +181,13 @@ def _vector_and_scalar(monkeypatch, path, limits=None) -> tuple[tuple, tuple, in
     return vectorised, scalar, len(runs)
 
 
+@pytest.mark.parametrize("block", [None, 37])
 @pytest.mark.parametrize("case", list(CASES))
-def test_vectorised_loops_record_what_the_scalar_loop_records(monkeypatch, tmp_path, case):
+def test_vectorised_loops_record_what_the_scalar_loop_records(monkeypatch, tmp_path, case, block):
+    """``block`` 37: each loop evaluated in pieces (as a loop of over 65,536 iterations is)."""
     path = tmp_path / "loop.c"
     path.write_text(PROGRAM % {"globals": "", **CASES[case]})
-    vectorised, scalar, runs = _vector_and_scalar(monkeypatch, path)
+    vectorised, scalar, runs = _vector_and_scalar(monkeypatch, path, block=block)
     assert vectorised == scalar
     assert runs == VECTORISED.get(case, 0)
     assert (vectorised[0] == "error") == ("by zero" in case)

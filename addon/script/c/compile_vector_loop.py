@@ -179,7 +179,11 @@ class VectorLoopCompiler:
     # ----- expressions: (tuple, kind, C type) -----
     def _as(self, value, kind: str):
         expression, have, _t = value
-        return expression if have == kind else ("convert", kind, expression)
+        if have == kind:
+            return expression
+        if kind == "i":  # float to int: C leaves out-of-range values undefined, the scalar path checks
+            raise NotVectorisable("float to int")
+        return ("convert", kind, expression)
 
     def _constant(self, node):
         value = self._pure_expr(node)

@@ -306,7 +306,7 @@ class Program:
                 return None
             try:
                 calls = vector_loop.evaluate(loop, start, count, invariants)
-            except vector_loop.Fallback:
+            except (vector_loop.Fallback, MemoryError):
                 return None
             context.position = ns[next(position for kind, position, _ in calls if kind == "vertex")]
             vertex_loop.record([(kind, arrays) for kind, _, arrays in calls], count)

@@ -102,6 +102,9 @@ def iterations(start: int, bound: int, inclusive: bool) -> int | None:
     return max(0, bound - start)
 
 
+BLOCK = 1 << 16   # iterations evaluated at a time: the temporaries stay small whatever the range
+
+
 def evaluate(program, start: int, count: int, invariants) -> list[tuple[str, str, list]]:
     """The body's GL calls in order, each (kind, position name, [argument arrays of ``count``
     float32 values]). Raises ``Fallback`` where the scalar loop must run."""
@@ -109,15 +112,18 @@ def evaluate(program, start: int, count: int, invariants) -> list[tuple[str, str
     for kind, value, held in zip(program.invariant_kinds, invariants, values):
         if held != value and value == value:  # not what the scalar path holds (never, for a C float)
             raise Fallback("an invariant the array kind does not hold exactly")
-    evaluator = _Evaluator(np.arange(start, start + count, dtype=np.int64), values, program.locals_count)
-    calls = []
+    calls = [(statement[1], statement[2], [np.empty(count, dtype=np.float32) for _ in statement[3]])
+             for statement in program.body if statement[0] == "call"]
     with np.errstate(all="ignore"):
-        for statement in program.body:
-            if statement[0] == "set":
-                evaluator.locals[statement[1]] = evaluator.value(statement[2])
-            else:
-                _, kind, position, arguments = statement
-                arrays = [np.broadcast_to(np.asarray(evaluator.value(a), dtype=np.float32), (count,))
-                          for a in arguments]
-                calls.append((kind, position, arrays))
+        for offset in range(0, count, BLOCK):
+            end = min(count, offset + BLOCK)
+            evaluator = _Evaluator(np.arange(start + offset, start + end, dtype=np.int64), values,
+                                   program.locals_count)
+            outputs = iter(calls)
+            for statement in program.body:
+                if statement[0] == "set":
+                    evaluator.locals[statement[1]] = evaluator.value(statement[2])
+                    continue
+                for output, argument in zip(next(outputs)[2], statement[3]):
+                    output[offset:end] = evaluator.value(argument)  # float32 already (or a float32 scalar)
     return calls
