@@ -95,7 +95,7 @@ def primitive_terminator(primitive: Primitive) -> list[TerminatorVertex]:
     return merged_vertices(found)
 
 
-SCREEN_ROWS = 1 << 18   # rows the screen lights at once (bounds its temporaries)
+SCREEN_ROWS = 1 << 16   # rows the screen lights at once (its temporaries stay in the caches)
 
 
 def primitives_to_check(primitives: list[Primitive]) -> list[bool]:
@@ -135,22 +135,25 @@ def primitives_to_check(primitives: list[Primitive]) -> list[bool]:
 
 def _near_terminator(setup: LightingSetup, modelview: np.ndarray, positions: np.ndarray,
                      normals: np.ndarray) -> np.ndarray:
-    """(N,) whether a vertex's |n·VP| is within twice the terminator's bound under some light."""
-    eye = eye_positions(modelview, positions.astype(np.float64))[:, :3]
+    """(N,) whether a vertex's |n·VP| is within twice the terminator's bound under some light:
+    |n·(P − V)| ≤ 2 bound |P − V| for a positional light, on coordinate rows (contiguous)."""
+    eye = np.ascontiguousarray((positions.astype(np.float64) @ modelview.T)[:, :3].T)
     normals = eye_normals(setup, modelview, normals.astype(np.float64))
-    bound = 2 * ROUNDING * np.linalg.norm(normals, axis=1)
+    nx, ny, nz = np.ascontiguousarray(normals.T)
+    bound = 2 * ROUNDING * np.sqrt(nx * nx + ny * ny + nz * nz)
     near = np.zeros(len(normals), dtype=bool)
     with np.errstate(all="ignore"):
         for _index, light in setup.enabled_lights:
             position = np.asarray(light.position, dtype=np.float64)
             if light.is_directional:
-                to_light = position[:3] / np.sqrt(position[:3] @ position[:3])
+                lx, ly, lz = position[:3] / np.sqrt(position[:3] @ position[:3])
+                n_dot_l, scale = nx * lx + ny * ly + nz * lz, bound
             else:
-                offset = position[:3] / position[3] - eye
-                to_light = offset / np.sqrt(np.sum(offset * offset, axis=1))[:, None]
-            n_dot_l = np.sum(normals * to_light, axis=1)
+                ox, oy, oz = (position[axis] / position[3] - eye[axis] for axis in range(3))
+                n_dot_l = nx * ox + ny * oy + nz * oz
+                scale = bound * np.sqrt(ox * ox + oy * oy + oz * oz)
             # NaN (a vertex at the light, a zero direction) is left to the exact test
-            near |= ~(np.abs(n_dot_l) > bound)
+            near |= ~(np.abs(n_dot_l) > scale)
     return near
 
 
