@@ -37,6 +37,7 @@ MODULE_MARKERS = {
     "test_terminator": ("mesa",),
     "test_terminator_render": ("blender", "mesa", "slow"),
     "test_light_plan": (),  # neither bpy nor Mesa
+    "test_fast_paths": (),  # neither bpy nor Mesa (the bench's scene generator, no GL)
     "test_render_command": ("blender", "mesa", "slow"),
     "test_cli_import": ("mesa",),
     "test_classification": ("mesa",),
@@ -64,7 +65,6 @@ MODULE_MARKERS = {
     "test_fog_blend": (),
     "test_line_facing": ("blender", "mesa"),  # the winding test needs neither; the rest do
     "test_draw_order_interpolation": (),  # neither bpy nor Mesa
-    "test_fast_paths": (),  # neither bpy nor Mesa
 }
 SLOW_TESTS = {
     ("test_lighting_random", "test_random_states_match_mesa"),
