@@ -104,7 +104,8 @@ def primitives_to_check(primitives: list[Primitive]) -> list[bool]:
     of one per primitive and light) and keeps every vertex with |n·VP| within twice ``ROUNDING``'s
     bound. False only where no vertex is that close, so the exact test, run on the rest, finds
     what it would find on every primitive: twice the bound absorbs the float64 rounding of
-    lighting the rows in other groupings, which is about 1e-16 against a bound of 5e-7·|n|."""
+    lighting the rows in other groupings and another order of operations (|n·(P − V)| against
+    the bound times |P − V|), about 1e-16 relative against a bound of 5e-7·|n|."""
     flagged = [False] * len(primitives)
     groups: dict[tuple, list] = {}
     for number, primitive in enumerate(primitives):
