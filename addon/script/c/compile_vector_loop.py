@@ -67,6 +67,7 @@ class VectorLoopCompiler:
         self.locals: dict[str, tuple[int, str, object]] = {}   # C name -> (slot, kind, type)
         self.invariants: dict[str, tuple[int, str]] = {}       # Python name -> (slot, kind)
         self.index_py = ""
+        self.constant_nodes: dict[int, bool] = {}             # id(node) -> whether it folds to a constant
 
     # ----- the loop -----
     def loop(self, node) -> tuple[VectorLoop, str, str, list[str]]:
@@ -193,6 +194,12 @@ class VectorLoopCompiler:
         return ("const", kind, float(value.const) if kind != "i" else int(value.const)), kind, value.type
 
     def _is_constant(self, node) -> bool:
+        known = self.constant_nodes.get(id(node))
+        if known is None:
+            known = self.constant_nodes[id(node)] = self._constant_tree(node)
+        return known
+
+    def _constant_tree(self, node) -> bool:
         if isinstance(node, c_ast.Constant):
             return node.type in ("int", "float", "double", "char")
         if isinstance(node, c_ast.ID):
@@ -296,5 +303,5 @@ def vector_loop(compiler, node, steps_per_iteration: int):
     faulty: the scalar compilation then reports the fault as it always does)."""
     try:
         return VectorLoopCompiler(compiler, steps_per_iteration).loop(node)
-    except (NotVectorisable, ScriptError):
+    except (NotVectorisable, ScriptError, RecursionError):
         return None
