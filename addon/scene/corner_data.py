@@ -266,12 +266,13 @@ def _lit_in_blocks(setup, eye: np.ndarray, normals: np.ndarray, colors: np.ndarr
     return join(fronts), join(backs) if backs else None
 
 
-def lit_vertex_colors(batch: Batch) -> tuple[np.ndarray, np.ndarray | None]:
-    """(V, 4) front and (V, 4) back colours (back only where some setup lights two-sided)."""
+def lit_vertex_colors(batch: Batch, groups: tuple | None = None) -> tuple[np.ndarray, np.ndarray | None]:
+    """(V, 4) front and (V, 4) back colours (back only where some setup lights two-sided);
+    ``groups``: ``setup_groups(batch.vertex_setups)``, where the caller has it already."""
     count = batch.eye_positions.shape[0]
     front = np.zeros((count, 4))
     back = None
-    distinct, inverse = setup_groups(batch.vertex_setups)
+    distinct, inverse = groups if groups is not None else setup_groups(batch.vertex_setups)
     if len(distinct) == 1:  # one setup for the batch: whole arrays, no gathering
         groups = {id(distinct[0]): slice(None)}
     else:
@@ -346,8 +347,8 @@ def _shared_corner_data(batch: Batch, description: SceneDescription, corners: np
     """``corner_data``'s result where every corner is lit as its own GL vertex at GL's depths and
     nothing was clipped: corners of one vertex share a mesh point (``shared_points``), and the
     per-vertex fields stay per vertex (the values ``corner_data`` gathers per corner otherwise)."""
-    front, back = lit_vertex_colors(batch)
     distinct, inverse = setup_groups(batch.vertex_setups)
+    front, back = lit_vertex_colors(batch, (distinct, inverse))
     used = np.unique(inverse[corners]) if len(distinct) > 1 else range(min(len(corners), 1))
     materials = None
     if materials_vary([distinct[i] for i in used], batch.setup):
