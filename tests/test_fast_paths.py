@@ -9,6 +9,9 @@
   previous iteration, chunk boundaries with vertices recorded one by one before and after, and
   the step budget, the memory limit and faults, where the fast path must hand over to the scalar
   loop; and the loops meant to run vectorised do.
+* corners per vertex (``corner_data.SharedCornerData``): the fields written on the mesh points
+  from the per-vertex values equal the per-corner arrays taken to the points (that the per-corner
+  arrays are the ones before is ``tests/benchmarks/description_digest.py``'s to show).
 """
 from __future__ import annotations
 
@@ -210,3 +213,28 @@ def test_budgets_run_out_where_the_scalar_loop_runs_them_out(monkeypatch, tmp_pa
                                if value is not None})
     vectorised, scalar, _ = _vector_and_scalar(monkeypatch, path, limits)
     assert vectorised[0] == "error" and vectorised == scalar
+
+
+# ----- corners per vertex ---------------------------------------------------------------------
+@pytest.mark.parametrize("name", ["light.c", "twoside.c", "fog_linear.c", "localviewer.c"])
+def test_shared_corners_write_points_as_the_corner_arrays_give_them(name):
+    """Where corners share points, a field written on the points from the per-vertex values is
+    the per-corner array (gathered as before) taken to the points, for every per-vertex field."""
+    from legacy_gl.addon.scene.corner_data import SharedCornerData, corner_data
+    from legacy_gl.addon.scene.description import describe
+    path = ROOT / ("examples" if name == "light.c" else "tests/scenes") / name
+    description = describe(importer.import_script(path).frame)
+    shared = 0
+    for batch in description.batches:
+        corners = corner_data(batch, description, flat=False)
+        if not isinstance(corners, SharedCornerData):
+            continue
+        shared += 1
+        for field in SharedCornerData.PER_VERTEX:
+            per_corner = getattr(corners, field)
+            on_points = corners.point_values(field)
+            assert (per_corner is None) == (on_points is None)
+            if per_corner is not None:
+                assert on_points.tobytes() == corners.to_points(per_corner).tobytes()
+                assert per_corner.shape[0] == 3 * corners.triangle_count
+    assert shared
