@@ -8,7 +8,9 @@ their increment at the top of the next iteration (a flag skips it the first time
 guarded by ``if _c <= k:`` (k the label before them), which gives C's fall-through, also
 into plain blocks holding labels; a label inside a loop or an if of its switch (Duff's
 device) is rejected. ``continue`` inside a switch sets a flag, leaves the switch and
-continues the loop outside it. ``goto`` is rejected.
+continues the loop outside it. ``goto`` is rejected. A ``for`` loop of straight-line arithmetic
+feeding GL vertex calls (``compile_vector_loop``) is preceded by a ``_vloop`` call that runs it
+over its whole range at once where it can; the scalar loop runs where that call declines.
 """
 from __future__ import annotations
 
