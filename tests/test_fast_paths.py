@@ -131,6 +131,11 @@ CASES = {
     for (j = 0; j < 50; j++) glVertex3f(0.0f, j * 0.01f, 0.0f);
     for (j = 0; j < 4096; j++) glVertex2f(j * 0.0002f, 0.5f);
     glEnd();"""},
+    "double variants": {"display": STRIP % {"count": "limit", "body": """
+        double t = j * wide - 1.0e-3 * j * j;
+        glNormal3d(t, 1.0 / (j + 1), 0.5);
+        glVertex3d(t, t * t, 3.4028235e38 * (j == 150));
+        glVertex2d(wide * j, 1.0 - t);"""}, "globals": "int limit = 200;"},
     "outside glBegin/glEnd": {"display": """for (j = 0; j < 200; j++) { glNormal3f(0.0f, 1.0f, 0.0f); glVertex2f(j * 0.01f, 0.0f); }
     glBegin(GL_POINTS); glVertex2f(0.0f, 0.0f); glEnd();"""},
     "display list": {"display": """glNewList(1, GL_COMPILE_AND_EXECUTE);
@@ -149,7 +154,7 @@ CASES = {
         float x = 1.0f / (j - 70);
         glVertex3f(x, 0.0f, 0.0f);"""}},
 }
-VECTORISED = {"arithmetic": 1, "strips of a grid": 20, "normal after the vertex, two vertices an iteration": 1,
+VECTORISED = {"arithmetic": 1, "double variants": 1, "strips of a grid": 20, "normal after the vertex, two vertices an iteration": 1,
               "chunks, with vertices one by one around the loop": 3, "float division by zero": 1}
 
 

@@ -6,7 +6,7 @@ The loop qualifies when it is ``for (j = A; j < B; j++)`` (or ``<=``, ``++j``, `
 declared there) over a local ``int j``, ``B`` built from invariant ints with ``+ - *``, and every
 statement of its body is one of: a declaration of a local ``int``, ``float`` or ``double`` with an
 initialiser, an assignment (``=``) to such a local of the body, or a call of ``glNormal3f``,
-``glVertex2f`` or ``glVertex3f`` (the GL library's own). Expressions: constants (as the compiler
+``glVertex2f`` or ``glVertex3f`` or their ``d`` variants (the GL library's own). Expressions: constants (as the compiler
 folds them), the index, the body's locals, invariant scalar locals and globals of those three
 types; ``+ - * /``, ``% & | ^`` on ints, comparisons, ``&& || !``, unary ``- + ~``, ``?:`` and casts to
 ``float``/``double`` (and int to int). Nothing else: no other call (libm's own roundings have no
@@ -28,8 +28,11 @@ from pycparser import c_ast
 from .ctypes_model import INT, FloatType, IntType, usual_arithmetic
 from ..runtime.interface import ScriptError
 
-# The GL calls a vectorised body may make: name -> (what it sets, argument count).
-VECTOR_CALLS = {"glNormal3f": ("normal", 3), "glVertex2f": ("vertex", 2), "glVertex3f": ("vertex", 3)}
+# The GL calls a vectorised body may make: name -> (what it sets, argument count). GL keeps every
+# argument as float32: the double variants' arguments are rounded at the call instead of where GL
+# rounds them (glNormal3d at once, glVertex*d when the vertices are sealed), to the same float32.
+VECTOR_CALLS = {"glNormal3f": ("normal", 3), "glVertex2f": ("vertex", 2), "glVertex3f": ("vertex", 3),
+                "glNormal3d": ("normal", 3), "glVertex2d": ("vertex", 2), "glVertex3d": ("vertex", 3)}
 _INT_OPS = {"%", "&", "|", "^"}
 _COMPARE = {"<", ">", "<=", ">=", "==", "!="}
 

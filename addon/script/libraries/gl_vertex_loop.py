@@ -1,4 +1,5 @@
-"""A vectorised loop's glNormal3f / glVertex2f / glVertex3f calls, recorded at once.
+"""A vectorised loop's glNormal3f / glVertex2f / glVertex3f calls (and their d variants, whose
+arguments arrive rounded to the float32 GL keeps), recorded at once.
 
 ``VertexLoop.record`` leaves the GL state exactly as the loop's calls one by one would: each
 vertex with the normal current at its call (the same iteration's, the previous iteration's, or
@@ -15,7 +16,7 @@ import numpy as np
 
 from ...gl.state import RECORDED_SETUP_BYTES, RECORDED_VERTEX_BYTES, VERTEX_CHUNK
 
-NAMES = ("glNormal3f", "glVertex2f", "glVertex3f")
+NAMES = ("glNormal3f", "glVertex2f", "glVertex3f", "glNormal3d", "glVertex2d", "glVertex3d")
 
 
 class VertexLoop:
