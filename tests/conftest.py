@@ -37,6 +37,7 @@ MODULE_MARKERS = {
     "test_terminator": ("mesa",),
     "test_terminator_render": ("blender", "mesa", "slow"),
     "test_light_plan": (),  # neither bpy nor Mesa
+    "test_fast_paths": (),  # neither bpy nor Mesa (the bench's scene generator, no GL)
     "test_render_command": ("blender", "mesa", "slow"),
     "test_cli_import": ("mesa",),
     "test_classification": ("mesa",),

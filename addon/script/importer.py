@@ -25,7 +25,7 @@ from ..scene.description import Frame
 from .libraries.gl_library import GLLibrary
 from .libraries.glu_library import GLULibrary
 from .libraries.glut_library import GLUTLibrary, parse_keys
-from .runtime.interface import LogEntry, ScriptContext, ScriptError, SourcePosition
+from .runtime.interface import VERTEX_LOOP, LogEntry, ScriptContext, ScriptError, SourcePosition
 
 
 @dataclass
@@ -58,6 +58,7 @@ def _libraries(context: ScriptContext, gl: GLLibrary, glut: GLUTLibrary) -> dict
         glut.exit_position = context.position  # callbacks restore the position as they unwind
         return libc_exit(*args)
     libraries["exit"] = exit_noting_where
+    libraries[VERTEX_LOOP] = gl.drawing.vertex_loop  # vectorised loops record through it
     return libraries
 
 
@@ -92,11 +93,12 @@ def import_script(path, keys: str = "", clicks: int = 0, all_frames: bool = Fals
 def _terminator_warnings(frames: list[Frame]) -> list[LogEntry]:
     """One warning per draw call (a source position) with vertices whose specular only rounding
     decides (see ``lighting.terminator``), each vertex and light once across frames."""
-    from ..lighting.terminator import merged_vertices, primitive_terminator, terminator_warning
+    from ..lighting.terminator import merged_vertices, primitive_terminator, primitives_to_check, terminator_warning
     by_draw: dict[tuple | None, list] = {}
     for frame in frames:
-        for primitive in frame.primitives:
-            by_draw.setdefault(primitive.position, []).extend(primitive_terminator(primitive))
+        for primitive, check in zip(frame.primitives, primitives_to_check(frame.primitives)):
+            found = primitive_terminator(primitive) if check else []
+            by_draw.setdefault(primitive.position, []).extend(found)
     entries = []
     for position, vertices in by_draw.items():
         text = terminator_warning(merged_vertices(vertices))
