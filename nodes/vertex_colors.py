@@ -42,9 +42,12 @@ def _corner_points(mesh: bpy.types.Mesh) -> np.ndarray:
     return points
 
 
-def _corner_attribute(mesh: bpy.types.Mesh, name: str, width: int, field: str) -> np.ndarray | None:
+def _corner_attribute(mesh: bpy.types.Mesh, name: str, width: int, field: str,
+                      corners: np.ndarray | None = None, points: np.ndarray | None = None) -> np.ndarray | None:
     """Per corner: a corner attribute as it is, a point attribute (corners of one GL vertex
-    sharing a point, corner_data.shared_points) as each corner's point's value."""
+    sharing a point, corner_data.shared_points) as each corner's point's value; with
+    ``corners`` (indices) at those corners only (``points``: the mesh's corner → point map,
+    read once by the caller)."""
     attribute = mesh.attributes.get(name)
     if attribute is None:
         return None
@@ -53,8 +56,13 @@ def _corner_attribute(mesh: bpy.types.Mesh, name: str, width: int, field: str) -
                                  f"not {attribute.domain}")
     values = np.empty(len(attribute.data) * width, dtype=np.float32)
     attribute.data.foreach_get(field, values)
-    values = values.reshape(-1, width).astype(np.float64)
-    return values[_corner_points(mesh)] if attribute.domain == "POINT" else values
+    values = values.reshape(-1, width)
+    if attribute.domain == "POINT":
+        points = _corner_points(mesh) if points is None else points
+        picked = points if corners is None else points[corners]
+    else:
+        picked = corners
+    return (values if picked is None else values[picked]).astype(np.float64)
 
 
 def lighting_domain(mesh: bpy.types.Mesh) -> str:
@@ -153,29 +161,32 @@ def _merged(parts: dict, count: int):
 
 def corner_colors(obj: bpy.types.Object, material: bpy.types.Material, camera: bpy.types.Object,
                   dtype=np.float64) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
-    """(front RGBA, back RGBA or None, corner mask) for the corners of ``material``'s faces."""
+    """(front RGBA, back RGBA or None, corners) for the corners of ``material``'s faces
+    (``corners``: their indices; where the mesh lights points, one corner per point, as the
+    corners of a point agree, so that each point is lit once)."""
     mesh = obj.data
-    mask = corner_mask(obj, material)
-    normals = _corner_attribute(mesh, NORMAL_ATTRIBUTE, 3, "vector")
+    points = _corner_points(mesh)
+    mask = np.flatnonzero(corner_mask(obj, material))
+    if lighting_domain(mesh) == "POINT":
+        _, first = np.unique(points[mask], return_index=True)
+        mask = mask[np.sort(first)]
+    normals = _corner_attribute(mesh, NORMAL_ATTRIBUTE, 3, "vector", mask, points)
     if normals is None:
         raise MeshAttributeError(f"mesh {mesh.name!r}: no {NORMAL_ATTRIBUTE!r} corner attribute to light")
-    colors = _corner_attribute(mesh, COLOR_ATTRIBUTE, 4, "color")
+    colors = _corner_attribute(mesh, COLOR_ATTRIBUTE, 4, "color", mask, points)
     if colors is None:
-        colors = np.ones((len(mesh.loops), 4))
-    positions = _corner_attribute(mesh, POSITION_ATTRIBUTE, 3, "vector")
+        colors = np.ones((len(mask), 4))
+    positions = _corner_attribute(mesh, POSITION_ATTRIBUTE, 3, "vector", mask, points)
     if positions is None:
         vertices = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
         mesh.vertices.foreach_get("co", vertices)
-        loop_vertices = np.empty(len(mesh.loops), dtype=np.int32)
-        mesh.loops.foreach_get("vertex_index", loop_vertices)
-        positions = vertices.reshape(-1, 3).astype(np.float64)[loop_vertices]
+        positions = vertices.reshape(-1, 3).astype(np.float64)[points[mask]]
     setup, _ = lighting_setup(material, camera)
-    colors = colors[mask]
     if not setup.lighting:
         return np.clip(colors, 0.0, 1.0), None, mask
     eye = eye_from_world(camera)
-    eye_positions = np.concatenate([positions[mask], np.ones((int(mask.sum()), 1))], axis=1) @ eye.T
-    eye_normals = normals[mask] @ eye[:3, :3].T
+    eye_positions = np.concatenate([positions, np.ones((len(mask), 1))], axis=1) @ eye.T
+    eye_normals = normals @ eye[:3, :3].T
     if setup.normalize:
         length = np.linalg.norm(eye_normals, axis=1, keepdims=True)
         eye_normals = np.where(length > 0, eye_normals / np.where(length > 0, length, 1), 0)
@@ -206,11 +217,12 @@ def _clip_mixing(mesh: bpy.types.Mesh) -> tuple[np.ndarray, np.ndarray] | None:
     return sources, weights
 
 
-def _mixed(values: np.ndarray, mask: np.ndarray, sources: np.ndarray, weights: np.ndarray) -> np.ndarray:
-    """The masked corners' colours mixed from their source corners' (sources among the masked)."""
-    full = np.zeros((len(mask), values.shape[1]))
-    full[mask] = values
-    return np.einsum("cj,cjk->ck", weights[mask], full[sources[mask]])
+def _mixed(values: np.ndarray, corners: np.ndarray, sources: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """The lit corners' colours mixed from their source corners' (sources among the lit ones;
+    ``sources`` and ``weights`` are per corner of the mesh)."""
+    full = np.zeros((len(sources), values.shape[1]))
+    full[corners] = values
+    return np.einsum("cj,cjk->ck", weights[corners], full[sources[corners]])
 
 
 def write_corner_colors(obj: bpy.types.Object, material: bpy.types.Material, camera: bpy.types.Object) -> None:
@@ -223,7 +235,7 @@ def write_corner_colors(obj: bpy.types.Object, material: bpy.types.Material, cam
         outputs += [(name + OVER_W_SUFFIX, None if values is None else values * inverse_w[mask])
                     for name, values in outputs]
     domain = lighting_domain(mesh)
-    # On points, each masked corner's colour goes to its point (corners of a point agree).
+    # On points, each lit corner's colour goes to its point (one corner per point was lit).
     targets = _corner_points(mesh)[mask] if domain == "POINT" else mask
     for name, values in outputs:
         if values is None:

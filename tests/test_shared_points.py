@@ -108,6 +108,23 @@ def test_numpy_method_lights_shared_points_as_the_nodes_do():
         assert np.abs(lit - numpy_lit).max() < 2e-4  # float32 nodes against the float64 core
 
 
+def test_the_numpy_method_lights_each_shared_point_once_with_the_per_corner_result():
+    from legacy_gl.nodes import vertex_colors
+    path = ROOT / "examples" / "light.c"
+    per_corner = _lit_corners(path, shared=False, method="NUMPY")
+    shared = _lit_corners(path, shared=True, method="NUMPY")
+    for (_, _, corner_lit, _), (_, _, lit, _) in zip(per_corner, shared):
+        np.testing.assert_array_equal(lit, corner_lit)
+    for obj in bpy.context.scene.objects:
+        if obj.type != "MESH" or NORMAL_ATTRIBUTE not in obj.data.attributes:
+            continue
+        material = obj.material_slots[0].material
+        _, _, lit_corners = vertex_colors.corner_colors(obj, material, bpy.context.scene.camera)
+        points = np.empty(len(obj.data.loops), dtype=np.int32)
+        obj.data.loops.foreach_get("vertex_index", points)
+        assert len(lit_corners) == len(np.unique(points[lit_corners])) == len(obj.data.vertices)
+
+
 def test_a_degenerate_strip_triangle_gets_points_of_its_own():
     # Triangles (0, 1, 2), (1, 1, 2) (a strip's joint naming vertex 1 twice) and (2, 1, 3).
     points = shared_points(np.array([0, 1, 2, 1, 1, 2, 2, 1, 3]), 4)
