@@ -42,7 +42,8 @@ def _blender_scene(scene):
     sphere = bpy.context.active_object
     sphere.data.shade_smooth()
     material = bpy.data.materials.new("Clay")
-    material.use_nodes = True
+    if material.node_tree is None:
+        material.use_nodes = True
     bsdf = material.node_tree.nodes["Principled BSDF"]
     bsdf.inputs["Base Color"].default_value = (0.8, 0.35, 0.2, 1.0)
     bsdf.inputs["Roughness"].default_value = 0.5
@@ -63,7 +64,8 @@ def _blender_scene(scene):
     scene.camera = camera
     scene.render.resolution_x, scene.render.resolution_y = 160, 120
     scene.world = bpy.data.worlds.new("World")
-    scene.world.use_nodes = True
+    if scene.world.node_tree is None:  # Blender 5 gives a new world its tree (use_nodes goes in 6)
+        scene.world.use_nodes = True
     scene.world.node_tree.nodes["Background"].inputs["Color"].default_value = (0.05, 0.05, 0.05, 1.0)
     for obj in scene.objects:
         obj.select_set(obj == sphere)
