@@ -38,7 +38,11 @@ class MeshAttributeError(ValueError):
 
 def _corner_points(mesh: bpy.types.Mesh) -> np.ndarray:
     points = np.empty(len(mesh.loops), dtype=np.int32)
-    mesh.loops.foreach_get("vertex_index", points)
+    layer = mesh.attributes.get(".corner_vert")
+    if layer is not None:  # the attribute reads at memory speed; MeshLoop.vertex_index item by item
+        layer.data.foreach_get("value", points)
+    else:
+        mesh.loops.foreach_get("vertex_index", points)
     return points
 
 
@@ -81,11 +85,17 @@ def corner_mask(obj: bpy.types.Object, material: bpy.types.Material) -> np.ndarr
     """The corners of the faces that use ``material``."""
     mesh = obj.data
     slots = [i for i, slot in enumerate(obj.material_slots) if slot.material == material]
+    layer = mesh.attributes.get("material_index")
+    if layer is None:  # no face has another slot than the first
+        return np.full(len(mesh.loops), 0 in slots)
     indices = np.empty(len(mesh.polygons), dtype=np.int32)
-    mesh.polygons.foreach_get("material_index", indices)
+    layer.data.foreach_get("value", indices)
+    chosen = np.isin(indices, slots)
+    if chosen.all():   # (MeshPolygon.loop_total reads item by item: only where faces differ)
+        return np.ones(len(mesh.loops), dtype=bool)
     totals = np.empty(len(mesh.polygons), dtype=np.int32)
     mesh.polygons.foreach_get("loop_total", totals)
-    return np.repeat(np.isin(indices, slots), totals)
+    return np.repeat(chosen, totals)
 
 
 def _ensure_color_attribute(mesh: bpy.types.Mesh, name: str, domain: str = "CORNER"):
@@ -131,7 +141,7 @@ def _material_from_row(row: np.ndarray, offset: int) -> Material:
 def _light(setup, mesh, mask, eye_positions, eye_normals, colors, dtype, per_corner: bool):
     """``light_vertices`` for the corners; with a per-corner material, once per distinct material."""
     if not per_corner:
-        return light_vertices(setup, eye_positions, eye_normals, colors, dtype=dtype)
+        return _light_in_blocks(setup, eye_positions, eye_normals, colors, dtype)
     materials = _corner_materials(mesh, mask)
     distinct, which = np.unique(materials, axis=0, return_inverse=True)
     which = which.reshape(-1)
@@ -142,6 +152,23 @@ def _light(setup, mesh, mask, eye_positions, eye_normals, colors, dtype, per_cor
         parts[index] = (rows, light_vertices(corner_setup, eye_positions[rows], eye_normals[rows], colors[rows],
                                              dtype=dtype))
     return _merged(parts, len(materials))
+
+
+LIGHTING_BLOCK = 1 << 16  # rows lit at a time: each light's temporaries stay in the caches
+
+
+def _light_in_blocks(setup, eye_positions, eye_normals, colors, dtype):
+    """``light_vertices`` over blocks of rows (each row is lit on its own, so the result is the
+    same; a million rows at once spend most of their time moving temporaries through memory)."""
+    count = len(eye_positions)
+    if count <= LIGHTING_BLOCK:
+        return light_vertices(setup, eye_positions, eye_normals, colors, dtype=dtype)
+    parts = {index: (np.arange(start, min(start + LIGHTING_BLOCK, count)),
+                     light_vertices(setup, eye_positions[start:start + LIGHTING_BLOCK],
+                                    eye_normals[start:start + LIGHTING_BLOCK],
+                                    colors[start:start + LIGHTING_BLOCK], dtype=dtype))
+             for index, start in enumerate(range(0, count, LIGHTING_BLOCK))}
+    return _merged(parts, count)
 
 
 def _merged(parts: dict, count: int):

@@ -223,3 +223,17 @@ def test_an_input_written_per_corner_later_moves_the_lighting_back_to_corners():
     evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
     assert evaluated.attributes[LIT_ATTRIBUTE].domain == "CORNER"
     np.testing.assert_array_equal(_per_corner(evaluated, LIT_ATTRIBUTE), before[2])
+
+
+def test_the_numpy_method_lights_in_blocks_as_it_lights_at_once(monkeypatch):
+    from legacy_gl.nodes import vertex_colors
+    _lit_corners(ROOT / "examples" / "light.c", shared=True, method="NUMPY")
+    obj = next(o for o in bpy.context.scene.objects if o.type == "MESH" and NORMAL_ATTRIBUTE in o.data.attributes)
+    material, camera = obj.material_slots[0].material, bpy.context.scene.camera
+    monkeypatch.setattr(vertex_colors, "LIGHTING_BLOCK", 1 << 30)
+    whole = vertex_colors.corner_colors(obj, material, camera)
+    monkeypatch.setattr(vertex_colors, "LIGHTING_BLOCK", 7)  # many blocks, the last one short
+    assert len(whole[2]) > 7 * 3 and len(whole[2]) % 7
+    blocks = vertex_colors.corner_colors(obj, material, camera)
+    np.testing.assert_array_equal(blocks[0], whole[0])
+    np.testing.assert_array_equal(blocks[2], whole[2])
