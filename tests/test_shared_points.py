@@ -232,8 +232,8 @@ def test_the_numpy_method_lights_in_blocks_as_it_lights_at_once(monkeypatch):
     material, camera = obj.material_slots[0].material, bpy.context.scene.camera
     monkeypatch.setattr(vertex_colors, "LIGHTING_BLOCK", 1 << 30)
     whole = vertex_colors.corner_colors(obj, material, camera)
-    monkeypatch.setattr(vertex_colors, "LIGHTING_BLOCK", 7)  # many blocks, the last one short
-    assert len(whole[2]) > 7 * 3 and len(whole[2]) % 7
+    monkeypatch.setattr(vertex_colors, "LIGHTING_BLOCK", 11)  # many blocks, the last one short
+    assert len(whole[2]) > 11 * 3 and len(whole[2]) % 11
     blocks = vertex_colors.corner_colors(obj, material, camera)
     np.testing.assert_array_equal(blocks[0], whole[0])
     np.testing.assert_array_equal(blocks[2], whole[2])
