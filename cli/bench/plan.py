@@ -1,4 +1,4 @@
-"""What a bench run measures: the full matrix (about 30 minutes on 2 cores) or ``--quick``
+"""What a bench run measures: the full matrix (3 to 13 minutes on 2 cores, by their load) or ``--quick``
 (one small scene, two methods, one resolution, Cycles: about a minute)."""
 from __future__ import annotations
 
